@@ -8,15 +8,24 @@ from click.testing import CliRunner
 from drivetrain.cli.simulate_accel import command
 from drivetrain.components import Gearbox
 from drivetrain.components.defaults import default_engine, default_road, default_vehicle
+from drivetrain.components.powertrain import Powertrain, ShiftLogic, SlippingClutch
 from drivetrain.exceptions import DrivetrainError
 from drivetrain.workflows.performance import PerformanceStudy
 
 GEARBOX = Gearbox((3.58, 2.02, 1.35, 0.98, 0.81), final_drive_ratio=4.06)
 
 
+def _study(vehicle, engine, gearbox, road=None, shift="max_speed", shift_time=0.5,
+           launch_speed=None, **options):
+    """A study of the engine and gearbox with a slipping-clutch launch."""
+    pt = Powertrain(engine, gearbox, shift=ShiftLogic(shift, shift_time),
+                    coupling=None if launch_speed is None else SlippingClutch(launch_speed))
+    return PerformanceStudy(vehicle, pt, road, **options)
+
+
 @pytest.fixture(scope="module")
 def result():
-    return PerformanceStudy(default_vehicle(), default_engine(), GEARBOX,
+    return _study(default_vehicle(), default_engine(), GEARBOX,
                             default_road()).run().results
 
 
@@ -41,7 +50,7 @@ def test_plots_return_figures(result, mplcleanup):
 def test_report_section(mplcleanup):
     from drivetrain.report.performance import performance_section
 
-    sec = performance_section(default_vehicle(), default_engine(), GEARBOX,
+    sec = performance_section(default_vehicle(), Powertrain(default_engine(), GEARBOX),
                               default_road())
     html = "".join(sec.blocks)
     assert "0–100 km/h" in html and "N/P" in html

@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 from drivetrain import axle_loads, performance
+from drivetrain.components.powertrain import Powertrain, ShiftLogic, SlippingClutch
 from drivetrain.io.vehicle import default_inputs, load_design
 from drivetrain.performance_reference import simulate_acceleration, simulate_passing
 from drivetrain.units import RPM
@@ -20,6 +21,14 @@ from drivetrain.workflows.ratio_design import GearRatioDesign
 ROOT = Path(__file__).resolve().parents[1]
 VEHICLES = sorted((ROOT / "examples").glob("vehicle_*.toml"))
 TOL = 2e-3
+
+
+def _study(vehicle, engine, gearbox, road=None, shift="max_speed", shift_time=0.5,
+           launch_speed=None, **options):
+    """A study of the engine and gearbox with a slipping-clutch launch."""
+    pt = Powertrain(engine, gearbox, shift=ShiftLogic(shift, shift_time),
+                    coupling=None if launch_speed is None else SlippingClutch(launch_speed))
+    return PerformanceStudy(vehicle, pt, road, **options)
 
 
 def _inputs(path):
@@ -34,13 +43,13 @@ def _inputs(path):
 def _compare(study):
     study.run()
     res = study.results
-    kw = study._kwargs()
+    kw = study.model_parameters()
     n = study.gearbox.overall_ratios
     # run on after the targets (to the balance or limit speed of the run), so
     # that the reference's highest speed is that of the whole run
-    run = simulate_acceleration(n, **kw, shift_speed=study.shift,
-                                shift_time=study.shift_time,
-                                launch_speed=study.launch_speed, end_time=600.0,
+    run = simulate_acceleration(n, **kw, shift_speed=study.powertrain.shift.rule,
+                                shift_time=study.powertrain.shift.shift_time,
+                                launch_speed=study.powertrain.launch_speed, end_time=600.0,
                                 target_speed=study.target_speed,
                                 target_distance=study.target_distance)
     assert res.max_speed_attained == pytest.approx(run.max_speed_attained, rel=TOL)
@@ -64,7 +73,7 @@ def _compare(study):
                          ids=lambda p: "default" if p is None else p.stem)
 def test_batch_matches_reference_on_shipped_vehicles(path):
     inp, gb = _inputs(path)
-    res, _run = _compare(PerformanceStudy(inp.vehicle, inp.engine, gb, inp.road))
+    res, _run = _compare(_study(inp.vehicle, inp.engine, gb, inp.road))
     assert res.time_0_100 is not None and res.time_400m is not None
     assert res.time_80_120 is not None
 
@@ -80,7 +89,7 @@ def test_shipped_vehicles_exist():
 ])
 def test_batch_matches_reference_with_shift_options(options):
     inp, gb = _inputs(None)
-    _compare(PerformanceStudy(inp.vehicle, inp.engine, gb, inp.road, **options))
+    _compare(_study(inp.vehicle, inp.engine, gb, inp.road, **options))
 
 
 def test_batch_matches_reference_on_a_slope_with_aero_pitch():
@@ -90,7 +99,7 @@ def test_batch_matches_reference_on_a_slope_with_aero_pitch():
 
     inp, gb = _inputs(None)
     veh = replace(inp.vehicle, aero_height_ratio=0.45, drive="rwd", wheel_inertia=3.0)
-    _compare(PerformanceStudy(veh, inp.engine, gb, Road(slope=0.06,
+    _compare(_study(veh, inp.engine, gb, Road(slope=0.06,
                                                         adhesion_coefficient=0.5)))
 
 
@@ -127,7 +136,7 @@ def test_random_designs_match_reference():
 
 def test_reference_history_is_consistent():
     inp, gb = _inputs(None)
-    study = PerformanceStudy(inp.vehicle, inp.engine, gb, inp.road).run()
+    study = _study(inp.vehicle, inp.engine, gb, inp.road).run()
     r = study.results
     assert np.all(np.diff(r.time) >= 0)
     assert np.all(np.diff(r.distance) >= -1e-9)
@@ -142,10 +151,10 @@ def test_reference_history_is_consistent():
 
 def test_distance_target_inside_a_shift_and_a_stalling_gear():
     inp, gb = _inputs(None)
-    study = PerformanceStudy(inp.vehicle, inp.engine, gb, inp.road, shift_time=1.5)
-    kw = study._kwargs()
+    study = _study(inp.vehicle, inp.engine, gb, inp.road, shift_time=1.5)
+    kw = study.model_parameters()
     n = gb.overall_ratios
-    args = dict(shift_time=1.5, launch_speed=study.launch_speed)
+    args = dict(shift_time=1.5, launch_speed=study.powertrain.launch_speed)
     run = simulate_acceleration(n, **kw, **args, target_distance=2000.0)
     ups = [t for t, name in run.events if name.startswith("upshift")]
     targets = [float(np.interp(t + 0.75, run.time, run.distance)) for t in ups]
@@ -163,7 +172,7 @@ def test_single_speed_electric_drive_matches_reference():
 
     inp, _ = _inputs(None)
     motor = ElectricMotor(250.0, 4000 * RPM, 12000 * RPM, inertia=0.04)
-    study = PerformanceStudy(inp.vehicle, motor, Gearbox((9.0,)), inp.road)
+    study = _study(inp.vehicle, motor, Gearbox((9.0,)), inp.road)
     res, _run = _compare(study)
     assert res.lockup_speed == 0.0          # a motor starts in gear
     assert res.time_0_100 is not None
@@ -179,19 +188,18 @@ def test_max_speed_of_a_run_ending_at_a_balance_speed(breaks):
     from dataclasses import replace
 
     inp, gb = _inputs(None)
-    study = PerformanceStudy(inp.vehicle, inp.engine, gb,
+    study = _study(inp.vehicle, inp.engine, gb,
                              replace(inp.road, slope=np.radians(15.0)))
     if breaks is None:
         res, run = _compare(study)
         v_max, reached = res.max_speed_attained, res.time_0_100 is not None
     else:
-        kw = study._kwargs()
+        kw = study.model_parameters()
+        args = dict(shift_time=study.powertrain.shift.shift_time,
+                    launch_speed=study.powertrain.launch_speed)
         m = performance.acceleration_performance(
-            gb.overall_ratios, **kw, torque_breakpoints=breaks,
-            shift_time=study.shift_time, launch_speed=study.launch_speed)
-        run = simulate_acceleration(gb.overall_ratios, **kw,
-                                    shift_time=study.shift_time,
-                                    launch_speed=study.launch_speed, end_time=600.0)
+            gb.overall_ratios, **kw, **args, torque_breakpoints=breaks)
+        run = simulate_acceleration(gb.overall_ratios, **kw, **args, end_time=600.0)
         v_max, reached = float(m.max_speed_attained[0]), bool(m.speed_reached[0])
         assert v_max == pytest.approx(run.max_speed_attained, rel=TOL)
     assert not reached
@@ -206,7 +214,7 @@ def _two_speed_heavy():
     top gear is entered with little net force (a root just below its start
     speed) and then approaches its balance speed for minutes."""
     inp, gb = _inputs(None)
-    kw = PerformanceStudy(inp.vehicle, inp.engine, gb, inp.road)._kwargs()
+    kw = _study(inp.vehicle, inp.engine, gb, inp.road).model_parameters()
     kw.update(vehicle_mass=2624.0, slope=0.06,
               driveline_efficiency=float(kw["driveline_efficiency"][0]),
               gearbox_inertia=float(np.ravel(kw["gearbox_inertia"])[0]))
@@ -242,10 +250,11 @@ def test_quadrature_distance_beyond_the_resolution_of_the_balance_speed(x_t):
     from dataclasses import replace
 
     inp, gb = _inputs(None)
-    study = PerformanceStudy(inp.vehicle, inp.engine, gb,
+    study = _study(inp.vehicle, inp.engine, gb,
                              replace(inp.road, slope=np.radians(15.0)))
-    kw = study._kwargs()
-    args = dict(shift_time=study.shift_time, launch_speed=study.launch_speed,
+    kw = study.model_parameters()
+    pt = study.powertrain
+    args = dict(shift_time=pt.shift.shift_time, launch_speed=pt.launch_speed,
                 target_distance=x_t)
     n = gb.overall_ratios
     cf = performance.acceleration_performance(n, **kw, **args)
@@ -270,7 +279,7 @@ def test_electric_run_ending_below_its_upshift_speed(mass, slope, x_t):
 
     path = ROOT / "examples" / "vehicle_ev_two_speed.toml"
     inp, gb = _inputs(path)
-    study = PerformanceStudy(replace(inp.vehicle, mass=mass), inp.engine, gb,
+    study = _study(replace(inp.vehicle, mass=mass), inp.engine, gb,
                              replace(inp.road, slope=slope), target_distance=x_t)
     res, run = _compare(study)
     assert run.events[-1][1] == "balance speed in gear 1"
@@ -339,7 +348,7 @@ def test_grip_limited_default_car_matches_the_review():
     from dataclasses import replace
 
     inp, gb = _inputs(None)
-    study = PerformanceStudy(inp.vehicle, inp.engine, gb,
+    study = _study(inp.vehicle, inp.engine, gb,
                              replace(inp.road, adhesion_coefficient=0.5),
                              shift_time=0.0)
     res, _run = _compare(study)

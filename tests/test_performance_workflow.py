@@ -7,6 +7,7 @@ import pytest
 
 from drivetrain.components import Gearbox, Road
 from drivetrain.components.defaults import default_engine, default_road, default_vehicle
+from drivetrain.components.powertrain import Powertrain, ShiftLogic, SlippingClutch
 from drivetrain.exceptions import ParameterError
 from drivetrain.units import KPH, RPM
 from drivetrain.workflows.performance import PerformanceResult, PerformanceStudy
@@ -16,8 +17,17 @@ GEARBOX = Gearbox((3.58, 2.02, 1.35, 0.98, 0.81), final_drive_ratio=4.06,
                   efficiencies=(0.97, 0.97, 0.98, 0.99, 0.98))
 
 
-def study(**kw):
-    return PerformanceStudy(default_vehicle(), default_engine(), GEARBOX, **kw)
+def powertrain(gearbox=GEARBOX, shift="max_speed", shift_time=0.5, launch_speed=None,
+               engine=None):
+    return Powertrain(engine or default_engine(), gearbox,
+                      coupling=SlippingClutch(launch_speed),
+                      shift=ShiftLogic(shift, shift_time))
+
+
+def study(road=None, shift="max_speed", shift_time=0.5, launch_speed=None, **kw):
+    return PerformanceStudy(default_vehicle(),
+                            powertrain(shift=shift, shift_time=shift_time,
+                                       launch_speed=launch_speed), road, **kw)
 
 
 def test_run_returns_self_and_frozen_result():
@@ -52,8 +62,8 @@ def test_history_table():
 
 
 def test_efficiency_and_inertia_of_gearbox_are_used():
-    plain = PerformanceStudy(default_vehicle(), default_engine(),
-                             Gearbox(GEARBOX.gear_ratios, GEARBOX.final_drive_ratio))
+    plain = PerformanceStudy(default_vehicle(), powertrain(
+        Gearbox(GEARBOX.gear_ratios, GEARBOX.final_drive_ratio)))
     assert study().run().results.time_0_100 > plain.run().results.time_0_100
 
 
@@ -83,10 +93,11 @@ def test_launch_model_seam():
 
     base = study(launch_speed=3000 * RPM).run().results
 
-    def slow_launch(vehicle, engine, gearbox, road):
+    def slow_launch(vehicle, powertrain, road):
         from drivetrain import performance as perf
+        engine, gearbox = powertrain.source, powertrain.gearbox
         s = study(launch_speed=3000 * RPM)
-        kw = s._kwargs()
+        kw = s.model_parameters()
         res = perf.slipping_clutch_launch(
             3000 * RPM, gearbox.overall_ratios, engine.torque, engine.idle_speed,
             engine.max_speed, vehicle.mass, vehicle.wheel_radius,
@@ -97,7 +108,7 @@ def test_launch_model_seam():
             gearbox_inertia=kw["gearbox_inertia"], wheel_inertia=vehicle.wheel_inertia)
         return LaunchResult(res.time + 0.7, res.distance, res.speed, res.feasible)
 
-    r = study(launch_speed=3000 * RPM, launch_model=slow_launch).run().results
+    r = study(launch_speed=3000 * RPM, launch=slow_launch).run().results
     assert r.time_0_100 == pytest.approx(base.time_0_100 + 0.7, rel=1e-9)
 
 
@@ -105,13 +116,14 @@ def test_batch_matches_single_studies():
     rng = np.random.default_rng(5)
     n = np.geomspace(rng.uniform(13, 17, 40), rng.uniform(3.0, 3.6, 40), 5).T
     seen = []
-    res = PerformanceStudy.batch(default_vehicle(), default_engine(), n,
+    res = PerformanceStudy.batch(default_vehicle(), powertrain(), n,
                                  default_road(), chunk_size=16,
                                  progress=lambda d, t: seen.append((d, t)))
     assert len(res) == 40 and seen[-1] == (40, 40) and len(seen) == 3
     for i in (0, 17, 39):
-        one = PerformanceStudy(default_vehicle(), default_engine(),
-                               Gearbox.from_overall_ratios(n[i]), default_road()).run()
+        one = PerformanceStudy(default_vehicle(),
+                               powertrain(Gearbox.from_overall_ratios(n[i])),
+                               default_road()).run()
         assert res.time_0_100[i] == pytest.approx(one.results.time_0_100, rel=2e-3)
         assert res.time_400m[i] == pytest.approx(one.results.time_400m, rel=2e-3)
     assert json.dumps(res.to_dict(), allow_nan=False)
@@ -121,7 +133,7 @@ def test_batch_matches_single_studies():
     dict(shift="fastest"), dict(shift=9000 * RPM), dict(shift_time=-1.0),
     dict(launch_speed=100 * RPM), dict(target_speed=0.0),
     dict(passing_speeds=(120 * KPH, 80 * KPH)), dict(passing_speeds=5.0),
-    dict(road="dry"), dict(launch_model=3),
+    dict(road="dry"), dict(launch=3),
 ])
 def test_bad_options(kw):
     with pytest.raises(ParameterError):
@@ -130,11 +142,13 @@ def test_bad_options(kw):
 
 def test_bad_components():
     with pytest.raises(ParameterError):
-        PerformanceStudy("car", default_engine(), GEARBOX)
+        PerformanceStudy("car", powertrain())
     with pytest.raises(ParameterError):
-        PerformanceStudy(default_vehicle(), default_engine(), (3.0, 2.0))
+        PerformanceStudy(default_vehicle(), default_engine())
     with pytest.raises(ParameterError):
-        PerformanceStudy.batch(default_vehicle(), default_engine(), [3.0, 2.0])
+        Powertrain(default_engine(), (3.0, 2.0))
+    with pytest.raises(ParameterError):
+        PerformanceStudy.batch(default_vehicle(), powertrain(), [3.0, 2.0])
 
 
 def test_tyre_force_along_the_run_respects_the_adhesion_limit():
@@ -147,7 +161,7 @@ def test_tyre_force_along_the_run_respects_the_adhesion_limit():
     veh = default_vehicle()
     road = replace(default_road(), adhesion_coefficient=0.5)
     gb = Gearbox((3.58, 2.02, 1.35, 0.98, 0.81), final_drive_ratio=4.06)
-    r = PerformanceStudy(veh, default_engine(), gb, road).run().results
+    r = PerformanceStudy(veh, powertrain(gb), road).run().results
     sel = r.gear >= 1
     cap = np.asarray(veh.max_tractive_force(0.5, road.slope, r.speed[sel]))
     assert np.all(r.tractive_force[sel] <= cap * (1 + 1e-6))

@@ -80,6 +80,7 @@ from drivetrain import axle_loads, ratios, road_loads
 from drivetrain._validation import as_float_array, check_choice, scalar_or_array
 from drivetrain.constants import STANDARD_GRAVITY
 from drivetrain.exceptions import ParameterError
+from drivetrain.shifting import rules
 from drivetrain.units import KPH
 
 g = STANDARD_GRAVITY
@@ -98,6 +99,7 @@ __all__ = [
     "passing_times_per_gear",
     "slipping_clutch_launch",
     "top_speeds_per_gear",
+    "upshift_speeds",
 ]
 
 #: Why a design's run could not be completed (``PerformanceMeasures.reason``).
@@ -1083,18 +1085,10 @@ def _launch(car, launch_speed, nodes, weights):
 
 
 def _upshift_engine_speeds(car, shift_speed):
-    nd, ng = car.n.shape
-    if isinstance(shift_speed, str):
-        check_choice(shift_speed, "shift_speed", ("max_speed", "optimal"))
-        if shift_speed == "max_speed" or ng == 1:
-            return np.broadcast_to(car.w_max, (nd, max(ng - 1, 0))).copy()
-        v = _optimal_crossing(car)
-        return v * car.n[:, :-1] / car.r
-    w = _per_gear(shift_speed, "shift_speed", (nd, max(ng - 1, 0)))
-    if np.any(w <= car.w_idle) or np.any(w > car.w_max * (1 + 1e-12)):
-        raise ParameterError(
-            "shift_speed must lie above idle_speed and at most max_speed")
-    return w
+    """Upshift engine speeds (N, G-1) of the shift rule, from its one definition
+    (:func:`drivetrain.shifting.rules.upshift_engine_speeds`)."""
+    ctx = rules.ShiftContext(car.n, car.eta, car.r, car.w_idle, car.w_max, car.torque)
+    return rules.upshift_engine_speeds(ctx, shift_speed)
 
 
 #: relative difference of two gears' tractive forces taken as equal
@@ -2304,11 +2298,14 @@ def acceleration_performance(overall_ratios, torque_curve, idle_speed, max_speed
 
     Parameters
     ----------{common}
-    shift_speed : array_like or {'max_speed', 'optimal'}, default 'max_speed'
+    shift_speed : array_like, str or callable, default 'max_speed'
         Upshift rule: engine speed at which to upshift (scalar, per design, or
-        (n_designs, n_gears - 1)), 'max_speed' for the maximum engine speed or
-        'optimal' for the crossing of successive gears' tractive-force curves
-        (:func:`optimal_upshift_speeds`). [rad/s]
+        (n_designs, n_gears - 1)), a rule of
+        :data:`drivetrain.shifting.rules.SHIFT_RULES` ('max_speed' for the
+        maximum engine speed, 'optimal' for the crossing of successive gears'
+        tractive-force curves), or a callable ``rule(ctx)`` of a
+        :class:`drivetrain.shifting.rules.ShiftContext` returning upshift
+        engine speeds. [rad/s]
     shift_time : array_like, default 0
         Duration of each upshift with the torque interrupted. [s]
     launch_speed : array_like, optional
@@ -2626,3 +2623,44 @@ def gradeability_per_gear(overall_ratios, engine_max_torque, vehicle_mass,
         col(rolling_resistance_coefficient, "rolling_resistance_coefficient"),
         drive, front_torque_share))
     return np.minimum(torque, friction).reshape(n.shape)
+
+
+def upshift_speeds(overall_ratios, torque_curve, idle_speed, max_speed, vehicle_mass,
+                   wheel_radius, rolling_resistance_coefficient, aerodynamic_coefficient,
+                   adhesion_coefficient, front_weight_fraction, cg_height_ratio,
+                   drive="fwd", front_torque_share=0.5, aero_height_ratio=None,
+                   slope=0.0, driveline_efficiency=1.0, engine_inertia=0.0,
+                   gearbox_inertia=0.0, wheel_inertia=0.0, torque_breakpoints=(),
+                   shift_speed="max_speed"):
+    """Vehicle speeds at which each gear is left in the full-throttle run.
+
+    The shift rule's upshift engine speeds (:mod:`drivetrain.shifting.rules`)
+    converted to vehicle speeds, then moved earlier where a gear runs out of
+    pull below them (the next gear's tractive force overtakes below the
+    gear's balance speed). The batch engine and the time-domain reference
+    both take their upshifts from here.
+
+    Parameters
+    ----------{common}
+    shift_speed : str, array_like or callable, default 'max_speed'
+        A rule of :data:`drivetrain.shifting.rules.SHIFT_RULES`, an upshift
+        engine speed, or a callable ``rule(ctx)``. [rad/s]
+
+    Returns
+    -------
+    speed : ndarray, shape (n_designs, n_gears - 1)
+        [m/s]
+    """
+    car = _build_car(overall_ratios, torque_curve, idle_speed, max_speed, vehicle_mass,
+                     wheel_radius, rolling_resistance_coefficient,
+                     aerodynamic_coefficient, adhesion_coefficient,
+                     front_weight_fraction, cg_height_ratio, drive,
+                     front_torque_share, aero_height_ratio, slope,
+                     driveline_efficiency, engine_inertia, gearbox_inertia,
+                     wheel_inertia, torque_breakpoints)
+    gears = _gear_factors(car, car.n, car.eta, car.m_lock)
+    w_up = _upshift_engine_speeds(car, shift_speed)
+    return _early_upshifts(car, gears, w_up * car.r / car.n[:, :-1])
+
+
+upshift_speeds.__doc__ = upshift_speeds.__doc__.replace("{common}", _COMMON_DOC)

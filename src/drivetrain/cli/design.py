@@ -47,6 +47,7 @@ def run_design(path=None):
 
 def build_report(inputs, file_dict, source, result, study, need) -> str:
     """The whole HTML report as a string (nothing is written here)."""
+    from drivetrain.components.powertrain import Powertrain
     from drivetrain.report import design as rdesign
     from drivetrain.report.clutch import clutch_section
     from drivetrain.report.gears import tooth_section
@@ -58,7 +59,7 @@ def build_report(inputs, file_dict, source, result, study, need) -> str:
     # full-throttle performance with the designed ratios (sec. 4.3.4)
     sections.append(
         performance_section(
-            inputs.vehicle, inputs.engine, result.gearbox(), inputs.road
+            inputs.vehicle, Powertrain(inputs.engine, result.gearbox()), inputs.road
         )
     )
     # tooth numbers for the designed gearbox ratios (sec. 4.4): transaxle for a

@@ -45,7 +45,7 @@ def _shift(text):
             f"{text!r}") from None
 
 
-def _sweep(inputs, gearbox, n, seed, options, as_json):
+def _sweep(inputs, powertrain, n, seed, as_json):
     import numpy as np
     from rich.progress import Progress
 
@@ -56,7 +56,7 @@ def _sweep(inputs, gearbox, n, seed, options, as_json):
     if n < 1:
         raise ParameterError(f"--sweep must be >= 1, got {n}")
     rng = np.random.default_rng(seed)
-    base = gearbox.overall_ratios
+    base = powertrain.overall_ratios
     g = base.size
     lo = base[0] * rng.uniform(0.8, 1.2, n)
     hi = base[-1] * rng.uniform(0.85, 1.15, n)
@@ -64,8 +64,8 @@ def _sweep(inputs, gearbox, n, seed, options, as_json):
     with Progress(transient=True) as bar:
         task = bar.add_task(f"{n} designs", total=n)
         res = PerformanceStudy.batch(
-            inputs.vehicle, inputs.engine, ratios, inputs.road,
-            progress=lambda done, total: bar.update(task, completed=done), **options)
+            inputs.vehicle, powertrain, ratios, inputs.road,
+            progress=lambda done, total: bar.update(task, completed=done))
     t = np.where(res.reached_100, res.time_0_100, np.inf)
     best = int(np.argmin(t))
     summary = {
@@ -109,17 +109,19 @@ def _sweep(inputs, gearbox, n, seed, options, as_json):
 def command(vehicle_file, as_json, shift, shift_time, launch_rpm, report_path, sweep,
             seed):
     """Full-throttle 0–100 km/h, 80–120 km/h, 400 m of VEHICLE_FILE."""
+    from drivetrain.components.powertrain import Powertrain, ShiftLogic, SlippingClutch
     from drivetrain.units import RPM
     from drivetrain.workflows.performance import PerformanceStudy
 
     inputs, gearbox, source = load_inputs(vehicle_file)
-    options = dict(shift=_shift(shift), shift_time=shift_time,
-                   launch_speed=None if launch_rpm is None else launch_rpm * RPM)
+    powertrain = Powertrain(
+        inputs.engine, gearbox,
+        coupling=None if launch_rpm is None else SlippingClutch(launch_rpm * RPM),
+        shift=ShiftLogic(_shift(shift), shift_time))
     if sweep is not None:
-        _sweep(inputs, gearbox, sweep, seed, options, as_json)
+        _sweep(inputs, powertrain, sweep, seed, as_json)
         return
-    study = PerformanceStudy(inputs.vehicle, inputs.engine, gearbox, inputs.road,
-                             **options).run()
+    study = PerformanceStudy(inputs.vehicle, powertrain, inputs.road).run()
     result = study.results
     html = None
     if report_path:
@@ -127,8 +129,7 @@ def command(vehicle_file, as_json, shift, shift_time, launch_rpm, report_path, s
         from drivetrain.report.performance import performance_section
 
         html = render("drivetrain simulate accel",
-                      [performance_section(inputs.vehicle, inputs.engine, gearbox,
-                                           inputs.road, **options)],
+                      [performance_section(inputs.vehicle, powertrain, inputs.road)],
                       subtitle=f"{inputs.vehicle.name or 'vehicle'} — {source}")
     if as_json:
         click.echo(dumps({"source": source, **result.to_dict()}))

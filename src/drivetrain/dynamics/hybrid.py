@@ -28,8 +28,10 @@ class Event:
 
     Subclasses define :meth:`__call__` (the event function ``g(t, y)``),
     ``name``, ``direction`` (``-1``: only falling crossings, ``+1``: rising,
-    ``0``: both) and :meth:`next_mode`. ``terminal`` is always True here: every
-    event ends its segment; the driver decides what comes next.
+    ``0``: both) and :meth:`next_mode`. A terminal event (the default) ends
+    its segment and the driver decides what comes next; a non-terminal one
+    (``terminal = False``, a *marker*: a target speed or distance crossed) is
+    only recorded, with its time and state, in :attr:`HybridSolution.marks`.
     """
 
     name = "event"
@@ -99,6 +101,8 @@ class HybridSolution:
         Switching times and event names, in order.
     segments : tuple of Segment
         The individual segments.
+    marks : tuple of (float, str, ndarray)
+        Crossings of the non-terminal events: time, name and state.
     stopped_by : str or None
         Name of the event that stopped the run, or None if it reached the end.
     nfev : int
@@ -112,6 +116,14 @@ class HybridSolution:
     segments: tuple = field(repr=False)
     stopped_by: str | None
     nfev: int
+    marks: tuple = ()
+
+    def first_mark(self, name):
+        """(time, state) of the first crossing of marker `name`, or None."""
+        for t, n, y in self.marks:
+            if n == name:
+                return t, y
+        return None
 
     def count(self, name):
         """Number of recorded events called `name`."""
@@ -133,7 +145,7 @@ class _Guarded:
     def __init__(self, event, t0):
         self.event = event
         self.t0 = t0 + _GUARD
-        self.terminal = True
+        self.terminal = event.terminal
         self.direction = event.direction
 
     def __call__(self, t, y):
@@ -167,6 +179,7 @@ def simulate_hybrid(
     max_switches=200,
     t_eval_step=None,
     solver_options=None,
+    samples_per_segment=None,
 ):
     """
     Integrate a hybrid system that switches modes at events.
@@ -196,6 +209,9 @@ def simulate_hybrid(
         ``first_step``; default RK45 with rtol = atol = 1e-8); a
         ``first_step`` is capped at half of each segment's span; unknown keys
         raise TypeError. [-]
+    samples_per_segment : int, optional
+        If given (and `t_eval_step` is not), each segment is sampled at this
+        many evenly spaced times from the solver's dense output. [-]
 
     Returns
     -------
@@ -253,6 +269,7 @@ def simulate_hybrid(
     mode_name = initial_mode
     segments = []
     events = []
+    marks = []
     stopped_by = None
     nfev = 0
     for _ in range(max_switches + 1):
@@ -265,6 +282,8 @@ def simulate_hybrid(
         if t_eval_step:
             n = max(int(np.ceil((t_end - t0) / t_eval_step)), 1)
             t_eval = np.linspace(t0, t_end, n + 1)
+        if samples_per_segment and t_eval is None:
+            seg_opts = dict(seg_opts, dense_output=True)
         guarded = [_guard(e, t0, y) for e in watched] or None
         for attempt in range(4):
             try:
@@ -289,11 +308,19 @@ def simulate_hybrid(
                 f"{sol.message}"
             )
         fired = None
-        if sol.status == 1:
-            for event, te, ye in zip(watched, sol.t_events, sol.y_events, strict=False):
-                if len(te):
-                    fired = (event, float(te[0]), np.asarray(ye[0], dtype=float))
-                    break
+        for event, te, ye in zip(watched, sol.t_events or (), sol.y_events or (),
+                                 strict=False):
+            if not event.terminal:
+                marks.extend((float(t), event.name, np.asarray(y, dtype=float))
+                             for t, y in zip(te, ye, strict=True))
+            elif sol.status == 1 and len(te) and fired is None:
+                fired = (event, float(te[0]), np.asarray(ye[0], dtype=float))
+        if samples_per_segment and t_eval is None:
+            t_stop = fired[1] if fired is not None else float(sol.t[-1])
+            ts = np.linspace(t0, t_stop, int(samples_per_segment))
+            sol.t, sol.y = ts[:-1], sol.sol(ts[:-1])
+            if fired is None:
+                sol.t, sol.y = ts, sol.sol(ts)
         if fired is None:
             seg_t, seg_y = sol.t, sol.y
             if t_eval is not None and seg_t[-1] < t_end:
@@ -336,4 +363,5 @@ def simulate_hybrid(
         segments=tuple(segments),
         stopped_by=stopped_by,
         nfev=nfev,
+        marks=tuple(sorted(marks, key=lambda m: m[0])),
     )

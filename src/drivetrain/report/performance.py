@@ -59,29 +59,32 @@ GEAR_COLUMNS = ["gear", "overall ratio", "upshift at [km/h]", "top speed [km/h]"
                 "gradeability [°]", "80–120 km/h [s]"]
 
 
-def performance_section(vehicle, engine, gearbox, road=None, **options) -> Section:
+def performance_section(vehicle, powertrain, road=None, **options) -> Section:
     """Section with the acceleration measures, per-gear table and plots.
 
     `options` go to :class:`~drivetrain.workflows.performance.PerformanceStudy`
-    (shift rule, shift time, launch speed, targets).
+    (targets); the shift rule, shift time and launch are the powertrain's.
     """
     from drivetrain.plotting.performance import plot_acceleration, plot_traction_path
 
-    study = PerformanceStudy(vehicle, engine, gearbox, road, **options).run()
+    study = PerformanceStudy(vehicle, powertrain, road, **options).run()
     r = study.results
     sec = Section("Full-throttle performance (sec. 4.3.4)")
-    shift = study.shift if isinstance(study.shift, str) else (
-        f"{study.shift * 60 / (2 * np.pi):.0f} rpm")
+    pt = study.powertrain
+    rule = pt.shift.rule
+    shift = (rule if isinstance(rule, str) else
+             f"{rule * 60 / (2 * np.pi):.0f} rpm" if isinstance(rule, float) else
+             getattr(rule, "__name__", "a custom rule"))
     sec.text(
         f"Standing start at full throttle: the clutch slips with the engine held at "
-        f"{study.launch_speed * 60 / (2 * np.pi):.0f} rpm until it locks in first "
+        f"{pt.launch_speed * 60 / (2 * np.pi):.0f} rpm until it locks in first "
         f"gear, upshifts at {shift} with the torque interrupted for "
-        f"{study.shift_time:.2f} s (the vehicle coasts), tractive force capped by "
+        f"{pt.shift.shift_time:.2f} s (the vehicle coasts), tractive force capped by "
         f"the adhesion limit of the driven axle with load transfer (Eqs. 4.19–4.20) "
         f"and rotating inertias reflected to the wheels. The passing test follows "
         f"Example 4.3.9 (lowest gear that reaches the upper speed within the "
         f"engine's speed range). Measures by speed-domain quadrature, history by "
-        f"an event-driven solve_ivp run of the same model.")
+        f"the time-domain model of the same powertrain (hybrid solve_ivp run).")
     if r.reason != "ok":
         sec.text(f"Note: {r.reason}.")
     sec.table(["quantity", "value", "unit"], measures_rows(r),

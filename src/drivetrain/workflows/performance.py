@@ -6,10 +6,14 @@ returns a frozen :class:`PerformanceResult`; :meth:`PerformanceStudy.batch`
 evaluates many ratio sets at once with the speed-domain batch engine of
 :mod:`drivetrain.performance`.
 
+The study takes components: a :class:`~drivetrain.components.vehicle.Vehicle`,
+a :class:`~drivetrain.components.powertrain.Powertrain` (source, coupling,
+gearbox with its shift logic) and a :class:`~drivetrain.components.vehicle.Road`.
 The measures (0–100 km/h, 80–120 km/h, 400 m) come from the batch engine;
-the time histories come from the event-driven ``solve_ivp`` run of
-:mod:`drivetrain.performance_reference` (the same model, integrated in time),
-which agrees with the measures to well within 0.2 %.
+the time history comes from the time-domain model
+:mod:`drivetrain.dynamics.longitudinal` (the same powertrain, integrated in
+time on the hybrid driver) run with the batch engine's upshift speeds, so
+both take their shift decisions from the one shift rule.
 """
 
 from __future__ import annotations
@@ -19,20 +23,15 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from drivetrain import performance as perf
-from drivetrain import performance_reference as ref
 from drivetrain._validation import check_positive
 from drivetrain.components import Gearbox, Road, Vehicle
+from drivetrain.components.powertrain import (  # noqa: F401  (re-exported)
+    CLUTCH_CAPACITY_FACTOR,
+    Powertrain,
+)
+from drivetrain.dynamics import longitudinal
 from drivetrain.exceptions import ParameterError
 from drivetrain.units import KPH
-
-SHIFT_RULES = ("max_speed", "optimal")
-LAUNCH_MODELS = ("simple", "engagement")
-#: Default clutch capacity over the engine's maximum torque for the
-#: 'engagement' launch: a design margin (passenger-car clutches are commonly
-#: sized at about 1.2–1.5 times the maximum engine torque). Section 4.5.4
-#: takes the capacity equal to the maximum engine torque (factor 1); with full
-#: throttle held through the launch the margin makes the clutch lock promptly.
-CLUTCH_CAPACITY_FACTOR = 1.3
 
 
 def _finite_or_none(x):
@@ -246,100 +245,57 @@ class PerformanceStudy:
     ----------
     vehicle : Vehicle
         The vehicle.
-    engine : Engine or ElectricMotor
-        The torque source (full-throttle curve, speed range, inertia).
-    gearbox : Gearbox
-        Gear ratios, final drive, optional per-gear inertias and efficiencies
-        (multiplied with the vehicle's driveline efficiency).
+    powertrain : Powertrain
+        Source, coupling (launch), gearbox and shift logic (rule and shift
+        time).
     road : Road, optional
         Slope and adhesion; default level road with μp = 0.9.
-    shift : {'max_speed', 'optimal'} or float, default 'max_speed'
-        Upshift at the maximum engine speed, at the crossing of successive
-        gears' tractive-force curves, or at this engine speed [rad/s].
-    shift_time : float, default 0.5
-        Torque interruption per upshift. [s]
-    launch_speed : float, optional
-        Engine speed held while the clutch slips at launch; default the
-        maximum-torque speed. [rad/s]
     target_speed : float, default 100 km/h
         [m/s]
     target_distance : float, default 400
         [m]
     passing_speeds : tuple, default (80 km/h, 120 km/h)
         [m/s]
-    launch_model : {None, 'simple', 'engagement'} or callable, default None
-        Launch phase of the measures. None or 'simple': the fast
-        slipping-clutch model of :func:`drivetrain.performance.slipping_clutch_launch`
-        (engine held at `launch_speed`). 'engagement': the two-inertia clutch
-        engagement of section 4.5.4
-        (:class:`drivetrain.workflows.engagement.ClutchEngagementStudy`,
-        uniform release over `release_time` to `clutch_capacity`, full
-        throttle from `launch_speed`, ``stop_at_lockup=True``); its lock-up
-        time, distance and vehicle speed are handed to the batch engine. Or a
-        callable ``launch_model(vehicle, engine, gearbox, road)`` returning a
+    launch : callable, optional
+        Replaces the coupling's launch phase in the measures:
+        ``launch(vehicle, powertrain, road)`` returning a
         :class:`drivetrain.performance.LaunchResult` (time, distance, lock-up
-        speed, feasible). The time history keeps the simple launch.
-    release_time : float, default 1.0
-        'engagement' launch: time of the uniform clutch release. [s]
-    clutch_capacity : float, optional
-        'engagement' launch: clutch torque at full clamp; default
-        :data:`CLUTCH_CAPACITY_FACTOR` times the engine's maximum torque. [N·m]
+        speed, feasible). The time history keeps the coupling's launch.
     quadrature_order : int, default 6
         Gauss–Legendre points per smooth piece.
 
     Notes
     -----
-    The 'engagement' launch model has no driveline efficiency and no
-    adhesion limit during the slip (the clutch-engagement model of section
-    4.5.4); the clutch plate and gearbox input inertia is the gearbox's first
-    gear inertia, so the kinetic energy at lock-up equals ½ m_eff,1 v² (first
-    gear, clutch locked) of the batch engine.
+    The coupling sets the launch: a :class:`~drivetrain.components.powertrain.
+    SlippingClutch` holds the engine at its launch speed until lock-up (the
+    fast model of :func:`drivetrain.performance.slipping_clutch_launch`); an
+    :class:`~drivetrain.components.powertrain.EngagingClutch` runs the
+    two-inertia engagement of section 4.5.4
+    (:class:`drivetrain.workflows.engagement.ClutchEngagementStudy`, uniform
+    release over its release time to its capacity, full throttle from the
+    launch speed, ``stop_at_lockup=True``) and hands its lock-up time,
+    distance and vehicle speed to the batch engine. That engagement has no
+    driveline efficiency and no adhesion limit during the slip; the clutch
+    plate and gearbox input inertia is the gearbox's first gear inertia, so
+    the kinetic energy at lock-up equals ½ m_eff,1 v² (first gear, clutch
+    locked) of the batch engine.
     """
 
-    def __init__(self, vehicle: Vehicle, engine, gearbox: Gearbox,
-                 road: Road | None = None, shift="max_speed", shift_time: float = 0.5,
-                 launch_speed: float | None = None, target_speed: float = 100 * KPH,
+    def __init__(self, vehicle: Vehicle, powertrain: Powertrain,
+                 road: Road | None = None, target_speed: float = 100 * KPH,
                  target_distance: float = 400.0,
-                 passing_speeds=(80 * KPH, 120 * KPH), launch_model=None,
-                 quadrature_order: int = 6, release_time: float = 1.0,
-                 clutch_capacity: float | None = None):
+                 passing_speeds=(80 * KPH, 120 * KPH), launch=None,
+                 quadrature_order: int = 6):
         if not isinstance(vehicle, Vehicle):
             raise ParameterError(
                 f"vehicle must be a Vehicle, got {type(vehicle).__name__}")
-        if not isinstance(gearbox, Gearbox):
+        if not isinstance(powertrain, Powertrain):
             raise ParameterError(
-                f"gearbox must be a Gearbox, got {type(gearbox).__name__}")
-        if not callable(getattr(engine, "torque", None)):
-            raise ParameterError(
-                f"engine must be an Engine or ElectricMotor, got {type(engine).__name__}")
+                f"powertrain must be a Powertrain, got {type(powertrain).__name__}")
         if road is not None and not isinstance(road, Road):
             raise ParameterError(f"road must be a Road, got {type(road).__name__}")
-        self.vehicle, self.engine, self.gearbox = vehicle, engine, gearbox
+        self.vehicle, self.powertrain = vehicle, powertrain
         self.road = road if road is not None else Road()
-        if isinstance(shift, str):
-            if shift not in SHIFT_RULES:
-                raise ParameterError(
-                    f"shift must be one of {list(SHIFT_RULES)} or an engine speed, "
-                    f"got {shift!r}")
-        else:
-            check_positive(shift, "shift")
-            if not engine.idle_speed < float(shift) <= engine.max_speed:
-                raise ParameterError(
-                    f"shift speed {float(shift):.1f} rad/s must lie above idle "
-                    f"({engine.idle_speed:.1f}) and at most the maximum engine speed "
-                    f"({engine.max_speed:.1f} rad/s)")
-        self.shift = shift
-        check_positive(shift_time, "shift_time", allow_zero=True)
-        self.shift_time = float(shift_time)
-        if launch_speed is not None:
-            check_positive(launch_speed, "launch_speed", allow_zero=True)
-            if not engine.idle_speed <= launch_speed <= engine.max_speed:
-                raise ParameterError(
-                    f"launch_speed {launch_speed:.1f} rad/s must lie between idle "
-                    f"({engine.idle_speed:.1f}) and the maximum engine speed "
-                    f"({engine.max_speed:.1f} rad/s)")
-        self.launch_speed = (float(max(engine.max_torque_speed, engine.idle_speed))
-                             if launch_speed is None else float(launch_speed))
         check_positive(target_speed, "target_speed")
         check_positive(target_distance, "target_distance")
         self.target_speed = float(target_speed)
@@ -354,44 +310,32 @@ class PerformanceStudy:
             raise ParameterError(
                 f"passing_speeds must satisfy 0 < low < high, got ({lo}, {hi})")
         self.passing_speeds = (lo, hi)
-        if isinstance(launch_model, str):
-            if launch_model not in LAUNCH_MODELS:
-                raise ParameterError(
-                    f"launch_model must be one of {list(LAUNCH_MODELS)} or a callable, "
-                    f"got {launch_model!r}")
-            if launch_model == "simple":
-                launch_model = None
-            elif not engine.idle_speed > 0:
-                raise ParameterError(
-                    "launch_model 'engagement' needs an engine with a clutch (idle "
-                    "speed > 0); an electric motor starts in gear")
-        elif launch_model is not None and not callable(launch_model):
-            raise ParameterError("launch_model must be 'simple', 'engagement' or callable")
-        self.launch_model = launch_model
-        check_positive(release_time, "release_time")
-        self.release_time = float(release_time)
-        if clutch_capacity is None:
-            clutch_capacity = CLUTCH_CAPACITY_FACTOR * engine.max_torque
-        check_positive(clutch_capacity, "clutch_capacity")
-        self.clutch_capacity = float(clutch_capacity)
+        if launch is not None and not callable(launch):
+            raise ParameterError(f"launch must be a callable, got {launch!r}")
+        self.launch = launch
         self.quadrature_order = int(quadrature_order)
         self.results: PerformanceResult | None = None
 
-    # -- inputs for the layer-1 functions -----------------------------------
-    def _efficiency(self):
-        eta = np.full(self.gearbox.number_of_gears, self.vehicle.driveline_efficiency)
-        if self.gearbox.efficiencies is not None:
-            eta = eta * np.asarray(self.gearbox.efficiencies)
-        return eta
+    # -- the components' numbers for the layer-1 functions ----------------------
+    @property
+    def engine(self):
+        """The powertrain's torque source."""
+        return self.powertrain.source
 
-    def _gearbox_inertia(self):
-        i_g = np.full(self.gearbox.number_of_gears, self.gearbox.input_inertia)
-        if self.gearbox.gear_inertias is not None:
-            i_g = i_g + np.asarray(self.gearbox.gear_inertias)
-        return i_g
+    @property
+    def gearbox(self) -> Gearbox:
+        """The powertrain's gearbox."""
+        return self.powertrain.gearbox
 
-    def _kwargs(self):
-        v, e, r = self.vehicle, self.engine, self.road
+    def model_parameters(self) -> dict:
+        """Keyword arguments of the layer-1 performance functions (SI).
+
+        The single translation from components to the batch engine
+        (:func:`drivetrain.performance.acceleration_performance`) and the
+        time-domain model (:class:`drivetrain.dynamics.longitudinal.DrivelineModel`).
+        """
+        v, pt, r = self.vehicle, self.powertrain, self.road
+        e = pt.source
         return dict(
             torque_curve=e.torque, idle_speed=e.idle_speed, max_speed=e.max_speed,
             vehicle_mass=v.mass, wheel_radius=v.wheel_radius,
@@ -402,30 +346,31 @@ class PerformanceStudy:
             cg_height_ratio=v.cg_height_ratio, drive=v.drive,
             front_torque_share=v.front_torque_share,
             aero_height_ratio=v.aero_height_ratio, slope=r.slope,
-            driveline_efficiency=self._efficiency(), engine_inertia=e.inertia,
-            gearbox_inertia=self._gearbox_inertia(), wheel_inertia=v.wheel_inertia)
+            driveline_efficiency=pt.efficiencies(v.driveline_efficiency),
+            engine_inertia=e.inertia, gearbox_inertia=pt.gearbox_inertias(),
+            wheel_inertia=v.wheel_inertia)
 
-    def _breakpoints(self):
-        """Engine speeds where the torque curve has corners."""
-        e = self.engine
-        if getattr(e, "table_speed", None) is not None:
-            return np.asarray(e.table_speed, dtype=float)
-        if getattr(e, "base_speed", None) is not None:
-            return np.asarray([e.base_speed], dtype=float)
-        return np.zeros(0)
+    def run_options(self) -> dict:
+        """Shift and target options of the batch engine (SI)."""
+        pt = self.powertrain
+        return dict(
+            torque_breakpoints=pt.torque_breakpoints(), shift_speed=pt.shift.rule,
+            shift_time=pt.shift.shift_time, target_speed=self.target_speed,
+            target_distance=self.target_distance, passing_speeds=self.passing_speeds)
 
     def engagement_study(self):
-        """The clutch-engagement study of the 'engagement' launch (not run)."""
+        """The clutch-engagement study of an 'engaging_clutch' launch (not run)."""
         from drivetrain.workflows.engagement import ClutchEngagementStudy
 
-        gb = self.gearbox
+        pt = self.powertrain
+        gb = pt.gearbox
         return ClutchEngagementStudy(
-            self.vehicle, gb.gear_ratios[0], gb.final_drive_ratio, self.engine,
-            initial_engine_speed=self.launch_speed,
-            clutch_inertia=float(self._gearbox_inertia()[0]), release="uniform",
-            release_time=self.release_time, max_torque=self.clutch_capacity,
+            self.vehicle, gb.gear_ratios[0], gb.final_drive_ratio, pt.source,
+            initial_engine_speed=pt.launch_speed,
+            clutch_inertia=float(pt.gearbox_inertias()[0]), release="uniform",
+            release_time=pt.coupling.release_time, max_torque=pt.clutch_capacity(),
             slope=self.road.slope, stop_at_lockup=True,
-            t_end=self.release_time + 30.0)
+            t_end=pt.coupling.release_time + 30.0)
 
     def _engagement_launch(self):
         res = self.engagement_study().run().results
@@ -438,42 +383,39 @@ class PerformanceStudy:
                                  np.array([res.vehicle_speed[-1]]), np.array([True]))
 
     def _launch(self):
-        if self.launch_model is None:
-            return None
-        if self.launch_model == "engagement":
+        """LaunchResult handed to the batch engine, or None for its own."""
+        if self.launch is not None:
+            res = self.launch(self.vehicle, self.powertrain, self.road)
+            return perf.LaunchResult(*(np.atleast_1d(np.asarray(getattr(res, k)))
+                                       for k in perf.LaunchResult._fields))
+        if self.powertrain.coupling.kind == "engaging_clutch":
             return self._engagement_launch()
-        res = self.launch_model(self.vehicle, self.engine, self.gearbox, self.road)
-        return perf.LaunchResult(*(np.atleast_1d(np.asarray(getattr(res, k)))
-                                   for k in perf.LaunchResult._fields))
+        return None
 
     def run(self):
         """Run all tests; results in :attr:`results`. Returns self."""
-        n = self.gearbox.overall_ratios
-        kw = self._kwargs()
+        pt = self.powertrain
+        n = pt.overall_ratios
+        kw = self.model_parameters()
+        opts = self.run_options()
+        launch = self._launch()
         m = perf.acceleration_performance(
-            n, **kw, torque_breakpoints=self._breakpoints(),
-            shift_speed=self.shift, shift_time=self.shift_time,
-            launch_speed=None if self.launch_model else self.launch_speed,
-            launch=self._launch(), target_speed=self.target_speed,
-            target_distance=self.target_distance, passing_speeds=self.passing_speeds,
-            quadrature_order=self.quadrature_order)
+            n, **kw, **opts, launch_speed=None if launch else pt.launch_speed,
+            launch=launch, quadrature_order=self.quadrature_order)
         per_gear_pass = perf.passing_times_per_gear(
-            n, **kw, torque_breakpoints=self._breakpoints(),
+            n, **kw, torque_breakpoints=opts["torque_breakpoints"],
             passing_speeds=self.passing_speeds,
             quadrature_order=self.quadrature_order)[0]
-        v, e = self.vehicle, self.engine
+        v, e = self.vehicle, pt.source
+        eta = kw["driveline_efficiency"]
         top_gear, top = perf.top_speeds_per_gear(
             n, e.torque, e.idle_speed, e.max_speed, v.mass, v.wheel_radius,
-            v.rolling_resistance_coefficient, v.c_aero, self._efficiency(),
-            self.road.slope)
+            v.rolling_resistance_coefficient, v.c_aero, eta, self.road.slope)
         grade = perf.gradeability_per_gear(
             n, e.max_torque, v.mass, v.wheel_radius, v.rolling_resistance_coefficient,
             self.road.adhesion_coefficient, v.front_weight_fraction, v.cg_height_ratio,
-            v.drive, v.front_torque_share, self._efficiency())[0]
-        run = ref.simulate_acceleration(
-            n, **kw, shift_speed=self.shift, shift_time=self.shift_time,
-            launch_speed=self.launch_speed, target_speed=self.target_speed,
-            target_distance=self.target_distance, rtol=1e-8, atol=1e-8)
+            v.drive, v.front_torque_share, eta)[0]
+        run = self.time_history(m.upshift_speeds[0], rtol=1e-8, atol=1e-8)
         diag_v, diag_f, road_v, road_f, f_path = self._traction(run)
         reached_v = bool(m.speed_reached[0])
         reached_x = bool(m.distance_reached[0])
@@ -498,11 +440,39 @@ class PerformanceStudy:
             reason=perf.REASONS[int(m.reason[0])], events=run.events)
         return self
 
+    def time_history(self, upshift_speeds=None, **options):
+        """The standing start integrated in time (the reference model).
+
+        Parameters
+        ----------
+        upshift_speeds : array_like, optional
+            Vehicle speeds of the upshifts [m/s]; default those of the
+            powertrain's shift rule from the batch engine.
+        **options
+            Passed to :func:`drivetrain.dynamics.longitudinal.simulate_full_throttle`
+            (``rtol``, ``atol``, ``end_time``, ``samples``, …).
+
+        Returns
+        -------
+        drivetrain.dynamics.longitudinal.LongitudinalRun
+        """
+        pt = self.powertrain
+        if upshift_speeds is None:
+            upshift_speeds = perf.upshift_speeds(
+                pt.overall_ratios, **self.model_parameters(),
+                shift_speed=pt.shift.rule)[0]
+        model = longitudinal.DrivelineModel.from_parameters(
+            pt.overall_ratios, **self.model_parameters())
+        return longitudinal.simulate_full_throttle(
+            model, upshift_speeds, shift_time=pt.shift.shift_time,
+            launch_speed=pt.launch_speed, target_speed=self.target_speed,
+            target_distance=self.target_distance, **options)
+
     def _traction(self, run, points=80):
         """Traction diagram (per gear, adhesion-capped), road load and the path."""
         v, e, road = self.vehicle, self.engine, self.road
         n = self.gearbox.overall_ratios
-        eta = self._efficiency()
+        eta = self.powertrain.efficiencies(v.driveline_efficiency)
         lo = np.maximum(e.idle_speed, 1e-9) * v.wheel_radius / n
         hi = e.max_speed * v.wheel_radius / n
         speed = lo[:, None] + (hi - lo)[:, None] * np.linspace(0, 1, points)[None, :]
@@ -527,15 +497,19 @@ class PerformanceStudy:
 
     # -- many designs ----------------------------------------------------------
     @classmethod
-    def batch(cls, vehicle: Vehicle, engine, overall_ratios, road: Road | None = None,
-              shift="max_speed", shift_time: float = 0.5,
-              launch_speed: float | None = None, target_speed: float = 100 * KPH,
+    def batch(cls, vehicle: Vehicle, powertrain: Powertrain, overall_ratios,
+              road: Road | None = None, target_speed: float = 100 * KPH,
               target_distance: float = 400.0, passing_speeds=(80 * KPH, 120 * KPH),
               chunk_size: int = 8192, quadrature_order: int = 4, progress=None):
-        """Measures of many ratio sets of one vehicle and engine.
+        """Measures of many ratio sets of one vehicle and powertrain.
 
         Parameters
         ----------
+        powertrain : Powertrain
+            Source, coupling and shift logic; its gearbox's ratios are
+            replaced by each row of `overall_ratios` (no gearbox inertia or
+            per-gear efficiency: the vehicle's driveline efficiency applies in
+            every gear).
         overall_ratios : array_like
             Shape (n_designs, n_gears), strictly decreasing along each row. [-]
         chunk_size : int, default 8192
@@ -546,9 +520,7 @@ class PerformanceStudy:
         progress : callable, optional
             ``progress(done, total)`` called after each chunk.
 
-        Other parameters are those of :class:`PerformanceStudy`; the gearbox
-        has no inertia and the vehicle's driveline efficiency applies in every
-        gear.
+        Other parameters are those of :class:`PerformanceStudy`.
 
         Returns
         -------
@@ -558,10 +530,12 @@ class PerformanceStudy:
         if n.ndim != 2:
             raise ParameterError(
                 f"overall_ratios must have shape (n_designs, n_gears), got {n.shape}")
-        probe = cls(vehicle, engine, Gearbox(tuple(n[0].tolist())), road, shift,
-                    shift_time, launch_speed, target_speed, target_distance,
-                    passing_speeds)
-        kw = probe._kwargs()
+        if not isinstance(powertrain, Powertrain):
+            raise ParameterError(
+                f"powertrain must be a Powertrain, got {type(powertrain).__name__}")
+        probe = cls(vehicle, powertrain.with_gearbox(Gearbox(tuple(n[0].tolist()))),
+                    road, target_speed, target_distance, passing_speeds)
+        kw = probe.model_parameters()
         kw["driveline_efficiency"] = vehicle.driveline_efficiency
         kw["gearbox_inertia"] = 0.0
         if not isinstance(chunk_size, (int, np.integer)) or chunk_size < 1:
@@ -570,11 +544,8 @@ class PerformanceStudy:
         total = n.shape[0]
         for start in range(0, total, chunk_size):
             m = perf.acceleration_performance(
-                n[start:start + chunk_size], **kw,
-                torque_breakpoints=probe._breakpoints(), shift_speed=probe.shift,
-                shift_time=probe.shift_time, launch_speed=probe.launch_speed,
-                target_speed=probe.target_speed, target_distance=probe.target_distance,
-                passing_speeds=probe.passing_speeds,
+                n[start:start + chunk_size], **kw, **probe.run_options(),
+                launch_speed=probe.powertrain.launch_speed,
                 quadrature_order=quadrature_order)
             parts.append(m)
             if progress is not None:

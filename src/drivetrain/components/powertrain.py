@@ -1,0 +1,276 @@
+"""The powertrain: source, coupling, transmission with its shift logic, final drive.
+
+Every study that moves the vehicle takes a :class:`Powertrain` beside the
+:class:`~drivetrain.components.vehicle.Vehicle` and the
+:class:`~drivetrain.components.vehicle.Road`:
+
+- **source**: an :class:`~drivetrain.components.engine.Engine` or an
+  :class:`~drivetrain.components.engine.ElectricMotor` (full-load curve,
+  speed range, inertia);
+- **coupling** between source and transmission, a registered choice
+  (:data:`COUPLINGS`): ``"none"`` (:class:`DirectCoupling`, a motor),
+  ``"slipping_clutch"`` (:class:`SlippingClutch`, a dry clutch that holds the
+  engine at a launch speed until it locks, the launch of section 4.3.4) and
+  ``"engaging_clutch"`` (:class:`EngagingClutch`, the two-inertia
+  engagement of section 4.5.4). The torque converter of section 4.6.1 is the
+  next entry: a coupling is any frozen dataclass with a ``kind`` name;
+- **transmission**: a stepped :class:`~drivetrain.components.gearbox.Gearbox`
+  (ratios, per-gear efficiencies and inertias, final drive) with its
+  :class:`ShiftLogic` (a full-load upshift rule from
+  :data:`drivetrain.shifting.rules.SHIFT_RULES` or a callable, and the
+  torque interruption of each shift). A continuously variable transmission
+  (section 4.7) takes the same slot with a ratio range and a ratio control.
+
+The component holds no physics: the batch engine and the time-domain model
+read its numbers through :meth:`Powertrain.design_arrays`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+
+from drivetrain._registry import Registry
+from drivetrain._validation import check_positive
+from drivetrain.components.engine import ElectricMotor, Engine
+from drivetrain.components.gearbox import Gearbox
+from drivetrain.exceptions import ParameterError
+from drivetrain.shifting.rules import SHIFT_RULES
+
+__all__ = [
+    "COUPLINGS",
+    "DirectCoupling",
+    "EngagingClutch",
+    "Powertrain",
+    "ShiftLogic",
+    "SlippingClutch",
+]
+
+#: Couplings between the source and the transmission: name → component class.
+COUPLINGS = Registry("coupling")
+
+#: default clutch capacity of the 'engaging_clutch' launch, as a multiple of
+#: the engine's maximum torque (a design margin; the chapter's examples use 1)
+CLUTCH_CAPACITY_FACTOR = 1.3
+
+
+@COUPLINGS.register("none", summary="rigid: the source drives the gearbox directly")
+@dataclass(frozen=True)
+class DirectCoupling:
+    """No slipping element: the source turns with the gearbox input (a motor)."""
+
+    kind = "none"
+
+
+@COUPLINGS.register(
+    "slipping_clutch",
+    summary="dry clutch holding the engine at a launch speed until lock-up")
+@dataclass(frozen=True)
+class SlippingClutch:
+    """Launch through a slipping dry clutch at a held engine speed (section 4.3.4).
+
+    Parameters
+    ----------
+    launch_speed : float, optional
+        Engine speed held while the clutch slips; default the engine's
+        maximum-torque speed. [rad/s]
+    """
+
+    launch_speed: float | None = None
+    kind = "slipping_clutch"
+
+    def __post_init__(self):
+        if self.launch_speed is not None:
+            check_positive(self.launch_speed, "launch_speed", allow_zero=True)
+            object.__setattr__(self, "launch_speed", float(self.launch_speed))
+
+
+@COUPLINGS.register(
+    "engaging_clutch",
+    summary="two-inertia clutch engagement with a uniform release (section 4.5.4)")
+@dataclass(frozen=True)
+class EngagingClutch:
+    """Launch by the two-inertia clutch engagement of section 4.5.4.
+
+    Parameters
+    ----------
+    launch_speed : float, optional
+        Engine speed when the release begins; default the maximum-torque
+        speed. [rad/s]
+    release_time : float, default 1
+        Time of the uniform clutch release. [s]
+    capacity : float, optional
+        Clutch torque at full clamp; default :data:`CLUTCH_CAPACITY_FACTOR`
+        times the engine's maximum torque. [N·m]
+    """
+
+    launch_speed: float | None = None
+    release_time: float = 1.0
+    capacity: float | None = None
+    kind = "engaging_clutch"
+
+    def __post_init__(self):
+        if self.launch_speed is not None:
+            check_positive(self.launch_speed, "launch_speed", allow_zero=True)
+            object.__setattr__(self, "launch_speed", float(self.launch_speed))
+        check_positive(self.release_time, "release_time")
+        object.__setattr__(self, "release_time", float(self.release_time))
+        if self.capacity is not None:
+            check_positive(self.capacity, "capacity")
+            object.__setattr__(self, "capacity", float(self.capacity))
+
+
+@dataclass(frozen=True)
+class ShiftLogic:
+    """How a stepped transmission changes gear at full load.
+
+    Parameters
+    ----------
+    rule : str, float or callable, default 'max_speed'
+        Upshift rule: a name in :data:`drivetrain.shifting.rules.SHIFT_RULES`
+        ('max_speed', 'optimal'), a fixed upshift engine speed [rad/s], or a
+        callable ``rule(ctx) -> (n_designs, n_gears - 1)`` engine speeds that
+        receives a :class:`drivetrain.shifting.rules.ShiftContext`.
+    shift_time : float, default 0.5
+        Torque interruption of each upshift (a manual box or an AMT). [s]
+    """
+
+    rule: object = "max_speed"
+    shift_time: float = 0.5
+
+    def __post_init__(self):
+        rule = self.rule
+        if isinstance(rule, str):
+            SHIFT_RULES.get(rule)
+        elif isinstance(rule, (int, float, np.number)) and not isinstance(rule, bool):
+            check_positive(rule, "shift")
+            object.__setattr__(self, "rule", float(rule))
+        elif not callable(rule):
+            raise ParameterError(
+                f"shift must be one of {list(SHIFT_RULES)}, an engine speed or a "
+                f"callable rule(ctx), got {rule!r}", "shift", rule)
+        check_positive(self.shift_time, "shift_time", allow_zero=True)
+        object.__setattr__(self, "shift_time", float(self.shift_time))
+
+
+@dataclass(frozen=True)
+class Powertrain:
+    """Source + coupling + transmission (+ its shift logic) + final drive.
+
+    Parameters
+    ----------
+    source : Engine or ElectricMotor
+        Torque source.
+    gearbox : Gearbox
+        Stepped transmission with the final drive.
+    coupling : DirectCoupling, SlippingClutch, EngagingClutch or str, optional
+        Coupling between source and gearbox, or its registered name; default
+        a slipping dry clutch for an engine and none for a motor (idle speed 0).
+    shift : ShiftLogic, optional
+        Full-load shift rule and shift time; default ``ShiftLogic()``.
+
+    Examples
+    --------
+    >>> from drivetrain.components.defaults import default_engine
+    >>> pt = Powertrain(default_engine(), Gearbox((3.5, 2.0, 1.3, 1.0), 4.1))
+    >>> pt.coupling.kind, pt.shift.rule, pt.number_of_gears
+    ('slipping_clutch', 'max_speed', 4)
+    """
+
+    source: Engine | ElectricMotor
+    gearbox: Gearbox
+    coupling: object = None
+    shift: ShiftLogic = field(default_factory=ShiftLogic)
+
+    def __post_init__(self):
+        if not isinstance(self.source, (Engine, ElectricMotor)):
+            raise ParameterError(
+                f"source must be an Engine or ElectricMotor, got "
+                f"{type(self.source).__name__}", "source", self.source)
+        if not isinstance(self.gearbox, Gearbox):
+            raise ParameterError(
+                f"gearbox must be a Gearbox, got {type(self.gearbox).__name__}",
+                "gearbox", self.gearbox)
+        coupling = self.coupling
+        if coupling is None:
+            coupling = SlippingClutch() if self.source.idle_speed > 0 else DirectCoupling()
+        elif isinstance(coupling, str):
+            coupling = COUPLINGS.get(coupling)()
+        elif getattr(coupling, "kind", None) not in COUPLINGS:
+            raise ParameterError(
+                f"coupling must be one of {list(COUPLINGS)} or a coupling component, "
+                f"got {coupling!r}", "coupling", coupling)
+        if coupling.kind == "engaging_clutch" and not self.source.idle_speed > 0:
+            raise ParameterError(
+                "coupling 'engaging_clutch' needs an engine with a clutch (idle speed "
+                "> 0); an electric motor starts in gear", "coupling", coupling.kind)
+        w_l = getattr(coupling, "launch_speed", None)
+        src = self.source
+        if w_l is not None and not src.idle_speed <= w_l <= src.max_speed:
+            raise ParameterError(
+                f"launch_speed {w_l:.1f} rad/s must lie between idle "
+                f"({src.idle_speed:.1f}) and the maximum engine speed "
+                f"({src.max_speed:.1f} rad/s)", "launch_speed", w_l)
+        object.__setattr__(self, "coupling", coupling)
+        if not isinstance(self.shift, ShiftLogic):
+            raise ParameterError(
+                f"shift must be a ShiftLogic, got {type(self.shift).__name__}",
+                "shift", self.shift)
+        rule = self.shift.rule
+        if isinstance(rule, float) and not src.idle_speed < rule <= src.max_speed:
+            raise ParameterError(
+                f"shift speed {rule:.1f} rad/s must lie above idle "
+                f"({src.idle_speed:.1f}) and at most the maximum engine speed "
+                f"({src.max_speed:.1f} rad/s)", "shift", rule)
+
+    # -- derived numbers (no physics) ------------------------------------------
+    @property
+    def number_of_gears(self) -> int:
+        return self.gearbox.number_of_gears
+
+    @property
+    def overall_ratios(self) -> np.ndarray:
+        """Gear × final drive ratios, Eq. (4.6). [-]"""
+        return self.gearbox.overall_ratios
+
+    @property
+    def launch_speed(self) -> float:
+        """Engine speed held at launch (coupling's, else maximum-torque speed). [rad/s]"""
+        w = getattr(self.coupling, "launch_speed", None)
+        if w is not None:
+            return w
+        return float(max(self.source.max_torque_speed, self.source.idle_speed))
+
+    def efficiencies(self, driveline_efficiency=1.0) -> np.ndarray:
+        """Per-gear efficiency: the vehicle's driveline times the box's. [-]"""
+        eta = np.full(self.number_of_gears, float(driveline_efficiency))
+        if self.gearbox.efficiencies is not None:
+            eta = eta * np.asarray(self.gearbox.efficiencies)
+        return eta
+
+    def gearbox_inertias(self) -> np.ndarray:
+        """Per-gear inertia referred to the gearbox input. [kg·m²]"""
+        i_g = np.full(self.number_of_gears, self.gearbox.input_inertia)
+        if self.gearbox.gear_inertias is not None:
+            i_g = i_g + np.asarray(self.gearbox.gear_inertias)
+        return i_g
+
+    def torque_breakpoints(self) -> np.ndarray:
+        """Source speeds where the full-load curve has corners. [rad/s]"""
+        s = self.source
+        if getattr(s, "table_speed", None) is not None:
+            return np.asarray(s.table_speed, dtype=float)
+        if getattr(s, "base_speed", None) is not None:
+            return np.asarray([s.base_speed], dtype=float)
+        return np.zeros(0)
+
+    def clutch_capacity(self) -> float:
+        """Capacity of an engaging clutch (default a margin on T_max). [N·m]"""
+        cap = getattr(self.coupling, "capacity", None)
+        return (CLUTCH_CAPACITY_FACTOR * self.source.max_torque
+                if cap is None else cap)
+
+    def with_gearbox(self, gearbox: Gearbox) -> Powertrain:
+        """The same powertrain with another gearbox."""
+        return replace(self, gearbox=gearbox)

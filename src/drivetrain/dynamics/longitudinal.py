@@ -1,0 +1,461 @@
+r"""Time-domain longitudinal model of a vehicle and its powertrain.
+
+The one time-domain reference for every transmission type, on the hybrid
+driver :func:`drivetrain.dynamics.hybrid.simulate_hybrid`. The state is
+:math:`y = (x, v, s)`: distance, speed and the time since the last mode
+switch (a clock that times shifts). Each mode has one smooth right-hand
+side:
+
+``launch``
+    the coupling slips: a dry clutch holds the engine at the launch speed
+    :math:`\omega_l` and passes its torque, Eq. (4.8) with
+    :math:`T_e(\omega_l)`, to gear 1 (equivalent mass without the engine's
+    inertia); it locks when the clutch output reaches :math:`\omega_l`
+    (section 4.3.4, the launch of Table 4.3).
+``gear i``
+    coupling locked, in gear i at full throttle:
+    :math:`m_{\mathrm{eff},i}\,a = F_i(v) - F_R(v)`;
+``gear i, grip``
+    the same gear on the adhesion limit of the driven axle(s) with load
+    transfer (Eqs. (4.19)–(4.20)), :math:`m\,a = F_{T,\max}(v) - F_R(v)`
+    (the rotating parts take the rest of the engine's force);
+``shift i``
+    the torque is interrupted for the transmission's shift time and the
+    vehicle coasts, :math:`m_{\mathrm{coast}}\,a = -F_R(v)`.
+
+Events switch the modes: clutch lock-up, the upshift speeds of the shift
+rule, the end of the shift, the grip limit reached or left, the balance
+speed (acceleration vanishing), the vehicle at rest and the engine speed
+limit in top gear. Speed and distance targets are non-terminal markers.
+Where the mode ends on its own (the shift rule's upshift speeds, the
+coupling's lock-up speed) the numbers come from the same definitions the
+speed-domain batch engine uses (:mod:`drivetrain.shifting.rules`,
+:mod:`drivetrain.performance`); this module only integrates.
+
+References
+----------
+.. [1] M. Mashadi and D. Crolla, "Transmissions," in *Vehicle Powertrain
+   Systems*. Chichester, U.K.: Wiley, 2012, ch. 4, secs. 4.3.4, 4.5.4.
+.. [2] T. D. Gillespie, *Fundamentals of Vehicle Dynamics*. SAE, 1992, ch. 2.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import NamedTuple
+
+import numpy as np
+
+from drivetrain import axle_loads, road_loads
+from drivetrain.dynamics.hybrid import Event, Mode, simulate_hybrid
+from drivetrain.exceptions import ParameterError
+from drivetrain.performance import equivalent_mass
+
+__all__ = [
+    "DrivelineModel",
+    "LongitudinalRun",
+    "simulate_full_throttle",
+]
+
+#: acceleration below which a gear is taken to have reached its balance speed
+BALANCE_ACCELERATION = 1e-7
+
+
+@dataclass(frozen=True)
+class DrivelineModel:
+    """Forces and inertias of one stepped powertrain at full throttle (SI).
+
+    The physics is that of the layer-1 functions (road loads Eq. (4.28),
+    tractive force Eq. (4.8), adhesion limit Eqs. (4.19)–(4.20)); this class
+    only binds one design's numbers.
+
+    Attributes
+    ----------
+    overall_ratios, efficiency : ndarray, shape (G,)
+    torque : callable
+        Full-load torque ``torque(speed)`` [N·m].
+    idle_speed, max_speed : float
+        [rad/s]
+    vehicle_mass, wheel_radius, rolling_resistance_coefficient,
+    aerodynamic_coefficient, slope : float
+        SI. [kg, m, -, kg/m, rad]
+    adhesion : tuple
+        Arguments of :func:`drivetrain.axle_loads.max_tractive_force` after
+        the mass (μp, b/l, h/l, f_R, drive, front share, slope) and h_A/l.
+    m_lock : ndarray, shape (G,)
+        Equivalent mass in each gear, coupling locked. [kg]
+    m_slip : float
+        Equivalent mass in gear 1 with the clutch slipping. [kg]
+    m_coast : float
+        Equivalent mass declutched (wheels only). [kg]
+    """
+
+    overall_ratios: np.ndarray
+    efficiency: np.ndarray
+    torque: object
+    idle_speed: float
+    max_speed: float
+    vehicle_mass: float
+    wheel_radius: float
+    rolling_resistance_coefficient: float
+    aerodynamic_coefficient: float
+    slope: float
+    adhesion: tuple
+    m_lock: np.ndarray
+    m_slip: float
+    m_coast: float
+
+    @classmethod
+    def from_parameters(cls, overall_ratios, torque_curve, idle_speed, max_speed,
+                        vehicle_mass, wheel_radius, rolling_resistance_coefficient,
+                        aerodynamic_coefficient, adhesion_coefficient,
+                        front_weight_fraction, cg_height_ratio, drive="fwd",
+                        front_torque_share=0.5, aero_height_ratio=None, slope=0.0,
+                        driveline_efficiency=1.0, engine_inertia=0.0,
+                        gearbox_inertia=0.0, wheel_inertia=0.0):
+        """Bind one design (the keyword set of the batch engine)."""
+        n = np.atleast_1d(np.asarray(overall_ratios, dtype=float))
+        if n.ndim != 1 or n.size < 1 or np.any(n <= 0) or np.any(np.diff(n) >= 0):
+            raise ParameterError(
+                "overall_ratios must be positive and strictly decrease, got "
+                f"{n.tolist()}")
+        eta = np.broadcast_to(np.asarray(driveline_efficiency, dtype=float), n.shape)
+        i_g = np.broadcast_to(np.asarray(gearbox_inertia, dtype=float), n.shape)
+        m, r = float(vehicle_mass), float(wheel_radius)
+        return cls(
+            overall_ratios=n, efficiency=np.array(eta), torque=torque_curve,
+            idle_speed=float(idle_speed), max_speed=float(max_speed), vehicle_mass=m,
+            wheel_radius=r,
+            rolling_resistance_coefficient=float(rolling_resistance_coefficient),
+            aerodynamic_coefficient=float(aerodynamic_coefficient), slope=float(slope),
+            adhesion=(adhesion_coefficient, front_weight_fraction, cg_height_ratio,
+                      rolling_resistance_coefficient, drive, front_torque_share, slope,
+                      aero_height_ratio),
+            m_lock=np.asarray(equivalent_mass(m, r, n, engine_inertia + i_g,
+                                              wheel_inertia)),
+            m_slip=float(equivalent_mass(m, r, n[0], i_g[0], wheel_inertia)),
+            m_coast=float(equivalent_mass(m, r, 0.0, 0.0, wheel_inertia)))
+
+    @property
+    def number_of_gears(self) -> int:
+        return int(self.overall_ratios.size)
+
+    def grip_force(self, v):
+        """Adhesion-limited tractive force at speed `v`. [N]"""
+        mu, bl, hl, f_r, drive, share, slope, h_a = self.adhesion
+        f_a = road_loads.aerodynamic_force(v, self.aerodynamic_coefficient)
+        return float(axle_loads.max_tractive_force(
+            self.vehicle_mass, mu, bl, hl, f_r, drive, share, slope, f_a, h_a))
+
+    def road_load(self, v):
+        """Rolling, grade and aerodynamic resistance, Eq. (4.28). [N]"""
+        return float(road_loads.resistive_force(
+            v, self.vehicle_mass, self.rolling_resistance_coefficient,
+            self.aerodynamic_coefficient, self.slope))
+
+    def engine_speed(self, gear, v):
+        """Engine speed in `gear` (0-based) at `v`, within its range. [rad/s]"""
+        w = self.overall_ratios[gear] * v / self.wheel_radius
+        return float(np.clip(w, self.idle_speed, self.max_speed))
+
+    def engine_force(self, gear, v, engine_speed=None):
+        """Full-throttle tractive force of the engine in `gear`, Eq. (4.8). [N]"""
+        w = self.engine_speed(gear, v) if engine_speed is None else engine_speed
+        return float(road_loads.tractive_force(
+            float(self.torque(w)), self.overall_ratios[gear], self.wheel_radius,
+            self.efficiency[gear]))
+
+    def drive_acceleration(self, gear, v, mass, engine_speed=None):
+        """Acceleration on the engine branch (no grip limit). [m/s²]"""
+        return (self.engine_force(gear, v, engine_speed) - self.road_load(v)) / mass
+
+    def grip_acceleration(self, v):
+        """Acceleration on the adhesion limit: (F_grip − F_R)/m. [m/s²]"""
+        return (self.grip_force(v) - self.road_load(v)) / self.vehicle_mass
+
+    def coast_acceleration(self, v):
+        """Acceleration with the torque interrupted. [m/s²]"""
+        return -self.road_load(v) / self.m_coast
+
+
+class LongitudinalRun(NamedTuple):
+    """Time histories and measures of one run (SI units).
+
+    ``gear`` is 0 while the coupling slips at launch, -1 during a shift, else
+    the engaged gear (1-based); ``engine_speed`` is NaN while declutched;
+    ``grip_limited`` marks samples on the adhesion limit. Targets not reached
+    have ``inf`` times; ``events`` lists ``(time, name)``.
+    """
+
+    time: np.ndarray
+    distance: np.ndarray
+    speed: np.ndarray
+    acceleration: np.ndarray
+    gear: np.ndarray
+    engine_speed: np.ndarray
+    grip_limited: np.ndarray
+    time_to_speed: float
+    time_to_distance: float
+    distance_exit_speed: float
+    max_speed_attained: float
+    events: tuple
+
+
+class _Fn(Event):
+    """An event from a function, with a fixed next mode (or a chooser)."""
+
+    def __init__(self, name, fun, direction, next_mode=None, reset=None,
+                 terminal=True):
+        self.name, self._fun, self.direction = name, fun, float(direction)
+        self._next, self._reset, self.terminal = next_mode, reset, terminal
+
+    def __call__(self, t, y):
+        return self._fun(t, y)
+
+    def next_mode(self, t, y):
+        return self._next(t, y) if callable(self._next) else self._next
+
+    def reset(self, t, y):
+        return y if self._reset is None else self._reset(t, y)
+
+
+def simulate_full_throttle(model: DrivelineModel, upshift_speeds, shift_time=0.0,
+                           launch_speed=None, target_speed=100 / 3.6,
+                           target_distance=400.0, end_time=None, t_max=600.0,
+                           rtol=1e-10, atol=1e-10, samples=60, initial_speed=0.0):
+    r"""
+    Full-throttle standing start of one design, integrated in time.
+
+    Launch with the clutch slipping at `launch_speed` (none where
+    ``launch_speed * r / n_1`` is 0: a motor starts in gear), lock-up, then
+    upshifts at `upshift_speeds` with the torque interrupted for
+    `shift_time`, until both targets are passed at the end of a gear (or
+    `end_time`), the acceleration vanishes, the engine reaches its limit in
+    top gear, or `t_max`.
+
+    Parameters
+    ----------
+    model : DrivelineModel
+        The design (SI). [-]
+    upshift_speeds : array_like, shape (G - 1,)
+        Vehicle speed at which each gear is left, from the shift rule (the
+        same numbers the batch engine uses). [m/s]
+    shift_time : float, default 0
+        Torque interruption of each upshift. [s]
+    launch_speed : float, optional
+        Engine speed held while the clutch slips; default the maximum-torque
+        speed on a 2001-point grid. [rad/s]
+    target_speed : float, default 100 km/h
+        Speed marker. [m/s]
+    target_distance : float, default 400
+        Distance marker. [m]
+    end_time : float, optional
+        Keep running until this time after the targets (time histories). [s]
+    t_max : float, default 600
+        Longest simulated time. [s]
+    rtol : float, default 1e-10
+        Relative tolerance of the integrator (DOP853). [-]
+    atol : float, default 1e-10
+        Absolute tolerance of the integrator. [-]
+    samples : int, default 60
+        History samples per mode segment. [-]
+    initial_speed : float, default 0
+        Start speed; above 0 the run starts in gear 1 with the coupling
+        locked (a passing test, Example 4.3.9). [m/s]
+
+    Returns
+    -------
+    run : LongitudinalRun
+
+    Examples
+    --------
+    >>> from drivetrain.engine import polynomial_torque, polynomial_coefficients_from_rpm
+    >>> c = polynomial_coefficients_from_rpm([-4.45e-6, 0.0317, 55.24])
+    >>> n = np.geomspace(14.4, 3.13, 5)
+    >>> model = DrivelineModel.from_parameters(n, lambda w: polynomial_torque(w, c),
+    ...     104.72, 628.32, 1000.0, 0.3, 0.02, 0.35, 0.9, 0.58, 0.3)
+    >>> run = simulate_full_throttle(model, 628.32 * 0.3 / n[:-1], shift_time=0.5)
+    >>> round(run.time_to_speed, 1)
+    11.2
+    """
+    md = model
+    g_n = md.number_of_gears
+    n, r = md.overall_ratios, md.wheel_radius
+    v_up = np.asarray(upshift_speeds, dtype=float).reshape(-1)
+    if v_up.size != g_n - 1:
+        raise ParameterError(
+            f"upshift_speeds needs {g_n - 1} values (one per upshift), got {v_up.size}")
+    if launch_speed is None:
+        w = np.linspace(md.idle_speed, md.max_speed, 2001)
+        launch_speed = float(w[np.argmax(md.torque(w))])
+    v_lock = launch_speed * r / n[0]
+    v_lim = md.max_speed * r / n[-1]
+    log = []
+
+    def slip_drive(v):
+        return md.drive_acceleration(0, v, md.m_slip, launch_speed)
+
+    def slip_grip(v):       # > 0 where the launch is grip-limited
+        return slip_drive(v) - md.grip_acceleration(v)
+
+    def drive_acc(i, v):
+        return md.drive_acceleration(i, v, md.m_lock[i])
+
+    def grip_excess(i, v):  # > 0 on the adhesion limit
+        return drive_acc(i, v) - md.grip_acceleration(v)
+
+    def gear_mode(i, v):
+        return f"gear {i + 1}, grip" if grip_excess(i, v) > 0 else f"gear {i + 1}"
+
+    def clock_reset(t, y):
+        return np.array([y[0], y[1], 0.0])
+
+    markers = (
+        _Fn("speed target", lambda t, y: y[1] - target_speed, +1, terminal=False),
+        _Fn("distance target", lambda t, y: y[0] - target_distance, +1,
+            terminal=False),
+    )
+
+    def leave_gear(i):
+        def choose(t, y):
+            # both targets passed (speed grows inside a gear, so the upshift
+            # speed is the highest so far): the run ends with the gear
+            if (y[0] >= target_distance and y[1] >= target_speed
+                    and (end_time is None or t >= end_time)):
+                log.append((t, "targets reached"))
+                return None
+            return f"shift {i + 1}" if shift_time > 0 else enter_gear(i + 1)(t, y)
+        return choose
+
+    def enter_gear(i):
+        def choose(t, y):
+            if i > 0 and n[i] * y[1] / r < md.idle_speed * (1 - 1e-9):
+                log.append((t, "engine below idle after shift"))
+                return None
+            if i == g_n - 1 and y[1] >= v_lim:
+                log.append((t, "engine speed limit in top gear"))
+                return None
+            if y[1] >= (v_lim if i == g_n - 1 else v_up[i]):
+                return leave_gear(i)(t, y)
+            mode = gear_mode(i, y[1])
+            a = md.grip_acceleration(y[1]) if mode.endswith("grip") else \
+                drive_acc(i, y[1])
+            if a <= BALANCE_ACCELERATION:
+                log.append((t, f"no acceleration in gear {i + 1}"))
+                return None
+            return mode
+        return choose
+
+    modes = {}
+
+    def rhs(acc):
+        return lambda t, y: (y[1], acc(y[1]), 1.0)
+
+    for i in range(g_n):
+        top = i == g_n - 1
+        v_end = v_lim if top else v_up[i]
+        end = _Fn("engine speed limit in top gear" if top else f"upshift {i + 1}-{i + 2}",
+                  lambda t, y, v_end=v_end: y[1] - v_end, +1,
+                  None if top else leave_gear(i), clock_reset)
+        balance = _Fn(f"balance speed in gear {i + 1}",
+                      lambda t, y, i=i: drive_acc(i, y[1]) - BALANCE_ACCELERATION, -1)
+        modes[f"gear {i + 1}"] = Mode(
+            f"gear {i + 1}", rhs(lambda v, i=i: drive_acc(i, v)),
+            (*markers, end, balance,
+             _Fn("grip limit", lambda t, y, i=i: grip_excess(i, y[1]), +1,
+                 f"gear {i + 1}, grip")))
+        modes[f"gear {i + 1}, grip"] = Mode(
+            f"gear {i + 1}, grip", rhs(md.grip_acceleration),
+            (*markers, end,
+             _Fn(f"balance speed in gear {i + 1}",
+                 lambda t, y: md.grip_acceleration(y[1]) - BALANCE_ACCELERATION, -1),
+             _Fn("grip limit left", lambda t, y, i=i: grip_excess(i, y[1]), -1,
+                 f"gear {i + 1}")))
+        if not top:
+            modes[f"shift {i + 1}"] = Mode(
+                f"shift {i + 1}", rhs(md.coast_acceleration),
+                (*markers,
+                 _Fn(f"shift {i + 1}-{i + 2} done", lambda t, y: y[2] - shift_time, +1,
+                     enter_gear(i + 1), clock_reset),
+                 _Fn("vehicle at rest during shift", lambda t, y: y[1], -1)))
+    lock = _Fn("clutch lock-up", lambda t, y: y[1] - v_lock, +1, enter_gear(0),
+               lambda t, y: np.array([y[0], v_lock, 0.0]))
+    no_lock = "balance speed with the clutch slipping (no lock-up)"
+    modes["launch"] = Mode("launch", rhs(slip_drive), (
+        *markers, lock,
+        _Fn(no_lock, lambda t, y: slip_drive(y[1]) - BALANCE_ACCELERATION, -1),
+        _Fn("grip limit", lambda t, y: slip_grip(y[1]), +1, "launch, grip")))
+    modes["launch, grip"] = Mode("launch, grip", rhs(md.grip_acceleration), (
+        *markers, lock,
+        _Fn(no_lock, lambda t, y: md.grip_acceleration(y[1]) - BALANCE_ACCELERATION,
+            -1),
+        _Fn("grip limit left", lambda t, y: slip_grip(y[1]), -1, "launch")))
+
+    y0 = np.array([0.0, float(initial_speed), 0.0])
+    if initial_speed > 0:
+        start = enter_gear(0)(0.0, y0)
+        if start is None:
+            return _finish(md, None, launch_speed, log, target_distance, log)
+    elif min(slip_drive(0.0), md.grip_acceleration(0.0)) <= 0:
+        return _finish(md, None, launch_speed, [(0.0, "cannot launch")],
+                       target_distance, log)
+    elif v_lock > 0:
+        start = "launch, grip" if slip_grip(0.0) > 0 else "launch"
+    else:
+        start = gear_mode(0, 0.0)
+    sol = simulate_hybrid(
+        modes, start, y0, (0.0, t_max), max_switches=4 * g_n + 50,
+        solver_options={"method": "DOP853", "rtol": rtol, "atol": atol},
+        samples_per_segment=samples)
+    events = sorted([*sol.events, *log, *((t, name) for t, name, _ in sol.marks)],
+                    key=lambda e: e[0])
+    return _finish(md, sol, launch_speed, events, target_distance, log)
+
+
+def _finish(md, sol, launch_speed, events, target_distance, log):
+    if sol is None:
+        z = np.zeros(0)
+        return LongitudinalRun(z, z, z, z, z.astype(int), z, z.astype(bool), np.inf,
+                               np.inf, 0.0, 0.0, tuple(events))
+    t, x, v = sol.t, sol.y[0], sol.y[1]
+    gear = np.empty(t.size, dtype=int)
+    acc = np.empty(t.size)
+    w = np.empty(t.size)
+    grip = np.zeros(t.size, dtype=bool)
+    for k, (mode, vk) in enumerate(zip(sol.mode, v, strict=True)):
+        if mode.startswith("launch"):
+            gear[k], w[k] = 0, launch_speed
+            grip[k] = mode.endswith("grip")
+            acc[k] = (md.grip_acceleration(vk) if grip[k]
+                      else md.drive_acceleration(0, vk, md.m_slip, launch_speed))
+        elif mode.startswith("shift"):
+            gear[k], w[k], acc[k] = -1, np.nan, md.coast_acceleration(vk)
+        else:
+            i = int(mode.split()[1].rstrip(",")) - 1
+            gear[k], w[k] = i + 1, md.overall_ratios[i] * vk / md.wheel_radius
+            grip[k] = mode.endswith("grip")
+            acc[k] = (md.grip_acceleration(vk) if grip[k]
+                      else md.drive_acceleration(i, vk, md.m_lock[i]))
+    v_max = float(np.max(v)) if v.size else 0.0
+    t_v = sol.first_mark("speed target")
+    t_x = sol.first_mark("distance target")
+    time_to_speed = t_v[0] if t_v else np.inf
+    if t_x:
+        time_to_distance, v_x = t_x[0], float(t_x[1][1])
+    else:
+        time_to_distance, v_x = np.inf, v_max
+        # at a balance speed or the top-gear speed limit the rest of the
+        # distance is covered at that (constant) speed
+        reason = log[-1][1] if log else (sol.stopped_by or "")
+        settled = (reason.startswith("balance speed")
+                   or reason == "engine speed limit in top gear")
+        if settled and x[-1] < target_distance and v[-1] > 0:
+            time_to_distance = float(t[-1] + (target_distance - x[-1]) / v[-1])
+            v_x = float(v[-1])
+            events = sorted([*events, (time_to_distance, "distance target")],
+                            key=lambda e: e[0])
+    return LongitudinalRun(
+        time=t, distance=x, speed=v, acceleration=acc, gear=gear, engine_speed=w,
+        grip_limited=grip, time_to_speed=float(time_to_speed),
+        time_to_distance=float(time_to_distance), distance_exit_speed=v_x,
+        max_speed_attained=v_max, events=tuple(events))
