@@ -8,7 +8,6 @@ or passed directly — runs through both.
 import numpy as np
 import pytest
 
-from drivetrain import performance
 from drivetrain.components import ElectricMotor, Engine, Gearbox, Road
 from drivetrain.components.defaults import default_engine, default_road, default_vehicle
 from drivetrain.components.powertrain import (
