@@ -21,10 +21,9 @@ LAYER1 = [
     and m.name not in ("units", "exceptions")
 ]
 LAYER1 += [
-    "dynamics." + m.name
-    for m in pkgutil.iter_modules(
-        importlib.import_module("drivetrain.dynamics").__path__
-    )
+    f"{pkg}.{m.name}"
+    for pkg in ("dynamics", "performance")
+    for m in pkgutil.iter_modules(importlib.import_module(f"drivetrain.{pkg}").__path__)
     if not m.name.startswith("_")
 ]
 

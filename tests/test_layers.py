@@ -35,3 +35,45 @@ def test_import_of_core_is_light():
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert out.returncode == 0, out.stderr
     assert out.stdout.strip() == "[]"
+
+
+#: layer-1 subpackages: their modules are pure as well
+LAYER1_PACKAGES = ("drivetrain.dynamics", "drivetrain.performance")
+
+
+def test_layer1_subpackages_are_in_the_forbidden_contract():
+    cfg = tomllib.loads((ROOT / "pyproject.toml").read_text())
+    contracts = cfg["tool"]["importlinter"]["contracts"]
+    pure = next(c for c in contracts if c["type"] == "forbidden")
+    pkgs = {
+        f"drivetrain.{m.name}"
+        for m in pkgutil.iter_modules(drivetrain.__path__)
+        if m.ispkg
+    }
+    for name in LAYER1_PACKAGES:
+        assert name in pkgs, f"{name} is no longer a package"
+        assert name in pure["source_modules"], f"add {name} to the forbidden contract"
+
+
+#: longest module, in lines, before it should become a package
+MAX_MODULE_LINES = 1100
+#: modules still over the limit -- to split
+MODULE_SIZE_EXCEPTIONS = {
+    "clutch.py",      # 1,346 lines, to split
+    "engagement.py",  # 1,495 lines, to split
+}
+
+
+def test_no_module_over_the_size_limit():
+    src = ROOT / "src" / "drivetrain"
+    sizes = {
+        p.relative_to(src).as_posix(): len(p.read_text(encoding="utf-8").splitlines())
+        for p in src.rglob("*.py")
+    }
+    assert sizes, "no modules found"
+    over = sorted(f"{name} ({n} lines)" for name, n in sizes.items()
+                  if n > MAX_MODULE_LINES and name not in MODULE_SIZE_EXCEPTIONS)
+    assert not over, f"split these modules (limit {MAX_MODULE_LINES} lines): {over}"
+    fixed = sorted(name for name in MODULE_SIZE_EXCEPTIONS
+                   if sizes.get(name, 0) <= MAX_MODULE_LINES)
+    assert not fixed, f"remove {fixed} from MODULE_SIZE_EXCEPTIONS"

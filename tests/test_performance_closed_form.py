@@ -1,7 +1,8 @@
 """Closed-form batch engine for quadratic torque curves.
 
 The in-gear net force min(F_engine, F_adhesion) - F_R is a quadratic in v on
-each branch, so time and distance are closed forms (``performance._cf_core``);
+each branch, so time and distance are closed forms
+(:func:`drivetrain.performance.closed_form.net_force_integrals`);
 the engine chooses this path automatically and must agree with the general
 Gauss–Legendre path and with the solve_ivp reference.
 """
@@ -17,6 +18,8 @@ from drivetrain.engine import (
     polynomial_torque,
     table_torque,
 )
+from drivetrain.performance.car import build_car
+from drivetrain.performance.closed_form import net_force_integrals
 from drivetrain.performance_reference import simulate_acceleration, simulate_passing
 from drivetrain.units import KPH, RPM
 
@@ -40,7 +43,7 @@ FLAGS = ("speed_reached", "distance_reached", "passing_possible", "passing_gear"
 
 def _car(n, **kw):
     args = {**CAR, **kw}
-    return performance._build_car(
+    return build_car(
         n, args["torque_curve"], args["idle_speed"], args["max_speed"],
         args["vehicle_mass"], args["wheel_radius"],
         args["rolling_resistance_coefficient"], args["aerodynamic_coefficient"],
@@ -78,8 +81,8 @@ def _quad(a, b, c, va, vb):
     (-0.8, 60.0, 3000.0, 5.0, 103.1),       # ends close to the balance speed
 ])
 def test_core_matches_adaptive_quadrature(a, b, c, va, vb):
-    i0, i1 = performance._cf_core(np.array([a]), np.array([b]), np.array([c]),
-                                  np.array([va]), np.array([vb]))
+    i0, i1 = net_force_integrals(np.array([a]), np.array([b]), np.array([c]),
+                                 np.array([va]), np.array([vb]))
     q0, q1 = _quad(a, b, c, va, vb)
     assert_allclose([i0[0], i1[0]], [q0, q1], rtol=1e-10)
 
@@ -89,7 +92,7 @@ def test_core_up_to_the_balance_speed():
     a, b, c = -0.8, 60.0, 3000.0
     r2 = (-b - np.sqrt(b * b - 4 * a * c)) / (2 * a)
     gaps = np.array([1e-3, 1e-6, 1e-9])
-    i0, i1 = performance._cf_core(a, b, c, np.full(3, 10.0), r2 - gaps * r2)
+    i0, i1 = net_force_integrals(a, b, c, np.full(3, 10.0), r2 - gaps * r2)
     r1 = (-b + np.sqrt(b * b - 4 * a * c)) / (2 * a)
     exact0 = (np.log((r2 - 10.0) / (gaps * r2)) + np.log((r2 - gaps * r2 - r1)
                                                           / (10.0 - r1))) / (
@@ -97,7 +100,7 @@ def test_core_up_to_the_balance_speed():
     assert_allclose(i0, exact0, rtol=1e-7)   # Q(vb) itself carries eps C / Q(vb)
     assert np.all(np.diff(i0) > 0) and np.all(np.diff(i1) > 0)
     # not positive at the end: cannot be driven
-    i0, i1 = performance._cf_core(a, b, c, np.array([10.0]), np.array([r2 + 1.0]))
+    i0, i1 = net_force_integrals(a, b, c, np.array([10.0]), np.array([r2 + 1.0]))
     assert np.isinf(i0[0]) and np.isinf(i1[0])
 
 
@@ -229,7 +232,7 @@ def test_designs_the_closed_form_does_not_fit_go_to_quadrature_alone():
         for name in FIELDS + FLAGS:
             a, b = np.asarray(getattr(batch, name))[i], np.asarray(getattr(one, name))[0]
             assert np.array_equal(a, b) or np.allclose(a, b, rtol=1e-12), (i, name)
-    fits = performance._build_car(
+    fits = build_car(
         n, torque, 1000 * RPM, 6000 * RPM, kw["vehicle_mass"], 0.3, 0.015, 0.35, 0.23,
         0.58, 0.3, "awd", 0.5, 0.4, 0.0, 0.9, 0.15, 0.0, 3.0, (), closed_form_rows=True)
     assert fits.poly is not None

@@ -1,0 +1,529 @@
+r"""The public per-design and per-gear functions of the full-throttle run.
+
+:func:`acceleration_performance` (the batch engine: Table 4.3's measures of
+many designs at once), :func:`passing_times_per_gear` (Example 4.3.9),
+:func:`top_speeds_per_gear`, :func:`gradeability_per_gear`,
+:func:`optimal_upshift_speeds` and :func:`slipping_clutch_launch`. The model
+is described in the package docstring of :mod:`drivetrain.performance`.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from drivetrain import ratios
+from drivetrain._validation import as_float_array
+from drivetrain.performance.car import (
+    _COMMON_DOC,
+    _gear_factors,
+    _per_design,
+    _per_gear,
+    build_car,
+)
+from drivetrain.performance.driver import _passing_possible, _passing_speeds, _run
+from drivetrain.performance.launch import _default_launch_speed, _launch
+from drivetrain.performance.quadrature import _integrals, _nodes
+from drivetrain.performance.shifting import _optimal_crossing
+from drivetrain.units import KPH
+
+
+def _designs(overall_ratios):
+    """`overall_ratios` as an (n_designs, n_gears) array."""
+    n = as_float_array(overall_ratios, "overall_ratios")
+    return n[None, :] if n.ndim == 1 else n
+
+
+def optimal_upshift_speeds(overall_ratios, torque_curve, idle_speed, max_speed,
+                           wheel_radius, driveline_efficiency=1.0, iterations=20):
+    r"""
+    Vehicle speeds where the tractive-force curves of successive gears cross.
+
+    Upshifting where the full-throttle tractive force of the next gear
+    becomes larger than that of the present gear keeps the vehicle on the
+    envelope of the traction diagram (Fig. 4.17 of [1]_). Where gear
+    :math:`i` still pulls harder at its maximum engine speed the upshift is
+    at that speed.
+
+    Parameters
+    ----------
+    overall_ratios : array_like
+        Overall ratios, shape (n_gears,) or (n_designs, n_gears),
+        strictly decreasing. [-]
+    torque_curve : callable
+        ``torque_curve(speed)`` full-throttle torque [N·m], broadcasting.
+    idle_speed : array_like
+        Engine idle speed, scalar or one per design. [rad/s]
+    max_speed : array_like
+        Maximum engine speed, scalar or one per design. [rad/s]
+    wheel_radius : array_like
+        Effective tyre rolling radius, scalar or one per design. [m]
+    driveline_efficiency : array_like, default 1
+        Driveline efficiency, broadcasting against `overall_ratios`. [-]
+    iterations : int, default 20
+        Regula-falsi (Illinois) steps. [-]
+
+    Returns
+    -------
+    speed : ndarray
+        Upshift vehicle speeds, shape (n_designs, n_gears - 1). [m/s]
+
+    Notes
+    -----
+    Solves :math:`\eta_i n_i T_e(n_i v/r_w) = \eta_{i+1} n_{i+1}
+    T_e(n_{i+1} v/r_w)` on :math:`[r_w\omega_{idle}/n_{i+1},
+    r_w\omega_{max}/n_i]` by the Illinois regula falsi.
+
+    References
+    ----------
+    .. [1] Mashadi and Crolla (2012), ch. 4, sec. 4.3.3.2.
+
+    Examples
+    --------
+    A falling torque curve makes the curves cross below the speed limit:
+
+    >>> v = optimal_upshift_speeds([3.0, 2.0], lambda w: 300.0 - 0.4 * w,
+    ...                            50.0, 700.0, 0.3)
+    >>> round(float(v[0, 0]), 3)
+    45.0
+    """
+    n = as_float_array(overall_ratios, "overall_ratios")
+    car = build_car(n, torque_curve, idle_speed, max_speed, 1.0, wheel_radius, 0.0,
+                    0.0, 1.0, 0.5, 0.1, "fwd", 0.5, None, 0.0,
+                    driveline_efficiency, 0.0, 0.0, 0.0)
+    if car.n.shape[1] < 2:
+        return np.zeros((car.n.shape[0], 0))
+    return _optimal_crossing(car, iterations)
+
+
+def slipping_clutch_launch(launch_speed, overall_ratios, torque_curve, idle_speed,
+                           max_speed, vehicle_mass, wheel_radius,
+                           rolling_resistance_coefficient, aerodynamic_coefficient,
+                           adhesion_coefficient, front_weight_fraction,
+                           cg_height_ratio, drive="fwd", front_torque_share=0.5,
+                           aero_height_ratio=None, slope=0.0,
+                           driveline_efficiency=1.0, gearbox_inertia=0.0,
+                           wheel_inertia=0.0, quadrature_order=6):
+    r"""
+    Launch from rest with the clutch slipping at a constant engine speed.
+
+    The simple launch model of section 4.3.4: the driver holds the engine at
+    `launch_speed` at full throttle, so the slipping clutch passes the engine
+    torque :math:`T_e(\omega_L)` to first gear until the clutch speed reaches
+    the engine speed at :math:`v = r_w\omega_L/n_1` and the clutch locks.
+    The adhesion limit bounds the acceleration by :math:`(F_{T,\max} -
+    F_R)/m` (the tyres do not carry the rotating parts' inertia force). The
+    engine's inertia does not take part (its speed is constant); the gearbox
+    and wheels do. Where the launch force is used up by the road load below
+    the lock-up speed, the launch levels off at that balance speed and the
+    clutch never locks: ``time`` and ``distance`` are then ``inf`` (the
+    batch engine reports the run with reason 5).
+
+    Parameters
+    ----------
+    launch_speed : array_like
+        Engine speed held while the clutch slips :math:`\omega_L`. [rad/s]
+    overall_ratios : array_like
+        Overall ratios, (n_gears,) or (n_designs, n_gears); the first is used. [-]
+    torque_curve : callable
+        ``torque_curve(speed)`` full-throttle torque [N·m], broadcasting.
+    idle_speed : array_like
+        Engine idle speed. [rad/s]
+    max_speed : array_like
+        Maximum engine speed. [rad/s]
+    vehicle_mass : array_like
+        Vehicle mass. [kg]
+    wheel_radius : array_like
+        Effective tyre rolling radius. [m]
+    rolling_resistance_coefficient : array_like
+        Rolling resistance coefficient. [-]
+    aerodynamic_coefficient : array_like
+        Lumped aerodynamic coefficient :math:`c`. [kg/m]
+    adhesion_coefficient : array_like
+        Peak tyre–road adhesion coefficient. [-]
+    front_weight_fraction : array_like
+        Static front share of the weight :math:`b/l`. [-]
+    cg_height_ratio : array_like
+        CG height over wheelbase :math:`h/l`. [-]
+    drive : {'fwd', 'rwd', 'awd'}, default 'fwd'
+        Driven axle(s).
+    front_torque_share : array_like, default 0.5
+        Front share of the torque for AWD. [-]
+    aero_height_ratio : array_like or None, default None
+        :math:`h_A/l`; None for no aerodynamic pitching moment. [-]
+    slope : array_like, default 0
+        Road slope. [rad]
+    driveline_efficiency : array_like, default 1
+        Driveline efficiency, broadcasting against `overall_ratios`. [-]
+    gearbox_inertia : array_like, default 0
+        Gearbox and clutch-plate inertia referred to the gearbox input, per
+        gear. [kg·m²]
+    wheel_inertia : array_like, default 0
+        Sum of the wheels' inertias. [kg·m²]
+    quadrature_order : int, default 6
+        Gauss–Legendre points per smooth piece. [-]
+
+    Returns
+    -------
+    launch : LaunchResult
+        ``time`` [s], ``distance`` [m] and ``speed`` [m/s] at lock-up and a
+        ``feasible`` flag (False where the force cannot start the vehicle).
+
+    Examples
+    --------
+    Constant force and no drag give :math:`t = m v/F`:
+
+    >>> res = slipping_clutch_launch(300.0, [10.0], lambda w: 0 * w + 90.0,
+    ...                              100.0, 600.0, 1000.0, 0.3, 0.0, 0.0, 1.0,
+    ...                              0.6, 0.3)
+    >>> round(float(res.time[0]), 6), round(float(res.speed[0]), 6)
+    (3.0, 9.0)
+    """
+    car = build_car(overall_ratios, torque_curve, idle_speed, max_speed, vehicle_mass,
+                    wheel_radius, rolling_resistance_coefficient,
+                    aerodynamic_coefficient, adhesion_coefficient,
+                    front_weight_fraction, cg_height_ratio, drive,
+                    front_torque_share, aero_height_ratio, slope,
+                    driveline_efficiency, 0.0, gearbox_inertia, wheel_inertia)
+    nodes, weights = _nodes(quadrature_order)
+    return _launch(car, launch_speed, nodes, weights)
+
+
+def acceleration_performance(overall_ratios, torque_curve, idle_speed, max_speed,
+                             vehicle_mass, wheel_radius,
+                             rolling_resistance_coefficient, aerodynamic_coefficient,
+                             adhesion_coefficient, front_weight_fraction,
+                             cg_height_ratio, drive="fwd", front_torque_share=0.5,
+                             aero_height_ratio=None, slope=0.0,
+                             driveline_efficiency=1.0, engine_inertia=0.0,
+                             gearbox_inertia=0.0, wheel_inertia=0.0,
+                             torque_breakpoints=(),
+                             shift_speed="max_speed", shift_time=0.0,
+                             launch_speed=None, launch=None,
+                             target_speed=100 * KPH, target_distance=400.0,
+                             passing_speeds=(80 * KPH, 120 * KPH),
+                             quadrature_order=6):
+    r"""
+    Full-throttle acceleration measures of many gearbox designs at once.
+
+    The batch engine of section 4.3.4 of [1]_: 0 to `target_speed`
+    (0–100 km/h), 0 to `target_distance` (400 m, time and exit speed) and the
+    kick-down passing time between `passing_speeds` (80–120 km/h, Example
+    4.3.9) for every row of `overall_ratios`, with a slipping-clutch launch,
+    upshifts with torque interruption and the adhesion limit. No Python loop
+    runs over designs; time and distance come from the closed form in the
+    speed domain where the torque curve is a quadratic, else from
+    Gauss–Legendre quadrature (package docstring of
+    :mod:`drivetrain.performance`; the choice is automatic).
+
+    Parameters
+    ----------{common}
+    shift_speed : array_like or {'max_speed', 'optimal'}, default 'max_speed'
+        Upshift rule: engine speed at which to upshift (scalar, per design, or
+        (n_designs, n_gears - 1)), 'max_speed' for the maximum engine speed or
+        'optimal' for the crossing of successive gears' tractive-force curves
+        (:func:`optimal_upshift_speeds`). [rad/s]
+    shift_time : array_like, default 0
+        Duration of each upshift with the torque interrupted. [s]
+    launch_speed : array_like, optional
+        Engine speed held while the clutch slips at launch; default the
+        maximum-torque speed of the curve (at least idle). [rad/s]
+    launch : LaunchResult or None, default None
+        A launch computed by another model (time, distance, lock-up speed,
+        feasible); replaces :func:`slipping_clutch_launch`. Targets inside
+        that launch are reported as not reached. [-]
+    target_speed : array_like, default 100 km/h
+        Speed of the 0-to-speed test. [m/s]
+    target_distance : array_like, default 400
+        Distance of the standing-start test. [m]
+    passing_speeds : tuple of array_like, default (80 km/h, 120 km/h)
+        Start and end speeds of the kick-down test. [m/s]
+    quadrature_order : int, default 6
+        Gauss–Legendre points per smooth piece of a gear (quadrature path
+        only). [-]
+
+    Returns
+    -------
+    measures : PerformanceMeasures
+        Arrays with one row per design (times [s], speeds [m/s], flags,
+        reason codes of :data:`REASONS`).
+
+    Raises
+    ------
+    ParameterError
+        On shapes that do not broadcast, non-decreasing ratios, negative
+        masses, inertias or times, or launch/shift speeds outside the engine
+        range.
+
+    Notes
+    -----
+    In gear :math:`i` with the clutch locked
+
+    .. math::
+
+        t = \int_{v_a}^{v_b}\frac{m_{\mathrm{eff},i}\,dv}{F_i(v)-F_R(v)},\qquad
+        x = \int_{v_a}^{v_b}\frac{m_{\mathrm{eff},i}\,v\,dv}{F_i(v)-F_R(v)}
+
+    with each interval split where the tractive force meets the adhesion
+    limit, so the integrand is smooth on each part. Upshifts happen at
+    :math:`v = r_w\omega_{up}/n_i`, or earlier where gear :math:`i` runs out
+    of net force before that speed and the next gear's tractive force
+    overtakes below its balance speed; during a shift of duration :math:`t_s`
+    the vehicle coasts
+    (:func:`~drivetrain.performance.coasting_speed`). The 400 m exit speed is found
+    by Newton iteration on :math:`x(v)`. Kick-down follows Example 4.3.9: the
+    lowest gear that reaches the upper passing speed within the engine's
+    speed range (and is above idle at the lower one) is used throughout; where
+    no gear can, the test is not possible. A gear whose balance speed lies
+    below its upshift speed ends the run there (reason 4): the vehicle then
+    approaches that balance speed, speed targets above it are not reached,
+    and a distance target still is (on a mesh graded towards the balance
+    speed). After the top gear reaches the
+    maximum engine speed the vehicle holds that speed.
+
+    References
+    ----------
+    .. [1] Mashadi and Crolla (2012), ch. 4, sec. 4.3.4, Table 4.3,
+       Example 4.3.9.
+    .. [2] Gillespie (1992), ch. 2.
+
+    Examples
+    --------
+    The chapter's car with a geometric 5-speed box (Example 4.3.6):
+
+    >>> import numpy as np
+    >>> from drivetrain.engine import polynomial_torque, polynomial_coefficients_from_rpm
+    >>> c = polynomial_coefficients_from_rpm([-4.45e-6, 0.0317, 55.24])
+    >>> ratios = np.geomspace(14.4, 3.13, 5)
+    >>> res = acceleration_performance(ratios, lambda w: polynomial_torque(w, c),
+    ...     104.72, 628.32, 1000.0, 0.3, 0.02, 0.35, 0.9, 0.58, 0.3,
+    ...     shift_time=0.5)
+    >>> round(float(res.time_to_speed[0]), 1), bool(res.speed_reached[0])
+    (11.2, True)
+    """
+    car = build_car(overall_ratios, torque_curve, idle_speed, max_speed, vehicle_mass,
+                    wheel_radius, rolling_resistance_coefficient,
+                    aerodynamic_coefficient, adhesion_coefficient,
+                    front_weight_fraction, cg_height_ratio, drive,
+                    front_torque_share, aero_height_ratio, slope,
+                    driveline_efficiency, engine_inertia, gearbox_inertia,
+                    wheel_inertia, torque_breakpoints, closed_form_rows=True)
+    if launch_speed is None and launch is None:
+        launch_speed = _default_launch_speed(car)
+    nodes, weights = _nodes(quadrature_order)
+    return _run(car, shift_speed, shift_time, launch_speed, launch, target_speed,
+                target_distance, passing_speeds, nodes, weights)
+
+
+acceleration_performance.__doc__ = acceleration_performance.__doc__.replace(
+    "{common}", _COMMON_DOC)
+
+
+def passing_times_per_gear(overall_ratios, torque_curve, idle_speed, max_speed,
+                           vehicle_mass, wheel_radius, rolling_resistance_coefficient,
+                           aerodynamic_coefficient, adhesion_coefficient,
+                           front_weight_fraction, cg_height_ratio, drive="fwd",
+                           front_torque_share=0.5, aero_height_ratio=None, slope=0.0,
+                           driveline_efficiency=1.0, engine_inertia=0.0,
+                           gearbox_inertia=0.0, wheel_inertia=0.0,
+                           torque_breakpoints=(),
+                           passing_speeds=(80 * KPH, 120 * KPH), quadrature_order=6):
+    r"""
+    Passing (overtaking) time in each gear at full throttle, Example 4.3.9.
+
+    The 80–120 km/h time of Table 4.4 of [1]_ in every gear that can drive
+    from the lower to the upper speed within the engine's speed range
+    (:math:`n_i v_2/r_w \le \omega_{max}`, :math:`n_i v_1/r_w \ge
+    \omega_{idle}`) with a positive net force; elsewhere the test is not
+    possible ("N/P") and the time is ``inf``.
+
+    Parameters
+    ----------{common}
+    passing_speeds : tuple of array_like, default (80 km/h, 120 km/h)
+        Start and end speeds. [m/s]
+    quadrature_order : int, default 6
+        Gauss–Legendre points per smooth piece. [-]
+
+    Returns
+    -------
+    time : ndarray
+        Passing time per design and gear, shape (n_designs, n_gears); ``inf``
+        where not possible. [s]
+
+    References
+    ----------
+    .. [1] Mashadi and Crolla (2012), ch. 4, Example 4.3.9, Table 4.4.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from drivetrain.engine import polynomial_torque, polynomial_coefficients_from_rpm
+    >>> c = polynomial_coefficients_from_rpm([-4.45e-6, 0.0317, 55.24])
+    >>> t = passing_times_per_gear(np.geomspace(14.4, 3.13, 5),
+    ...     lambda w: polynomial_torque(w, c), 104.72, 628.32, 1000.0, 0.3, 0.02,
+    ...     0.35, 0.9, 0.58, 0.3)
+    >>> np.isinf(t[0, :2]).tolist()
+    [True, True]
+    """
+    car = build_car(overall_ratios, torque_curve, idle_speed, max_speed, vehicle_mass,
+                    wheel_radius, rolling_resistance_coefficient,
+                    aerodynamic_coefficient, adhesion_coefficient,
+                    front_weight_fraction, cg_height_ratio, drive,
+                    front_torque_share, aero_height_ratio, slope,
+                    driveline_efficiency, engine_inertia, gearbox_inertia,
+                    wheel_inertia, torque_breakpoints)
+    nd, ng = car.n.shape
+    v1, v2 = _passing_speeds(car, passing_speeds)
+    nodes, weights = _nodes(quadrature_order)
+    gears = _gear_factors(car, car.n, car.eta, car.m_lock)
+    ok = _passing_possible(car, gears, v1, v2)
+    with np.errstate(all="ignore"):
+        t, _, _ = _integrals(car, np.broadcast_to(v1, (nd, ng)).copy(),
+                             np.broadcast_to(v2, (nd, ng)).copy(), gears, nodes,
+                             weights)
+    return np.where(ok & np.isfinite(t), t, np.inf)
+
+
+passing_times_per_gear.__doc__ = passing_times_per_gear.__doc__.replace(
+    "{common}", _COMMON_DOC)
+
+
+def top_speeds_per_gear(overall_ratios, torque_curve, idle_speed, max_speed,
+                        vehicle_mass, wheel_radius, rolling_resistance_coefficient,
+                        aerodynamic_coefficient, driveline_efficiency=1.0, slope=0.0):
+    r"""
+    Steady top speed in each gear and the overall top speed.
+
+    The force balance of Fig. 4.6 of [1]_ in every gear
+    (:func:`drivetrain.ratios.top_speed_in_gear`): the highest speed at which
+    the full-throttle tractive force equals the road load, or the kinematic
+    limit at the maximum engine speed.
+
+    Parameters
+    ----------
+    overall_ratios : array_like
+        Overall ratios, (n_gears,) or (n_designs, n_gears). [-]
+    torque_curve : callable
+        ``torque_curve(speed)`` full-throttle torque [N·m], broadcasting.
+    idle_speed : float
+        Engine idle speed. [rad/s]
+    max_speed : float
+        Maximum engine speed. [rad/s]
+    vehicle_mass : array_like
+        Vehicle mass, scalar or one per design. [kg]
+    wheel_radius : array_like
+        Effective tyre rolling radius. [m]
+    rolling_resistance_coefficient : array_like
+        Rolling resistance coefficient. [-]
+    aerodynamic_coefficient : array_like
+        Lumped aerodynamic coefficient. [kg/m]
+    driveline_efficiency : array_like, default 1
+        Driveline efficiency, broadcasting against `overall_ratios`. [-]
+    slope : array_like, default 0
+        Road slope. [rad]
+
+    Returns
+    -------
+    per_gear : ndarray
+        Top speed in each gear, shape (n_designs, n_gears). [m/s]
+    overall : ndarray
+        Highest of them per design, shape (n_designs,). [m/s]
+
+    References
+    ----------
+    .. [1] Mashadi and Crolla (2012), ch. 4, sec. 4.3.2, Eq. (4.34).
+
+    Examples
+    --------
+    >>> from drivetrain.engine import polynomial_torque, polynomial_coefficients_from_rpm
+    >>> c = polynomial_coefficients_from_rpm([-4.45e-6, 0.0317, 55.24])
+    >>> per_gear, top = top_speeds_per_gear([4.0, 3.13],
+    ...     lambda w: polynomial_torque(w, c), 104.72, 628.32, 1000.0, 0.3, 0.02, 0.35)
+    >>> round(float(top[0]) * 3.6, 1)
+    180.0
+    """
+    n = _designs(overall_ratios)
+    nd = n.shape[0]
+    col = lambda x, name: _per_design(x, name, nd)  # noqa: E731
+    per_gear = np.asarray(ratios.top_speed_in_gear(
+        n, torque_curve, idle_speed, max_speed, col(vehicle_mass, "vehicle_mass"),
+        col(wheel_radius, "wheel_radius"),
+        col(rolling_resistance_coefficient, "rolling_resistance_coefficient"),
+        col(aerodynamic_coefficient, "aerodynamic_coefficient"),
+        _per_gear(driveline_efficiency, "driveline_efficiency", n.shape),
+        col(slope, "slope")), dtype=float).reshape(n.shape)
+    return per_gear, per_gear.max(axis=1)
+
+
+def gradeability_per_gear(overall_ratios, engine_max_torque, vehicle_mass,
+                          wheel_radius, rolling_resistance_coefficient,
+                          adhesion_coefficient, front_weight_fraction,
+                          cg_height_ratio, drive="fwd", front_torque_share=0.5,
+                          driveline_efficiency=1.0):
+    r"""
+    Maximum climbable slope in each gear at low speed, Eqs. (4.30)–(4.31).
+
+    The smaller of the torque limit in the gear
+    (:func:`drivetrain.ratios.gradeability_torque_limited`, Eq. (4.31)) and
+    the tyres' adhesion limit
+    (:func:`drivetrain.ratios.gradeability_friction_limited`, Eq. (4.30)), as
+    section 4.3.1.1 of [1]_ prescribes.
+
+    Parameters
+    ----------
+    overall_ratios : array_like
+        Overall ratios, (n_gears,) or (n_designs, n_gears). [-]
+    engine_max_torque : array_like
+        Maximum full-throttle engine torque, scalar or per design. [N·m]
+    vehicle_mass : array_like
+        Vehicle mass. [kg]
+    wheel_radius : array_like
+        Effective tyre rolling radius. [m]
+    rolling_resistance_coefficient : array_like
+        Rolling resistance coefficient. [-]
+    adhesion_coefficient : array_like
+        Peak adhesion coefficient. [-]
+    front_weight_fraction : array_like
+        Static front share of the weight :math:`b/l`. [-]
+    cg_height_ratio : array_like
+        CG height over wheelbase :math:`h/l`. [-]
+    drive : {'fwd', 'rwd', 'awd'}, default 'fwd'
+        Driven axle(s).
+    front_torque_share : array_like, default 0.5
+        Front share of the torque for AWD. [-]
+    driveline_efficiency : array_like, default 1
+        Driveline efficiency, broadcasting against `overall_ratios`. [-]
+
+    Returns
+    -------
+    slope : ndarray
+        Maximum slope angle per design and gear, (n_designs, n_gears). [rad]
+
+    References
+    ----------
+    .. [1] Mashadi and Crolla (2012), ch. 4, sec. 4.3.1.1, Example 4.3.2.
+
+    Examples
+    --------
+    Example 4.3.2, RWD in its lowest gear: adhesion limits at 26.12°.
+
+    >>> import numpy as np
+    >>> th = gradeability_per_gear([17.67, 10.0], 120.0, 1200.0, 0.3, 0.02, 0.9,
+    ...                            0.58, 0.3, 'rwd', driveline_efficiency=0.85)
+    >>> np.round(np.degrees(th), 2).tolist()
+    [[26.12, 15.64]]
+    """
+    n = _designs(overall_ratios)
+    nd = n.shape[0]
+    col = lambda x, name: _per_design(x, name, nd)  # noqa: E731
+    torque = np.asarray(ratios.gradeability_torque_limited(
+        col(engine_max_torque, "engine_max_torque"), n,
+        col(wheel_radius, "wheel_radius"), col(vehicle_mass, "vehicle_mass"),
+        col(rolling_resistance_coefficient, "rolling_resistance_coefficient"),
+        _per_gear(driveline_efficiency, "driveline_efficiency", n.shape)))
+    friction = np.asarray(ratios.gradeability_friction_limited(
+        col(adhesion_coefficient, "adhesion_coefficient"),
+        col(front_weight_fraction, "front_weight_fraction"),
+        col(cg_height_ratio, "cg_height_ratio"),
+        col(rolling_resistance_coefficient, "rolling_resistance_coefficient"),
+        drive, front_torque_share))
+    return np.minimum(torque, friction).reshape(n.shape)

@@ -1,0 +1,132 @@
+r"""Root finding of the batch engine, vectorized over designs and gears.
+
+The Illinois regula falsi, the smallest root of a quadratic in an interval,
+the balance speed of a gear (net force zero: the top speed in that gear),
+the speed where the next gear's tractive force overtakes the present one
+(Fig. 4.17) and the inverse of a cubic Hermite interpolant.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from drivetrain.performance.car import (
+    _cf_engine_coefficients,
+    _engine_force,
+    _net_force,
+)
+
+#: relative difference of two gears' tractive forces taken as equal
+_TIE = 1e-9
+
+#: closest approach to a balance speed that the distance solvers resolve, as a
+#: fraction of the balance speed; nearer, the net force is its linear part
+_TAIL = 1e-6
+
+
+def _illinois(f, lo, hi, f_lo, f_hi, iterations=12):
+    """Root of f in [lo, hi] (f(lo) > 0 >= f(hi) or the reverse), vectorized
+    Illinois regula falsi; returns the last estimate."""
+    side = np.zeros(lo.shape)
+    v = lo
+    sign_lo = f_lo > 0
+    for _ in range(iterations):
+        with np.errstate(all="ignore"):
+            v = (lo * f_hi - hi * f_lo) / (f_hi - f_lo)
+        v = np.where(np.isfinite(v), np.clip(v, lo, hi), 0.5 * (lo + hi))
+        fv = f(v)
+        same = (fv > 0) == sign_lo
+        lo = np.where(same, v, lo)
+        f_lo = np.where(same, fv, f_lo)
+        hi = np.where(same, hi, v)
+        f_hi = np.where(same, f_hi, fv)
+        f_hi = np.where(same & (side == 1), 0.5 * f_hi, f_hi)
+        f_lo = np.where(~same & (side == -1), 0.5 * f_lo, f_lo)
+        side = np.where(same, 1, -1)
+    return v
+
+
+def _first_root(a, b, c, lo, hi):
+    """Smallest root of a v² + b v + c in (lo, hi]; inf where there is none."""
+    with np.errstate(all="ignore"):
+        sq = np.sqrt(np.maximum(b * b - 4.0 * a * c, 0.0))
+        q = -0.5 * (b + np.copysign(sq, b))
+        r1, r2 = q / a, c / q
+        ok = b * b - 4.0 * a * c >= 0
+        r1 = np.where(ok & (r1 > lo) & (r1 <= hi), r1, np.inf)
+        r2 = np.where(ok & (r2 > lo) & (r2 <= hi), r2, np.inf)
+    return np.minimum(r1, r2)
+
+
+def _quadratic_balance_speed(ae, be, ce, aa, ca, lo, hi):
+    """Balance speed in (lo, hi] of the net force min(ae v² + be v + ce,
+    aa v² + ca): the first root of either branch (the net force is their
+    minimum); `hi` where neither has one."""
+    v = np.minimum(_first_root(ae, be, ce, lo, hi), _first_root(aa, 0.0, ca, lo, hi))
+    return np.where(np.isfinite(v), v, hi)
+
+
+def _balance_speed(car, lo, hi, gear, iterations=12):
+    """Speed in [lo, hi] where the net force vanishes (D(lo) > 0 >= D(hi)).
+
+    With a quadratic torque curve: :func:`_quadratic_balance_speed`, else
+    Illinois regula falsi."""
+    if car.poly is not None and gear.w_fixed is None:
+        ae, be, ce = _cf_engine_coefficients(car, gear)
+        return _quadratic_balance_speed(ae, be, ce, (car.k_adh - 1.0) * car.c,
+                                        car.f_adh - car.a0, lo, hi)
+
+    def f(v):
+        return _net_force(car, v, gear)
+
+    return _illinois(f, lo, hi, f(lo), f(hi), iterations)
+
+
+def _crossing(car, g_lo, g_hi, lo, hi, iterations=12, closed_form=False):
+    """Speed in [lo, hi] where the engine tractive force of the next gear
+    (`g_hi`) overtakes that of the present one (`g_lo`); `hi` where it never
+    does, `lo` where it already has.
+
+    The force difference is found by Illinois regula falsi or, with
+    `closed_form` (a quadratic torque curve), as the first root of its
+    quadratic."""
+    if closed_form:
+        p2, p1, p0 = car.poly
+        k1, w1, k2, w2 = g_lo.kf, g_lo.ws, g_hi.kf, g_hi.ws
+        h2 = p2 * (k1 * w1 * w1 - k2 * w2 * w2)
+        h1 = p1 * (k1 * w1 - k2 * w2)
+        h0 = p0 * (k1 - k2)
+        h_lo = (h2 * lo + h1) * lo + h0
+        h_hi = (h2 * hi + h1) * hi + h0
+        f_hi = ((p2 * w1 * hi + p1) * w1 * hi + p0) * k1
+        root = _first_root(h2, h1, h0, lo, hi)
+        v = np.where(np.isfinite(root), root, hi)
+    else:
+        def h(v):
+            return _engine_force(car, v, g_lo) - _engine_force(car, v, g_hi)
+
+        h_lo, h_hi = h(lo), h(hi)
+        f_hi = _engine_force(car, hi, g_lo)
+        v = _illinois(h, lo, hi, h_lo, h_hi, iterations)
+    # equal forces within rounding (a motor's constant-power range, where all
+    # gears pull alike) count as no gain from upshifting
+    at_hi = h_hi >= -_TIE * np.abs(f_hi)
+    at_lo = h_lo <= 0
+    return np.where(at_hi, hi, np.where(at_lo, lo, v))
+
+
+def _hermite_inverse(x_end, p0, p1, span, rem, steps=4):
+    """Root u in [0, 1] of the cubic Hermite x(u) = rem with x(0) = 0, x(1) = x_end,
+    x'(0) = p0 span, x'(1) = p1 span (derivatives in v, span = vb - va)."""
+    with np.errstate(all="ignore"):
+        d0, d1 = p0 * span, p1 * span
+        u = np.clip(np.where(x_end > 0, rem / x_end, 0.5), 0.0, 1.0)
+        for _ in range(steps):
+            h10 = u**3 - 2 * u**2 + u
+            h01 = -2 * u**3 + 3 * u**2
+            h11 = u**3 - u**2
+            f = h10 * d0 + h01 * x_end + h11 * d1 - rem
+            df = (6 * u**2 - 6 * u) * (0 - x_end) + (3 * u**2 - 4 * u + 1) * d0 \
+                + (3 * u**2 - 2 * u) * d1
+            u = np.clip(u - np.where(df > 0, f / df, 0.0), 0.0, 1.0)
+    return np.nan_to_num(u, nan=0.5)
