@@ -100,7 +100,7 @@ def main():
 
 def throttle_map(scenario="sudden", sample=200):
     """10,000 throttle scenarios by the batch integrator vs one solve_ivp study each."""
-    from drivetrain.components.defaults import default_engine
+    from drivetrain.library import default_engine
     from drivetrain.units import DEG, RPM
     from drivetrain.workflows.engagement import simulated_launch_map, table_4_11_vehicle
 

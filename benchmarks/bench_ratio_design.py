@@ -19,7 +19,7 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 import numpy as np
 
 from drivetrain.components import Road, Vehicle
-from drivetrain.components.defaults import default_engine
+from drivetrain.library import default_engine
 from drivetrain.workflows.ratio_design import GearRatioDesign, design_sweep
 
 

@@ -6,9 +6,18 @@ from pathlib import Path
 
 import pytest
 
+from drivetrain import library
 from drivetrain.cli import main
 
 ROOT = Path(__file__).resolve().parents[1]
+
+
+def default_design_text() -> str:
+    """The default car's file with its library engine written out as a table."""
+    car = library.text("vehicles", library.DEFAULT_VEHICLE)
+    lines = [ln for ln in car.splitlines() if not ln.startswith("engine = ")]
+    assert len(lines) == len(car.splitlines()) - 1
+    return "\n".join(lines) + "\n\n" + library.text("engines", "example_4_3_3")
 
 
 def run(args, capsys):
@@ -94,7 +103,7 @@ BAD = {
 @pytest.mark.parametrize("name", list(BAD))
 def test_bad_input_exit_2_one_line_no_report(name, tmp_path, capsys):
     old, new, expect = BAD[name]
-    text = (ROOT / "src/drivetrain/data/default_vehicle.toml").read_text()
+    text = default_design_text()
     assert old in text
     bad = tmp_path / "bad.toml"
     bad.write_text(text.replace(old, new))
@@ -175,7 +184,7 @@ def test_output_through_a_symlink_keeps_the_link(tmp_path, capsys):
 
 
 def test_design_option_errors_name_the_file_key(tmp_path, capsys):
-    text = (ROOT / "src/drivetrain/data/default_vehicle.toml").read_text()
+    text = default_design_text()
     bad = tmp_path / "bad.toml"
     bad.write_text(
         text.replace(

@@ -6,7 +6,6 @@ from pathlib import Path
 import pytest
 
 from drivetrain.cli import main
-from drivetrain.components.gear_train import BUILTIN_TRAINS
 from drivetrain.exceptions import InputFileError
 from drivetrain.io.gears import (
     box_from_dict,
@@ -17,6 +16,7 @@ from drivetrain.io.gears import (
     train_from_dict,
     train_to_dict,
 )
+from drivetrain.library import BUILTIN_TRAINS
 from drivetrain.report.gears import tooth_section
 
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples"

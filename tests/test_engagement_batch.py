@@ -7,11 +7,11 @@ from hypothesis import strategies as st
 from numpy.testing import assert_allclose
 
 from drivetrain import engagement as en
-from drivetrain.components.defaults import default_engine
 from drivetrain.dynamics.batch import MODE_NAMES, simulate_engagement_batch
 from drivetrain.dynamics.clutch_engagement import LoadModel, simulate_engagement
 from drivetrain.dynamics.inertia import driveline_inertia
 from drivetrain.exceptions import InfeasibleDesignError, ParameterError
+from drivetrain.library import default_engine
 from drivetrain.units import DEG, RPM
 from drivetrain.workflows.engagement import (
     ClutchEngagementStudy,

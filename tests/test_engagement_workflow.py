@@ -7,8 +7,8 @@ import pytest
 from numpy.testing import assert_allclose
 
 from drivetrain.book import ex_4_5_engagement as ex
-from drivetrain.components.defaults import default_engine
 from drivetrain.exceptions import InfeasibleDesignError, ParameterError
+from drivetrain.library import default_engine
 from drivetrain.units import DEG, RPM
 from drivetrain.workflows.engagement import (
     ClutchEngagementStudy,

@@ -4,8 +4,8 @@ from numpy.testing import assert_allclose
 
 from drivetrain import engine as eng
 from drivetrain.components import ElectricMotor, Engine
-from drivetrain.components.defaults import default_engine
 from drivetrain.exceptions import InfeasibleDesignError, ParameterError
+from drivetrain.library import default_engine
 from drivetrain.units import RPM
 
 

@@ -7,15 +7,10 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from drivetrain.components.gear_train import (
-    BUILTIN_TRAINS,
-    GearTrain,
-    PlanetarySet,
-    ShiftElement,
-    builtin_train,
-)
+from drivetrain.components.gear_train import GearTrain, PlanetarySet, ShiftElement
 from drivetrain.exceptions import ParameterError
 from drivetrain.gear_train import member_speeds, willis_constraint
+from drivetrain.library import BUILTIN_TRAINS, builtin_train
 from drivetrain.planetary import set_ratio
 
 
@@ -102,7 +97,7 @@ def test_component_validation():
     with pytest.raises(ParameterError, match="unknown element"):
         GearTrain("t", (PlanetarySet("p", "S", "R", "C", 30, 72),), (),
                   "S", "C", shift_table=(("1", ("nope",)),))
-    with pytest.raises(ParameterError, match="must be one of"):
+    with pytest.raises(ParameterError, match="not in the library"):
         builtin_train("nope")
     with pytest.raises(ParameterError):
         willis_constraint(3, 0, 0, 2, -2.0)

@@ -35,3 +35,34 @@ def test_import_of_core_is_light():
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert out.returncode == 0, out.stderr
     assert out.stdout.strip() == "[]"
+
+
+def test_every_subpackage_is_in_a_contract():
+    """A new subpackage (say ``drivetrain.fuel``) must be placed in the layering."""
+    cfg = tomllib.loads((ROOT / "pyproject.toml").read_text())
+    contracts = cfg["tool"]["importlinter"]["contracts"]
+    layers = next(c for c in contracts if c["type"] == "layers")["layers"]
+    pure = next(c for c in contracts if c["type"] == "forbidden")["source_modules"]
+    placed = {m.strip() for layer in layers for m in layer.replace("|", ":").split(":")}
+    packages = {
+        f"drivetrain.{m.name}"
+        for m in pkgutil.iter_modules(drivetrain.__path__)
+        if m.ispkg
+    }
+    missing = sorted(packages - placed - set(pure))
+    assert not missing, f"add {missing} to the layers contract in pyproject.toml"
+
+
+def test_library_sits_between_schemas_and_workflows():
+    """The reference data are readable by workflows and book, and read with the
+    file schemas; physics functions read neither."""
+    cfg = tomllib.loads((ROOT / "pyproject.toml").read_text())
+    contracts = cfg["tool"]["importlinter"]["contracts"]
+    layers = next(c for c in contracts if c["type"] == "layers")["layers"]
+    order = [layers.index(m) for m in ("drivetrain.io", "drivetrain.book",
+                                       "drivetrain.workflows", "drivetrain.library",
+                                       "drivetrain.schemas", "drivetrain.components")]
+    assert order == sorted(order)
+    forbidden = next(c for c in contracts if c["type"] == "forbidden")
+    assert {"drivetrain.library", "drivetrain.schemas"} <= set(
+        forbidden["forbidden_modules"])

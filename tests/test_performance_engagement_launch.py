@@ -10,8 +10,8 @@ import pytest
 
 from drivetrain import performance as perf
 from drivetrain.components import ElectricMotor, Gearbox
-from drivetrain.components.defaults import default_engine, default_road, default_vehicle
 from drivetrain.exceptions import ParameterError
+from drivetrain.library import default_engine, default_road, default_vehicle
 from drivetrain.units import KPH, RPM
 from drivetrain.workflows import engagement as eng_wf
 from drivetrain.workflows.performance import CLUTCH_CAPACITY_FACTOR, PerformanceStudy

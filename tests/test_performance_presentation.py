@@ -7,8 +7,8 @@ from click.testing import CliRunner
 
 from drivetrain.cli.simulate_accel import command
 from drivetrain.components import Gearbox
-from drivetrain.components.defaults import default_engine, default_road, default_vehicle
 from drivetrain.exceptions import DrivetrainError
+from drivetrain.library import default_engine, default_road, default_vehicle
 from drivetrain.workflows.performance import PerformanceStudy
 
 GEARBOX = Gearbox((3.58, 2.02, 1.35, 0.98, 0.81), final_drive_ratio=4.06)

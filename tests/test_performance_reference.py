@@ -335,11 +335,13 @@ def test_grip_limited_default_car_matches_the_review():
     """Default car on μp = 0.5 with instant shifts: the grip-limited start
     accelerates at (F_max - F_R)/m (the old model divided by m_eff and gave
     18.60 s); the review's independent integration of the corrected model
-    gives 17.39 s for 0–100 km/h."""
+    gives 17.39 s for 0–100 km/h. The review ran the CLI default car of the
+    time, with 3.2 kg·m² of wheel inertia (the library car now has none, as the
+    chapter gives none), so that inertia is set here."""
     from dataclasses import replace
 
     inp, gb = _inputs(None)
-    study = PerformanceStudy(inp.vehicle, inp.engine, gb,
+    study = PerformanceStudy(replace(inp.vehicle, wheel_inertia=3.2), inp.engine, gb,
                              replace(inp.road, adhesion_coefficient=0.5),
                              shift_time=0.0)
     res, _run = _compare(study)

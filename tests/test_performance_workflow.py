@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 from drivetrain.components import Gearbox, Road
-from drivetrain.components.defaults import default_engine, default_road, default_vehicle
 from drivetrain.exceptions import ParameterError
+from drivetrain.library import default_engine, default_road, default_vehicle
 from drivetrain.units import KPH, RPM
 from drivetrain.workflows.performance import PerformanceResult, PerformanceStudy
 

@@ -4,8 +4,8 @@ from numpy.testing import assert_allclose
 
 from drivetrain import progression
 from drivetrain.components import Road, Vehicle
-from drivetrain.components.defaults import default_engine, default_vehicle
 from drivetrain.exceptions import InfeasibleDesignError, ParameterError
+from drivetrain.library import default_engine, default_vehicle
 from drivetrain.units import KPH
 from drivetrain.workflows.ratio_design import (
     GearRatioDesign,

@@ -5,8 +5,8 @@ import pytest
 from numpy.testing import assert_allclose
 
 from drivetrain import ratios, road_loads
-from drivetrain.components.defaults import default_engine
 from drivetrain.exceptions import ParameterError
+from drivetrain.library import default_engine
 from drivetrain.units import KPH, RPM
 
 EX = (1200, 0.30, 120, 0.9, 0.58, 0.30, 0.02, 0.85)

@@ -3,26 +3,36 @@
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
-from drivetrain import axle_loads, progression, ratios, road_loads
+from drivetrain import axle_loads, library, progression, ratios, road_loads
 from drivetrain.book import ExampleRecord as R
 from drivetrain.components import Engine, Vehicle
-from drivetrain.components.defaults import (
-    EXAMPLE_4_3_1_VEHICLE,
-    EXAMPLE_4_3_3_TORQUE_RPM,
-)
 from drivetrain.units import KPH, RPM
 
-#: Example 4.3.1 / Table 4.2
-EX431 = EXAMPLE_4_3_1_VEHICLE
+#: Table 4.2: "Engine maximum torque @ 2800 rpm 120 Nm" (a point, not a curve)
 EX431_TORQUE = 120.0
-EX431_MU = 0.9
 STRIPPED = "the chapter's value was stripped (img)"
+
+
+def _example_4_3_1_vehicle() -> Vehicle:
+    """Example 4.3.1 / Table 4.2 car: library vehicle ``example_4_3_1``."""
+    return library.vehicle("example_4_3_1")
+
+
+def _example_4_3_1_adhesion() -> float:
+    """Table 4.2: maximum road adhesion coefficient (the library car's road)."""
+    return library.road("example_4_3_1").adhesion_coefficient
+
+
+def _example_4_3_3_vehicle() -> Vehicle:
+    """Example 4.3.3 car (1000 kg, c 0.35 kg/m): library vehicle ``example_4_3_3``."""
+    return library.vehicle("example_4_3_3")
 
 
 def _example_4_3_3_engine() -> Engine:
     # idle/max speeds are not given in Example 4.3.3; 1000–6000 rpm (sec. 4.2)
-    return Engine.from_polynomial_rpm(EXAMPLE_4_3_3_TORQUE_RPM, 1000 * RPM, 6000 * RPM)
+    return library.engine("example_4_3_3")
 
 
 def section_4_2() -> list[R]:
@@ -71,14 +81,15 @@ def section_4_2() -> list[R]:
 def lowest_gear_records() -> tuple[list[R], dict]:
     out = []
     n_l = {}
+    mu = _example_4_3_1_adhesion()
     for drive in ("fwd", "rwd"):
-        v = Vehicle(**EX431, drive=drive)
-        k = v.traction_coefficient(EX431_MU)
+        v = replace(_example_4_3_1_vehicle(), drive=drive)
+        k = v.traction_coefficient(mu)
         n = ratios.lowest_gear_ratio(
             v.mass,
             v.wheel_radius,
             EX431_TORQUE,
-            EX431_MU,
+            mu,
             v.front_weight_fraction,
             v.cg_height_ratio,
             v.rolling_resistance_coefficient,
@@ -106,21 +117,22 @@ def gradeability_records(n_l) -> list[R]:
     out = []
     book_f = {"fwd": 21.55, "rwd": 26.12}
     book_t = {"fwd": None, "rwd": 29.5}
+    v, mu = _example_4_3_1_vehicle(), _example_4_3_1_adhesion()
     for drive in ("fwd", "rwd"):
         th_f = ratios.gradeability_friction_limited(
-            EX431_MU,
-            EX431["front_weight_fraction"],
-            EX431["cg_height_ratio"],
-            EX431["rolling_resistance_coefficient"],
+            mu,
+            v.front_weight_fraction,
+            v.cg_height_ratio,
+            v.rolling_resistance_coefficient,
             drive,
         )
         th_t = ratios.gradeability_torque_limited(
             EX431_TORQUE,
             n_l[drive],
-            EX431["wheel_radius"],
-            EX431["mass"],
-            EX431["rolling_resistance_coefficient"],
-            EX431["driveline_efficiency"],
+            v.wheel_radius,
+            v.mass,
+            v.rolling_resistance_coefficient,
+            v.driveline_efficiency,
         )
         out.append(
             R(
@@ -146,7 +158,9 @@ def gradeability_records(n_l) -> list[R]:
 
 def top_gear_records():
     e = _example_4_3_3_engine()
-    m, r, f, c = 1000.0, 0.30, 0.02, 0.35
+    car = _example_4_3_3_vehicle()
+    m, r = car.mass, car.wheel_radius
+    f, c = car.rolling_resistance_coefficient, car.aerodynamic_coefficient
     v_t = 180 * KPH
     f_r = road_loads.resistive_force(v_t, m, f, c)
     p_star = road_loads.resistive_power(v_t, m, f, c)

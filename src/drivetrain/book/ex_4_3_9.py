@@ -15,25 +15,29 @@ from __future__ import annotations
 
 import numpy as np
 
-from drivetrain import performance, progression
+from drivetrain import library, performance, progression
 from drivetrain.book import ExampleRecord as R
 from drivetrain.book.ex_4_3 import lowest_gear_records, top_gear_records
-from drivetrain.components.defaults import EXAMPLE_4_3_3_TORQUE_RPM
-from drivetrain.engine import polynomial_coefficients_from_rpm, polynomial_torque
-from drivetrain.units import RPM
+from drivetrain.engine import polynomial_torque
 
-#: Example 4.3.3 vehicle, with the axle data of Example 4.3.1 for the adhesion limit.
-VEHICLE = dict(vehicle_mass=1000.0, wheel_radius=0.30,
-               rolling_resistance_coefficient=0.02, aerodynamic_coefficient=0.35,
-               adhesion_coefficient=0.9, front_weight_fraction=0.58,
-               cg_height_ratio=0.30, driveline_efficiency=1.0)
-IDLE_SPEED = 1000 * RPM   # stand-in: the chapter gives no idle speed
-MAX_SPEED = 6000 * RPM    # the SI-engine limit of section 4.2
+_CAR = library.vehicle("example_4_3_3")
+_ENGINE = library.engine("example_4_3_3")
+#: Example 4.3.3 vehicle (library ``example_4_3_3``: the axle data of Example 4.3.1
+#: for the adhesion limit), as keyword arguments of :mod:`drivetrain.performance`.
+VEHICLE = dict(vehicle_mass=_CAR.mass, wheel_radius=_CAR.wheel_radius,
+               rolling_resistance_coefficient=_CAR.rolling_resistance_coefficient,
+               aerodynamic_coefficient=_CAR.aerodynamic_coefficient,
+               adhesion_coefficient=library.road("example_4_3_3").adhesion_coefficient,
+               front_weight_fraction=_CAR.front_weight_fraction,
+               cg_height_ratio=_CAR.cg_height_ratio,
+               driveline_efficiency=_CAR.driveline_efficiency)
+IDLE_SPEED = _ENGINE.idle_speed   # stand-in: the chapter gives no idle speed
+MAX_SPEED = _ENGINE.max_speed     # the SI-engine limit of section 4.2
 SHIFT_TIME = 0.5          # [s] stand-in for the 0–100 km/h run
 STAND_INS = ("stand-ins: idle 1000 rpm, maximum 6000 rpm, no rotating inertia; "
              "Table 4.4 was stripped")
 
-_COEFFS = polynomial_coefficients_from_rpm(EXAMPLE_4_3_3_TORQUE_RPM)
+_COEFFS = _ENGINE.polynomial
 
 
 def torque_curve(speed):

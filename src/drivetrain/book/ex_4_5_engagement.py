@@ -33,10 +33,10 @@ import math
 import numpy as np
 from scipy.optimize import brentq
 
-from drivetrain import clutch, clutch_linkage
+from drivetrain import clutch, clutch_linkage, library
 from drivetrain import engagement as cf
 from drivetrain.book import ExampleRecord
-from drivetrain.components.defaults import default_engine
+from drivetrain.library import default_engine
 from drivetrain.units import DEG, KGF, KPH, RPM
 from drivetrain.workflows.engagement import (
     ClutchEngagementStudy,
@@ -56,9 +56,6 @@ TABLE_4_11 = {
     "initial_engine_speed": 1000 * RPM,
 }
 LOCKUP_4_5_5 = 1.091  # s, Example 4.5.5
-#: Table 4.12 clutch: µ = 0.2, mean radius 15 cm (radii 17/13 cm), two faces.
-TABLE_4_12_CLUTCH = {"outer_radius": 0.17, "inner_radius": 0.13,
-                     "friction_coefficient": 0.2, "friction_faces": 2}
 # Example 4.5.8 (pedal release): surviving numbers of the text
 PEDAL_TRAVEL = 0.13  # m
 BEARING_TRAVEL_FULL = 5.456e-3  # m
@@ -142,10 +139,14 @@ def pedal_clamp_force():
 
 
 def table_4_12_torque_constant() -> float:
-    """K = T_c/F of the Table 4.12 clutch (uniform wear). [m]"""
-    c = TABLE_4_12_CLUTCH
-    return float(clutch.torque_capacity(1.0, c["outer_radius"], c["inner_radius"],
-                                        c["friction_coefficient"], c["friction_faces"]))
+    """K = T_c/F of the Table 4.12 clutch (uniform wear). [m]
+
+    Library plate ``table_4_12``: µ = 0.2, mean radius 15 cm (radii 17/13 cm),
+    two faces.
+    """
+    c = library.plate("table_4_12")
+    return float(clutch.torque_capacity(1.0, c.outer_radius, c.inner_radius,
+                                        c.friction_coefficient, c.friction_faces))
 
 
 def example_4_5_9_study(**overrides) -> ClutchEngagementStudy:

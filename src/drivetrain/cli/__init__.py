@@ -22,6 +22,7 @@ COMMANDS = [
     ("design", "design"),
     ("examples", "examples"),
     ("gears", "gears"),
+    ("library", "library"),
     ("planetary", "planetary"),
     ("simulate", "simulate"),
 ]

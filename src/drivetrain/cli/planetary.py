@@ -6,8 +6,8 @@ import math
 
 import click
 
+from drivetrain import library
 from drivetrain.cli._common import dumps, print_table
-from drivetrain.components.gear_train import BUILTIN_TRAINS
 from drivetrain.exceptions import InfeasibleDesignError
 from drivetrain.io.gears import load_train
 from drivetrain.planetary import ALTERNATIVES, planetary_tooth_candidates
@@ -47,7 +47,8 @@ def _design(ratio, alternative, planets, max_error, as_json):
 def command(train, as_json, all_pairs, design_ratio, alternative, planets, max_error):
     """Shift-element table of a planetary train (file or built-in name).
 
-    Built-in trains: simpson_3speed, ravigneaux_4speed, zf_6hp26 (default).
+    Built-in trains (``drivetrain library trains``): simpson_3speed,
+    ravigneaux_4speed, zf_6hp26 (default).
     """
     if design_ratio is not None:
         _design(design_ratio, alternative, planets, max_error, as_json)
@@ -83,5 +84,6 @@ def command(train, as_json, all_pairs, design_ratio, alternative, planets, max_e
                                                        "note"], rows)
     if t.description:
         click.echo(t.description)
-    if train not in BUILTIN_TRAINS and not str(train).endswith((".toml", ".json")):
-        click.echo(f"built-in trains: {sorted(BUILTIN_TRAINS)}")
+    if train not in library.names("trains") and not str(train).endswith(
+            (".toml", ".json")):
+        click.echo(f"built-in trains: {list(library.names('trains'))}")

@@ -42,6 +42,10 @@ File format (every key carries its unit)::
     release_time_s = 2.0
     points = 201
     # plate_gain = 3.0                    # override of the bearing-to-plate gain
+
+The table schemas and the plate and spring conversion are in
+:mod:`drivetrain.schemas.clutch` (shared with :mod:`drivetrain.library`, whose
+``springs/`` and ``plates/`` files are single tables of this format).
 """
 
 from __future__ import annotations
@@ -49,90 +53,19 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import tomli_w
-from pydantic import Field, model_validator
 
-from drivetrain.components.clutch import (
-    ClutchActuation,
-    ClutchSystem,
-    DiaphragmSpring,
-    DryClutch,
-)
-from drivetrain.exceptions import InputFileError
-from drivetrain.io._base import Schema, build, load_file, validate
-from drivetrain.units import DEG, KGF, MM
+from drivetrain.components.clutch import ClutchActuation, ClutchSystem
+from drivetrain.io._base import build, load_file, validate
+
+# the table schemas live in drivetrain.schemas.clutch (shared with drivetrain.library)
+from drivetrain.schemas.clutch import ActuationSchema as ActuationSchema
+from drivetrain.schemas.clutch import ClutchFileSchema, _plate, _spring
+from drivetrain.schemas.clutch import CushionSchema as CushionSchema
+from drivetrain.schemas.clutch import PlateSchema as PlateSchema
+from drivetrain.schemas.clutch import SpringSchema as SpringSchema
+from drivetrain.schemas.clutch import StudySchema as StudySchema
+from drivetrain.units import DEG, MM
 from drivetrain.workflows.clutch_design import ClutchStudy, example_4_5_8_system
-
-
-class PlateSchema(Schema):
-    """``[plate]``: the friction plate."""
-
-    outer_radius_mm: float
-    inner_radius_mm: float
-    friction_coefficient: float
-    static_friction_coefficient: float | None = None
-    friction_faces: int = Field(2, ge=1)
-    max_pressure_kPa: float | None = None
-    groove_angle_deg: float = 0.0
-
-
-class SpringSchema(Schema):
-    """``[spring]``: the diaphragm spring (Fig. 4.52)."""
-
-    inner_diameter_mm: float
-    outer_diameter_mm: float
-    belleville_inner_diameter_mm: float
-    thickness_mm: float
-    height_mm: float
-    set_deflection_mm: float
-    youngs_modulus_GPa: float = 207.0
-    poisson_ratio: float = 0.3
-    force_factor: float | None = None
-    height_factor: float = 1.0
-    thickness_factor: float = 1.0
-    set_load_kgf: float | None = None
-    wear_in_travel_mm: float = 2.0
-
-    @model_validator(mode="after")
-    def _one_scale(self):
-        if self.force_factor is not None and self.set_load_kgf is not None:
-            raise ValueError("give force_factor or set_load_kgf, not both")
-        return self
-
-
-class ActuationSchema(Schema):
-    """``[actuation]``: the pedal linkage."""
-
-    pedal_lever_ratio: float
-    release_lever_ratio: float
-    hydraulic_ratio: float = 1.0
-    max_pedal_travel_mm: float = 130.0
-    dead_zone_mm: float = 0.0
-    efficiency: float = 1.0
-
-
-class CushionSchema(Schema):
-    """``[cushion]``: the clutch-plate cushion springs."""
-
-    deflection_mm: float
-    exponent: float = 1.0
-
-
-class StudySchema(Schema):
-    """``[study]``: options of the clutch study."""
-
-    release_time_s: float = Field(2.0, gt=0)
-    points: int = Field(201, ge=3, le=100_001)
-    plate_gain: float | None = None
-
-
-class ClutchFileSchema(Schema):
-    """A whole clutch file."""
-
-    plate: PlateSchema
-    spring: SpringSchema
-    actuation: ActuationSchema
-    cushion: CushionSchema
-    study: StudySchema = StudySchema()
 
 
 @dataclass(frozen=True)
@@ -149,40 +82,10 @@ class ClutchInputs:
         return ClutchStudy(self.system, self.release_time, self.points)
 
 
-def _spring(s: SpringSchema, src: str) -> DiaphragmSpring:
-    kw = dict(
-        inner_diameter=s.inner_diameter_mm * MM, outer_diameter=s.outer_diameter_mm * MM,
-        belleville_inner_diameter=s.belleville_inner_diameter_mm * MM,
-        thickness=s.thickness_mm * MM, height=s.height_mm * MM,
-        set_deflection=s.set_deflection_mm * MM,
-        youngs_modulus=s.youngs_modulus_GPa * 1e9, poisson_ratio=s.poisson_ratio,
-        height_factor=s.height_factor, thickness_factor=s.thickness_factor,
-        wear_in_travel=s.wear_in_travel_mm * MM,
-        force_factor=1.0 if s.force_factor is None else s.force_factor,
-    )
-    spring = build(DiaphragmSpring, src, "spring", **kw)
-    if s.set_load_kgf is not None:
-        if not s.set_load_kgf > 0:
-            raise InputFileError(
-                f"{src}: spring.set_load_kgf = {s.set_load_kgf!r}: must be > 0")
-        kw["force_factor"] = s.set_load_kgf * KGF / spring.set_load
-        spring = build(DiaphragmSpring, src, "spring", **kw)
-    return spring
-
-
 def clutch_from_dict(data: dict, source: str = "<input>") -> ClutchInputs:
     """Validate a clutch dict (file layout above) and build the system (SI)."""
     s = validate(ClutchFileSchema, data, source)
-    p = s.plate
-    plate = build(
-        DryClutch, source, "plate",
-        outer_radius=p.outer_radius_mm * MM, inner_radius=p.inner_radius_mm * MM,
-        friction_coefficient=p.friction_coefficient,
-        static_friction_coefficient=p.static_friction_coefficient,
-        friction_faces=p.friction_faces,
-        max_pressure=None if p.max_pressure_kPa is None else p.max_pressure_kPa * 1e3,
-        groove_angle=p.groove_angle_deg * DEG,
-    )
+    plate = _plate(s.plate, source)
     spring = _spring(s.spring, source)
     a = s.actuation
     actuation = build(

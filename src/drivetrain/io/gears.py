@@ -21,7 +21,9 @@ Train file: ``[train]`` with ``name``, ``input_member``, ``output_member``,
 optional ``fixed``, ``shafts``, ``description``, and arrays of tables
 ``[[train.sets]]`` (name, sun, ring, carrier, sun_teeth, ring_teeth,
 planet_teeth, double_pinion), ``[[train.elements]]`` (name, kind, members)
-and ``[[train.gears]]`` (gear, engaged, published_ratio).
+and ``[[train.gears]]`` (gear, engaged, published_ratio). The train schema is
+:mod:`drivetrain.schemas.train` (shared with :mod:`drivetrain.library`, whose
+``trains/`` files are train files); a name instead of a path reads a library train.
 """
 
 from __future__ import annotations
@@ -32,13 +34,14 @@ from typing import Literal
 import tomli_w
 from pydantic import Field
 
-from drivetrain.components.gear_train import (
-    GearTrain,
-    PlanetarySet,
-    ShiftElement,
-    builtin_train,
-)
+from drivetrain import library
+from drivetrain.components.gear_train import GearTrain
 from drivetrain.io._base import Schema, build, load_file, validate
+
+# the train schema lives in drivetrain.schemas.train (shared with drivetrain.library)
+from drivetrain.schemas.train import TrainFile as TrainFile
+from drivetrain.schemas.train import TrainSchema as TrainSchema
+from drivetrain.schemas.train import train_from_dict
 from drivetrain.units import DEG, MM
 from drivetrain.workflows.tooth_design import MODULE_SERIES, ToothNumberDesign
 
@@ -63,47 +66,6 @@ class BoxSchema(Schema):
 
 class BoxFile(Schema):
     box: BoxSchema
-
-
-class SetSchema(Schema):
-    name: str
-    sun: str
-    ring: str
-    carrier: str
-    sun_teeth: int = Field(ge=1)
-    ring_teeth: int = Field(ge=1)
-    planet_teeth: int | None = Field(None, ge=1)
-    double_pinion: bool = False
-
-
-class ElementSchema(Schema):
-    name: str
-    kind: Literal["clutch", "brake"]
-    members: list[str]
-
-
-class GearSchema(Schema):
-    gear: str
-    engaged: list[str]
-    published_ratio: float | None = None
-
-
-class TrainSchema(Schema):
-    """``[train]``: a compound planetary train."""
-
-    name: str
-    input_member: str
-    output_member: str
-    fixed: list[str] = Field(default_factory=list)
-    shafts: list[list[str]] = Field(default_factory=list)
-    description: str = ""
-    sets: list[SetSchema] = Field(min_length=1)
-    elements: list[ElementSchema] = Field(default_factory=list)
-    gears: list[GearSchema] = Field(default_factory=list)
-
-
-class TrainFile(Schema):
-    train: TrainSchema
 
 
 def box_from_dict(data: dict, source: str = "<input>") -> ToothNumberDesign:
@@ -152,31 +114,11 @@ def box_to_dict(d: ToothNumberDesign) -> dict:
     return {"box": out}
 
 
-def train_from_dict(data: dict, source: str = "<input>") -> GearTrain:
-    """Build a :class:`GearTrain` from a parsed train file."""
-    t = validate(TrainFile, data, source).train
-    sets = tuple(build(PlanetarySet, source, f"train.sets[{i}]", **s.model_dump())
-                 for i, s in enumerate(t.sets))
-    elements = tuple(
-        build(ShiftElement, source, f"train.elements[{i}]", name=e.name,
-              kind=e.kind, members=tuple(e.members))
-        for i, e in enumerate(t.elements))
-    return build(
-        GearTrain, source, "train", name=t.name, sets=sets, elements=elements,
-        input_member=t.input_member, output_member=t.output_member,
-        shafts=tuple(tuple(s) for s in t.shafts), fixed=tuple(t.fixed),
-        shift_table=tuple((g.gear, tuple(g.engaged)) for g in t.gears),
-        published_ratios=tuple((g.gear, g.published_ratio) for g in t.gears
-                               if g.published_ratio is not None),
-        description=t.description,
-    )
-
-
 def load_train(path_or_name) -> GearTrain:
-    """Read a train TOML file, or return a built-in train by name."""
+    """Read a train TOML file, or return a library train by name."""
     text = str(path_or_name)
     if not text.endswith((".toml", ".json")):
-        return builtin_train(text)
+        return library.train(text)
     return train_from_dict(load_file(path_or_name), text)
 
 

@@ -52,7 +52,7 @@ from pydantic import Field, model_validator
 
 from drivetrain.exceptions import InputFileError, ParameterError
 from drivetrain.io._base import Schema, load_file, loads, validate
-from drivetrain.io.vehicle import EngineSchema, VehicleSchema, _engine, _vehicle
+from drivetrain.schemas.vehicle import EngineSchema, VehicleSchema, _engine, _vehicle
 from drivetrain.units import DEG, KPH, RPM
 
 Number = float

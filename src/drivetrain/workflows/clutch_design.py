@@ -18,6 +18,9 @@ The chapter's built-in clutches are here too, with their stand-ins:
   time. Everything else follows from the model.
 * :func:`table_4_10_spring`, :func:`table_p4_18_spring` — the springs of
   Example 4.5.2 and Problem 4.18 with the classic (uncorrected) law.
+
+Their numbers are files of :mod:`drivetrain.library` (``springs/``,
+``plates/``); the functions here read them.
 """
 
 from __future__ import annotations
@@ -27,7 +30,7 @@ from typing import ClassVar
 
 import numpy as np
 
-from drivetrain import clutch, clutch_linkage
+from drivetrain import clutch, clutch_linkage, library
 from drivetrain.components.clutch import (
     ClutchActuation,
     ClutchSystem,
@@ -49,30 +52,27 @@ EX_4_5_8_CONTACT_TIME = 1.087
 
 
 def table_4_10_spring(**coefficients) -> DiaphragmSpring:
-    """Diaphragm spring of Example 4.5.2 (Table 4.10), classic law by default."""
-    return DiaphragmSpring(
-        inner_diameter=62 * MM, outer_diameter=206 * MM,
-        belleville_inner_diameter=171.3 * MM, thickness=2.3 * MM, height=3.47 * MM,
-        set_deflection=3.5 * MM, youngs_modulus=207e9, poisson_ratio=0.3,
-        **coefficients)
+    """Diaphragm spring of Example 4.5.2 (Table 4.10), classic law by default.
+
+    Library spring ``table_4_10``; keyword arguments replace its fields.
+    """
+    return library.spring("table_4_10", **coefficients)
 
 
 def table_p4_18_spring(**coefficients) -> DiaphragmSpring:
-    """Diaphragm spring of Problem 4.18 (Table P4.18), classic law by default."""
-    return DiaphragmSpring(
-        inner_diameter=34 * MM, outer_diameter=185 * MM,
-        belleville_inner_diameter=151 * MM, thickness=2.3 * MM, height=3.4 * MM,
-        set_deflection=3.4 * MM, youngs_modulus=206e9, poisson_ratio=0.3,
-        **coefficients)
+    """Diaphragm spring of Problem 4.18 (Table P4.18), classic law by default.
+
+    Library spring ``table_p4_18``; keyword arguments replace its fields.
+    """
+    return library.spring("table_p4_18", **coefficients)
 
 
 def table_4_14_spring(**coefficients) -> DiaphragmSpring:
-    """Diaphragm spring of Example 4.5.8 (Table 4.14), classic law by default."""
-    return DiaphragmSpring(
-        inner_diameter=46 * MM, outer_diameter=164 * MM,
-        belleville_inner_diameter=134.5 * MM, thickness=2.0 * MM, height=2.75 * MM,
-        set_deflection=3.0 * MM, youngs_modulus=207e9, poisson_ratio=0.3,
-        **coefficients)
+    """Diaphragm spring of Example 4.5.8 (Table 4.14), classic law by default.
+
+    Library spring ``table_4_14``; keyword arguments replace its fields.
+    """
+    return library.spring("table_4_14", **coefficients)
 
 
 def example_4_5_8_system() -> ClutchSystem:
@@ -83,8 +83,9 @@ def example_4_5_8_system() -> ClutchSystem:
       release lever 3.971 (Table 4.13 lost);
     * cushion deflection: (5.456 mm) (1 - 1.087/2) / k_s (≈ 0.830 mm).
 
-    The plate (190/130 mm lining, r_o = 95 mm, r_i = 65 mm, μ = 0.3,
-    μs = 0.4) is a stand-in too; no plate data is given.
+    The plate (library plate ``example_4_5_8``: 190/130 mm lining,
+    r_o = 95 mm, r_i = 65 mm, μ = 0.3, μs = 0.4) is a stand-in too; no plate
+    data is given.
     """
     classic = table_4_14_spring()
     factor = EX_4_5_8_SET_LOAD / classic.set_load
@@ -94,8 +95,7 @@ def example_4_5_8_system() -> ClutchSystem:
                                 max_pedal_travel=EX_4_5_8_PEDAL_TRAVEL)
     lift_off = EX_4_5_8_MAX_BEARING_TRAVEL * (
         1 - EX_4_5_8_CONTACT_TIME / EX_4_5_8_RELEASE_TIME)
-    plate = DryClutch(outer_radius=95 * MM, inner_radius=65 * MM,
-                      friction_coefficient=0.3, static_friction_coefficient=0.4)
+    plate = library.plate("example_4_5_8")
     return ClutchSystem(plate=plate, spring=spring, actuation=actuation,
                         cushion_deflection=lift_off / spring.seesaw_gain)
 

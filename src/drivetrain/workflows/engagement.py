@@ -30,6 +30,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 from drivetrain import engagement as cf
+from drivetrain import library
 from drivetrain import throttle as thr
 from drivetrain._validation import check_choice, check_fraction, check_positive
 from drivetrain.components import Vehicle
@@ -54,11 +55,10 @@ def table_4_11_vehicle() -> Vehicle:
     """The Example 4.5.3 vehicle of Table 4.11: 1000 kg, r_w 0.30 m, f_R 0.02.
 
     Table 4.11 gives no aerodynamic data (drag is negligible at launch speeds),
-    so c = 0; the wheels and axles inertia is 2.0 kg·m².
+    so c = 0; the wheels and axles inertia is 2.0 kg·m². Library vehicle
+    ``table_4_11``.
     """
-    return Vehicle(mass=1000.0, wheel_radius=0.30, rolling_resistance_coefficient=0.02,
-                   aerodynamic_coefficient=0.0, wheel_inertia=2.0,
-                   name="Table 4.11 vehicle")
+    return library.vehicle("table_4_11")
 
 
 @dataclass(frozen=True)
