@@ -10,7 +10,6 @@ import pytest
 
 from drivetrain import performance as perf
 from drivetrain.components import ElectricMotor, Gearbox
-from drivetrain.components.defaults import default_engine, default_vehicle
 from drivetrain.components.powertrain import (
     CLUTCH_CAPACITY_FACTOR,
     EngagingClutch,
@@ -18,6 +17,7 @@ from drivetrain.components.powertrain import (
     SlippingClutch,
 )
 from drivetrain.exceptions import ParameterError
+from drivetrain.library import default_engine, default_vehicle
 from drivetrain.units import KPH, RPM
 from drivetrain.workflows import engagement as eng_wf
 from drivetrain.workflows.performance import PerformanceStudy

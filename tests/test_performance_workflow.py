@@ -6,9 +6,9 @@ import numpy as np
 import pytest
 
 from drivetrain.components import Gearbox, Road
-from drivetrain.components.defaults import default_engine, default_road, default_vehicle
 from drivetrain.components.powertrain import Powertrain, ShiftLogic, SlippingClutch
 from drivetrain.exceptions import ParameterError
+from drivetrain.library import default_engine, default_road, default_vehicle
 from drivetrain.units import KPH, RPM
 from drivetrain.workflows.performance import PerformanceResult, PerformanceStudy
 

@@ -9,7 +9,6 @@ import numpy as np
 import pytest
 
 from drivetrain.components import ElectricMotor, Engine, Gearbox, Road
-from drivetrain.components.defaults import default_engine, default_road, default_vehicle
 from drivetrain.components.powertrain import (
     COUPLINGS,
     DirectCoupling,
@@ -18,6 +17,7 @@ from drivetrain.components.powertrain import (
     SlippingClutch,
 )
 from drivetrain.exceptions import ParameterError
+from drivetrain.library import default_engine, default_road, default_vehicle
 from drivetrain.shifting import rules
 from drivetrain.units import KPH, RPM
 from drivetrain.workflows.performance import PerformanceStudy

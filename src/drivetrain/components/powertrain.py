@@ -172,7 +172,7 @@ class Powertrain:
 
     Examples
     --------
-    >>> from drivetrain.components.defaults import default_engine
+    >>> from drivetrain.library import default_engine
     >>> pt = Powertrain(default_engine(), Gearbox((3.5, 2.0, 1.3, 1.0), 4.1))
     >>> pt.coupling.kind, pt.shift.rule, pt.number_of_gears
     ('slipping_clutch', 'max_speed', 4)

@@ -59,6 +59,10 @@ __all__ = [
 
 #: acceleration below which a gear is taken to have reached its balance speed
 BALANCE_ACCELERATION = 1e-7
+#: relative width of the band around the grip limit inside which the mode
+#: (engine branch or adhesion branch) is kept: both accelerations agree there
+#: to this fraction, so the band costs no accuracy and prevents chattering
+GRIP_BAND = 1e-9
 
 
 @dataclass(frozen=True)
@@ -307,6 +311,11 @@ def simulate_full_throttle(model: DrivelineModel, upshift_speeds, shift_time=0.0
     def gear_mode(i, v):
         return f"gear {i + 1}, grip" if grip_excess(i, v) > 0 else f"gear {i + 1}"
 
+    # a band around the grip limit: where the engine and the adhesion limit
+    # give the same acceleration to rounding (a first gear designed on the
+    # adhesion limit), the mode must not switch on rounding noise
+    band = GRIP_BAND * max(abs(md.grip_acceleration(0.0)), 1e-3)
+
     def clock_reset(t, y):
         return np.array([y[0], y[1], 0.0])
 
@@ -362,14 +371,14 @@ def simulate_full_throttle(model: DrivelineModel, upshift_speeds, shift_time=0.0
         modes[f"gear {i + 1}"] = Mode(
             f"gear {i + 1}", rhs(lambda v, i=i: drive_acc(i, v)),
             (*markers, end, balance,
-             _Fn("grip limit", lambda t, y, i=i: grip_excess(i, y[1]), +1,
+             _Fn("grip limit", lambda t, y, i=i: grip_excess(i, y[1]) - band, +1,
                  f"gear {i + 1}, grip")))
         modes[f"gear {i + 1}, grip"] = Mode(
             f"gear {i + 1}, grip", rhs(md.grip_acceleration),
             (*markers, end,
              _Fn(f"balance speed in gear {i + 1}",
                  lambda t, y: md.grip_acceleration(y[1]) - BALANCE_ACCELERATION, -1),
-             _Fn("grip limit left", lambda t, y, i=i: grip_excess(i, y[1]), -1,
+             _Fn("grip limit left", lambda t, y, i=i: grip_excess(i, y[1]) + band, -1,
                  f"gear {i + 1}")))
         if not top:
             modes[f"shift {i + 1}"] = Mode(
@@ -384,12 +393,12 @@ def simulate_full_throttle(model: DrivelineModel, upshift_speeds, shift_time=0.0
     modes["launch"] = Mode("launch", rhs(slip_drive), (
         *markers, lock,
         _Fn(no_lock, lambda t, y: slip_drive(y[1]) - BALANCE_ACCELERATION, -1),
-        _Fn("grip limit", lambda t, y: slip_grip(y[1]), +1, "launch, grip")))
+        _Fn("grip limit", lambda t, y: slip_grip(y[1]) - band, +1, "launch, grip")))
     modes["launch, grip"] = Mode("launch, grip", rhs(md.grip_acceleration), (
         *markers, lock,
         _Fn(no_lock, lambda t, y: md.grip_acceleration(y[1]) - BALANCE_ACCELERATION,
             -1),
-        _Fn("grip limit left", lambda t, y: slip_grip(y[1]), -1, "launch")))
+        _Fn("grip limit left", lambda t, y: slip_grip(y[1]) + band, -1, "launch")))
 
     y0 = np.array([0.0, float(initial_speed), 0.0])
     if initial_speed > 0:
