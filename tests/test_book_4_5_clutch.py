@@ -88,7 +88,7 @@ def test_example_4_5_8_chain():
     # the classic law is ~245 kgf at 3 mm (NOTES.md); the MG stand-in lifts it
     assert_allclose(table_4_14_spring().set_load / KGF, 245, rtol=0.01)
     assert system.spring.force_factor == pytest.approx(406 / 244.925, rel=1e-4)
-    r = ClutchStudy(system).run().result
+    r = ClutchStudy(system).run().results
     # time history: plate travel zero before contact, clamp load zero before contact
     before = r.release_time_points < r.contact_time - 1e-9
     after = r.release_time_points > r.contact_time + 1e-9

@@ -110,20 +110,21 @@ def test_missing_file_exit_2(capsys):
 
 def test_clutch_section_for_an_engine(mplcleanup):
     from drivetrain.report.clutch import clutch_section
+    from drivetrain.workflows.clutch_design import ClutchSizing
 
-    sec = clutch_section(150.0)
+    sec = clutch_section(ClutchSizing(150.0).run().results)
     html = "".join(sec.blocks)
     assert sec.title == "Clutch sizing" and "<img" in html
     assert "195" in html  # design torque 150 x 1.3
-    bad = clutch_section(600.0, max_outer_radius=0.08, figures=False)
-    assert "Not feasible" in "".join(bad.blocks)
+    bad = ClutchSizing(600.0, max_outer_radius=0.08).run().results
+    assert "Not feasible" in "".join(clutch_section(bad, figures=False).blocks)
 
 
 def test_plots_return_figures(mplcleanup):
     from drivetrain.plotting import clutch as pc
     from drivetrain.workflows.clutch_design import ClutchStudy
 
-    r = ClutchStudy(default_clutch().system, points=51).run().result
+    r = ClutchStudy(default_clutch().system, points=51).run().results
     figs = [pc.plot_spring_forces(r), pc.plot_clamp_load_vs_bearing_travel(r),
             pc.plot_clamp_load_vs_plate_travel(r), pc.plot_pedal_release(r),
             pc.plot_friction_coefficient(alpha=0.1),
@@ -136,5 +137,5 @@ def test_plots_return_figures(mplcleanup):
 def test_example_4_5_8_file_is_the_builtin_clutch():
     from_file = load_clutch(ROOT / "examples" / "clutch_example_4_5_8.toml")
     assert clutch_to_dict(from_file) == clutch_to_dict(default_clutch())
-    r = from_file.study().run().result
+    r = from_file.study().run().results
     assert r.contact_time == pytest.approx(1.087, rel=1e-6)

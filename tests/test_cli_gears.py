@@ -124,17 +124,20 @@ def test_bad_train_file(tmp_path):
 
 
 def test_tooth_section():
-    s = tooth_section([3.5, 2.1, 1.4, 1.0, 0.8], min_centre_distance=0.065)
+    from drivetrain.workflows.project import tooth_numbers
+
+    s = tooth_section(tooth_numbers([3.5, 2.1, 1.4, 1.0, 0.8], min_centre_distance=0.065))
     assert s.title.startswith("Tooth numbers") and "<table>" in s.blocks[-1]
-    bad = tooth_section([30.0], layout="transaxle")
-    assert "limit" in bad.blocks[-1]
+    infeasible = tooth_numbers([30.0], layout="transaxle")
+    assert infeasible.results is None and "limit" in infeasible.error
+    assert "limit" in tooth_section(infeasible).blocks[-1]
 
 
 def test_plots(mplcleanup):
     from drivetrain.plotting.gears import plot_tooth_candidates, plot_train_speeds
     from drivetrain.workflows.tooth_design import ToothNumberDesign
 
-    res = ToothNumberDesign(min_centre_distance=0.065).run().result
+    res = ToothNumberDesign(min_centre_distance=0.065).run().results
     fig = plot_tooth_candidates(res)
     assert fig.axes[0].get_xlabel() == "centre distance [mm]"
     fig = plot_train_speeds(BUILTIN_TRAINS["zf_6hp26"]())

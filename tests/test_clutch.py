@@ -253,13 +253,13 @@ def test_sizing_workflow():
     from drivetrain.workflows.clutch_design import ClutchSizing
 
     s = ClutchSizing(150.0, service_factor=1.3, max_pressure=0.25e6).run()
-    r = s.result
+    r = s.results
     assert r.feasible and r.reason == ""
     assert_allclose(r.peak_pressure, 0.25e6, rtol=1e-9)
     assert_allclose(r.kinetic_capacity_uniform_wear, 195.0, rtol=1e-12)
     assert_allclose(r.inner_radius, r.outer_radius / 2)
     assert s.plate().torque_capacity(r.clamp_force) == pytest.approx(195.0)
-    small = ClutchSizing(400.0, max_outer_radius=0.09).run().result
+    small = ClutchSizing(400.0, max_outer_radius=0.09).run().results
     assert not small.feasible and "limit" in small.reason
     assert small.peak_pressure > 0.25e6
     with pytest.raises(ParameterError, match="inner_radius_rule"):

@@ -40,9 +40,10 @@ def test_plots_return_figures(result, mplcleanup):
 
 def test_report_section(mplcleanup):
     from drivetrain.report.performance import performance_section
+    from drivetrain.workflows.project import performance_run
 
-    sec = performance_section(default_vehicle(), default_engine(), GEARBOX,
-                              default_road())
+    sec = performance_section(performance_run(default_vehicle(), default_engine(),
+                                              GEARBOX, default_road()))
     html = "".join(sec.blocks)
     assert "0–100 km/h" in html and "N/P" in html
     assert html.count("<figure>") == 2 and html.count("<table>") == 2

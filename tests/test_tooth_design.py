@@ -73,13 +73,13 @@ def test_example_4_4_1_exhaustive():
     d = ToothNumberDesign(gear_ratios=(4.0,), helix_angle=25 * DEG,
                           modules=(1 * MM,), min_teeth=14, max_teeth=80,
                           max_ratio_error=0.0).run()
-    b = d.result.best
+    b = d.results.best
     assert b.tooth_sum == 42 and b.input_pair == (14, 28) and b.pairs == ((14, 28),)
     # the book's first alternative (28/35, 15/48) is among the exact candidates
     d2 = ToothNumberDesign(gear_ratios=(4.0,), helix_angle=25 * DEG,
                            modules=(1 * MM,), min_teeth=14, max_teeth=80,
                            max_ratio_error=0.0, max_candidates=500).run()
-    found = [(c.input_pair, c.pairs[0]) for c in d2.result.candidates]
+    found = [(c.input_pair, c.pairs[0]) for c in d2.results.candidates]
     assert ((28, 35), (15, 48)) in found
 
 
@@ -99,7 +99,7 @@ def test_every_candidate_respects_limits(ratios, layout, helix_deg, tol, hunting
     except InfeasibleDesignError as exc:
         assert "limit" in str(exc)
         return
-    for c in d.result.candidates:
+    for c in d.results.candidates:
         pairs = [p for p in c.pairs if p] + ([c.input_pair] if c.input_pair else [])
         for p, g in pairs:
             assert 12 <= p <= 60 and 12 <= g <= 60
@@ -110,17 +110,17 @@ def test_every_candidate_respects_limits(ratios, layout, helix_deg, tol, hunting
         assert c.centre_distance >= 0.05 - 1e-12
         for got, want in zip(c.ratios, ratios, strict=True):
             assert abs(got / want - 1) <= tol + 1e-9
-    cd = [c.centre_distance for c in d.result.candidates]
+    cd = [c.centre_distance for c in d.results.candidates]
     assert np.all(np.diff(cd) >= -1e-12)
 
 
 def test_direct_drive_and_hunting_preference():
     d = ToothNumberDesign(gear_ratios=(3.2, 1.9, 1.3, 1.0), prefer_hunting=True,
                           max_ratio_error=0.02, min_centre_distance=0.06).run()
-    b = d.result.best
+    b = d.results.best
     assert b.pairs[3] is None and b.ratios[3] == 1.0
     assert b.hunting_pairs >= 3
-    assert d.result.to_dict()["candidates"][0]["rank"] == 1
+    assert d.results.to_dict()["candidates"][0]["rank"] == 1
 
 
 def test_infeasible_requests_name_the_limit():

@@ -78,24 +78,30 @@ class Registry:
         """Registered entries, in registration order."""
         return tuple(self._entries.values())
 
-    def get(self, name: str):
-        """The implementation registered as `name` (ParameterError if unknown)."""
+    def get(self, name: str, field: str | None = None):
+        """The implementation registered as `name` (ParameterError if unknown).
+
+        `field` names the parameter in the error message (default: the
+        registry's `field`).
+        """
+        field = field or self.field
         try:
             return self._entries[name].obj
         except (KeyError, TypeError):
             raise ParameterError(
-                f"{self.field} must be one of {list(self._entries)}, got {name!r}",
-                self.field, name, f"one of {list(self._entries)}") from None
+                f"{field} must be one of {list(self._entries)}, got {name!r}",
+                field, name, f"one of {list(self._entries)}") from None
 
-    def resolve(self, choice):
+    def resolve(self, choice, field: str | None = None):
         """A registered name's implementation, or `choice` itself if callable."""
         if isinstance(choice, str):
-            return self.get(choice)
+            return self.get(choice, field)
         if callable(choice):
             return choice
+        field = field or self.field
         raise ParameterError(
-            f"{self.field} must be one of {list(self._entries)} or a callable, "
-            f"got {choice!r}", self.field, choice,
+            f"{field} must be one of {list(self._entries)} or a callable, "
+            f"got {choice!r}", field, choice,
             f"one of {list(self._entries)} or a callable")
 
     def __contains__(self, name) -> bool:

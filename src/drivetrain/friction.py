@@ -26,12 +26,16 @@ References
 
 from __future__ import annotations
 
+import inspect
+
 import numpy as np
 
+from drivetrain._registry import Registry
 from drivetrain._validation import as_float_array, check_positive, scalar_or_array
 from drivetrain.exceptions import ParameterError
 
 __all__ = [
+    "FRICTION_MODELS",
     "clutch_torque_engine_fraction",
     "friction_coefficient",
     "friction_coefficient_coulomb",
@@ -379,7 +383,29 @@ def friction_coefficient_smooth(
     )
 
 
-_METHODS = ("coulomb", "linear", "exponential", "smooth")
+#: Friction-coefficient transition models: name → ``f(slip_speed,
+#: static_friction_coefficient, kinetic_friction_coefficient, *constants)``;
+#: the constants a model needs are the parameters of `f` after the first three
+#: (``alpha``, ``beta``, ``sigma``). :func:`friction_coefficient` dispatches
+#: through it and takes a callable of the same form.
+FRICTION_MODELS = Registry("friction model", field="method")
+FRICTION_MODELS.register("coulomb", friction_coefficient_coulomb,
+                         summary="static at zero slip, else kinetic, Eq. (4.109)")
+FRICTION_MODELS.register("linear", friction_coefficient_linear,
+                         summary="linear transition, Eq. (4.110)")
+FRICTION_MODELS.register("exponential", friction_coefficient_exponential,
+                         summary="exponential transition, Eq. (4.111)")
+FRICTION_MODELS.register("smooth", friction_coefficient_smooth,
+                         summary="signed, smooth through slip reversal, Eq. (4.112)")
+
+
+def _constants(model) -> tuple[str, ...]:
+    """Names of the constants a friction model takes after (Δω, μs, μk)."""
+    try:
+        params = list(inspect.signature(model).parameters)
+    except (TypeError, ValueError):  # no introspectable signature
+        return ()
+    return tuple(params[3:])
 
 
 def friction_coefficient(
@@ -404,8 +430,10 @@ def friction_coefficient(
         Static coefficient :math:`\mu_s`. [-]
     kinetic_friction_coefficient : array_like
         Kinetic coefficient :math:`\mu_k`. [-]
-    method : {'coulomb', 'linear', 'exponential', 'smooth'}, default 'exponential'
-        Transition model: Eq. (4.109), (4.110), (4.111) or (4.112).
+    method : {'coulomb', 'linear', 'exponential', 'smooth'} or callable, default 'exponential'
+        Transition model of :data:`FRICTION_MODELS`: Eq. (4.109), (4.110),
+        (4.111) or (4.112); or a callable ``f(slip_speed, mu_s, mu_k, ...)``
+        whose further parameters are taken from `alpha`, `beta`, `sigma`.
     alpha : array_like, optional
         Slope of the linear model (required for 'linear'). [s/rad]
     beta : array_like, optional
@@ -437,23 +465,15 @@ def friction_coefficient(
     >>> friction_coefficient(0.0, 0.4, 0.25, method="exponential", beta=2.0)
     0.4
     """
-    need = {"linear": ("alpha",), "exponential": ("beta",), "smooth": ("beta", "sigma")}
-    if method not in _METHODS:
-        raise ParameterError(
-            f"method must be one of {sorted(_METHODS)}, got {method!r}"
-        )
+    model = FRICTION_MODELS.resolve(method)
     given = {"alpha": alpha, "beta": beta, "sigma": sigma}
-    for name in need.get(method, ()):
-        if given[name] is None:
+    constants = []
+    for name in _constants(model):
+        if given.get(name) is None:
             raise ParameterError(f"method={method!r} needs {name}, which is missing")
-    args = (slip_speed, static_friction_coefficient, kinetic_friction_coefficient)
-    if method == "coulomb":
-        return friction_coefficient_coulomb(*args)
-    if method == "linear":
-        return friction_coefficient_linear(*args, alpha)
-    if method == "exponential":
-        return friction_coefficient_exponential(*args, beta)
-    return friction_coefficient_smooth(*args, beta, sigma)
+        constants.append(given[name])
+    return model(slip_speed, static_friction_coefficient, kinetic_friction_coefficient,
+                 *constants)
 
 
 def clutch_torque_engine_fraction(

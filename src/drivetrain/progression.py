@@ -19,10 +19,12 @@ import warnings
 
 import numpy as np
 
+from drivetrain._registry import Registry
 from drivetrain._validation import check_positive
 from drivetrain.exceptions import ParameterError, RangeWarning
 
 __all__ = [
+    "SPACINGS",
     "equal_dv_ratios",
     "geometric_ratios",
     "geometric_step",
@@ -31,6 +33,7 @@ __all__ = [
     "progressive_ratios",
     "ratios_from_steps",
     "shift_speed_ratios",
+    "spaced_ratios",
     "two_level_ratios",
 ]
 
@@ -454,3 +457,135 @@ def linear_locus_ratios(lowest, highest, number_of_gears, slope):
     if n1.ndim:
         ell = np.broadcast_to(ell, (*n1.shape, n - 1))
     return shift_speed_ratios(n1, nn, n, ell)
+
+
+# -- the spacing methods, one registry -------------------------------------------
+#: Intermediate-gear spacing methods: name → ``f(lowest, highest, number_of_gears,
+#: **options)``. The design workflow, the vehicle-file schema (``[design]
+#: spacing``) and the CLI choices all read this registry; :func:`spaced_ratios`
+#: dispatches through it and also takes a callable ``f(lowest, highest, n)``.
+SPACINGS = Registry("spacing method", field="spacing")
+
+
+@SPACINGS.register("geometric", summary="equal steps, Eq. (4.45)")
+def _geometric(lowest, highest, number_of_gears, **_):
+    return geometric_ratios(lowest, highest, number_of_gears)
+
+
+@SPACINGS.register("progressive", summary="steps shrinking by k, Eq. (4.51)")
+def _progressive(lowest, highest, number_of_gears, progression_factor=0.9, **_):
+    return progressive_ratios(lowest, highest, number_of_gears, progression_factor)
+
+
+@SPACINGS.register("equal_dv", summary="equal speed spans ΔV between gears")
+def _equal_dv(lowest, highest, number_of_gears, **_):
+    return equal_dv_ratios(lowest, highest, number_of_gears)
+
+
+@SPACINGS.register("two_level", summary="landing speeds on two levels (Problem 4.7)")
+def _two_level(lowest, highest, number_of_gears, two_level_speed_ratio=1.1, **_):
+    return two_level_ratios(lowest, highest, number_of_gears, two_level_speed_ratio)
+
+
+@SPACINGS.register("linear_locus", summary="landing speeds on a line (Problem 4.8)")
+def _linear_locus(lowest, highest, number_of_gears, locus_slope=0.1, **_):
+    return linear_locus_ratios(lowest, highest, number_of_gears, locus_slope)
+
+
+@SPACINGS.register("shift_speeds", summary="a given landing-speed pattern (Problem 4.9)")
+def _shift_speeds(lowest, highest, number_of_gears, relative_low_speeds=None, **_):
+    if relative_low_speeds is None:
+        raise ParameterError(
+            "spacing 'shift_speeds' needs relative_low_speeds", "relative_low_speeds",
+            None, "is required with spacing='shift_speeds'")
+    return shift_speed_ratios(lowest, highest, number_of_gears, relative_low_speeds)
+
+
+def spaced_ratios(
+    lowest,
+    highest,
+    number_of_gears,
+    spacing="geometric",
+    progression_factor=0.9,
+    two_level_speed_ratio=1.1,
+    relative_low_speeds=None,
+    locus_slope=0.1,
+):
+    r"""
+    Ratios of all gears between the lowest and highest by a named spacing method.
+
+    Dispatches through :data:`SPACINGS` (sec. 4.3.3 of [1]_: geometric
+    Eq. (4.45), progressive Eq. (4.51), equal ΔV, and the landing-speed
+    methods of Problems 4.7–4.9); a callable ``spacing(lowest, highest,
+    number_of_gears)`` is used as it is, and its ratios are checked.
+
+    Parameters
+    ----------
+    lowest : array_like
+        Lowest-gear ratio :math:`n_1`. [-]
+    highest : array_like
+        Highest-gear ratio :math:`n_N`. [-]
+    number_of_gears : int
+        Number of gears :math:`N`. [-]
+    spacing : str or callable, default 'geometric'
+        A name of :data:`SPACINGS` ('geometric', 'progressive', 'equal_dv',
+        'two_level', 'linear_locus', 'shift_speeds') or ``f(lowest, highest, n)``.
+    progression_factor : float, default 0.9
+        k of 'progressive'. [-]
+    two_level_speed_ratio : float, default 1.1
+        β of 'two_level'. [-]
+    relative_low_speeds : array_like, optional
+        Landing-speed weights of 'shift_speeds' (:math:`N-1` values). [-]
+    locus_slope : float, default 0.1
+        Relative rise t of the landing speed per gear of 'linear_locus'. [-]
+
+    Returns
+    -------
+    ratios : ndarray
+        The :math:`N` ratios along the last axis. [-]
+
+    Raises
+    ------
+    ParameterError
+        If `spacing` is neither a registered name nor a callable, or a
+        callable returns ratios that are not finite, positive and strictly
+        decreasing along a last axis of length :math:`N`.
+
+    Notes
+    -----
+    Geometric spacing, Eq. (4.45): :math:`n_i = n_1 C^{1-i}`,
+    :math:`C = (n_1/n_N)^{1/(N-1)}`.
+
+    References
+    ----------
+    .. [1] M. Mashadi and D. Crolla, "Transmissions," in *Vehicle Powertrain
+       Systems*. Wiley, 2012, ch. 4, sec. 4.3.3.
+
+    Examples
+    --------
+    >>> spaced_ratios(16.0, 1.0, 5)
+    array([16.,  8.,  4.,  2.,  1.])
+    >>> import numpy as np
+    >>> spaced_ratios(16.0, 1.0, 3, spacing=lambda lo, hi, n: np.geomspace(lo, hi, n))
+    array([16.,  4.,  1.])
+    """
+    method = SPACINGS.resolve(spacing)
+    if isinstance(spacing, str):
+        return method(
+            lowest, highest, number_of_gears, progression_factor=progression_factor,
+            two_level_speed_ratio=two_level_speed_ratio,
+            relative_low_speeds=relative_low_speeds, locus_slope=locus_slope)
+    out = np.asarray(method(lowest, highest, number_of_gears), dtype=float)
+    name = getattr(spacing, "__name__", repr(spacing))
+    if out.ndim == 0 or out.shape[-1] != number_of_gears:
+        raise ParameterError(
+            f"spacing {name} must return {number_of_gears} ratios along the last "
+            f"axis, got shape {out.shape}", "spacing", spacing,
+            f"must return {number_of_gears} ratios")
+    if not (np.all(np.isfinite(out)) and np.all(out > 0)
+            and np.all(np.diff(out, axis=-1) < 0)):
+        raise ParameterError(
+            f"spacing {name} must return finite, positive, strictly decreasing "
+            f"ratios, got {out.tolist()}", "spacing", spacing,
+            "must return finite, positive, strictly decreasing ratios")
+    return out

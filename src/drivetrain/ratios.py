@@ -17,6 +17,7 @@ from __future__ import annotations
 import numpy as np
 
 from drivetrain import axle_loads
+from drivetrain._registry import Registry
 from drivetrain._validation import check_fraction, scalar_or_array
 from drivetrain.constants import STANDARD_GRAVITY
 from drivetrain.exceptions import ParameterError
@@ -25,6 +26,7 @@ from drivetrain.units import KPH
 g = STANDARD_GRAVITY
 
 __all__ = [
+    "TOP_GEAR_METHODS",
     "engine_speed_at_power",
     "gradeability_friction_limited",
     "gradeability_torque_limited",
@@ -36,6 +38,7 @@ __all__ = [
     "overdrive_ratio",
     "required_wheel_torque",
     "top_gear_ratio_at_engine_point",
+    "top_gear_ratio_for_target",
     "top_gear_ratio_iterative",
     "top_gear_ratio_power_method",
     "top_speed_in_gear",
@@ -944,3 +947,125 @@ def top_gear_ratio_at_engine_point(
     disc = np.sqrt(q * q / 4.0 + p**3 / 27.0)
     y = np.cbrt(-q / 2.0 + disc) + np.cbrt(-q / 2.0 - disc)
     return scalar_or_array(y + bb / 3.0)
+
+
+# --------------------------------------------------------------------------
+# The top-gear methods for a target top speed, one registry
+# --------------------------------------------------------------------------
+#: Methods that find the top-gear ratio for a target top speed: name →
+#: ``f(target_speed, torque_curve, idle_speed, max_speed, max_power_speed,
+#: max_power, vehicle_mass, wheel_radius, rolling_resistance_coefficient,
+#: aerodynamic_coefficient, driveline_efficiency)``. Read by
+#: :func:`top_gear_ratio_for_target`, the ratio-design workflow, the
+#: vehicle-file schema (``[design] top_gear_method``) and the CLI choices.
+TOP_GEAR_METHODS = Registry("top-gear method", field="top_gear_method")
+
+
+@TOP_GEAR_METHODS.register("power", summary="power balance at the target, Eq. (4.35)")
+def _power_method(target_speed, torque_curve, idle_speed, max_speed, max_power_speed,
+                  max_power, vehicle_mass, wheel_radius, rolling_resistance_coefficient,
+                  aerodynamic_coefficient, driveline_efficiency):
+    # the power curve is searched from a positive speed (an electric motor idles at 0)
+    return top_gear_ratio_power_method(
+        target_speed, torque_curve, np.maximum(idle_speed, 1e-3), max_power_speed,
+        vehicle_mass, wheel_radius, rolling_resistance_coefficient,
+        aerodynamic_coefficient, driveline_efficiency)
+
+
+@TOP_GEAR_METHODS.register("iterative", summary="balance-point iteration, Fig. 4.7")
+def _iterative_method(target_speed, torque_curve, idle_speed, max_speed,
+                      max_power_speed, max_power, vehicle_mass, wheel_radius,
+                      rolling_resistance_coefficient, aerodynamic_coefficient,
+                      driveline_efficiency):
+    return top_gear_ratio_iterative(
+        target_speed, torque_curve, idle_speed, max_speed, max_power_speed, max_power,
+        vehicle_mass, wheel_radius, rolling_resistance_coefficient,
+        aerodynamic_coefficient, driveline_efficiency)
+
+
+def top_gear_ratio_for_target(
+    target_speed,
+    torque_curve,
+    idle_speed,
+    max_speed,
+    max_power_speed,
+    max_power,
+    vehicle_mass,
+    wheel_radius,
+    rolling_resistance_coefficient,
+    aerodynamic_coefficient,
+    driveline_efficiency=1.0,
+    method="power",
+):
+    r"""
+    Highest-gear ratio for a target top speed by a named method.
+
+    Dispatches through :data:`TOP_GEAR_METHODS`: 'power', the power method
+    of Eq. (4.35) in [1]_ (:func:`top_gear_ratio_power_method`, searched from
+    a positive speed), or 'iterative', the procedure of Fig. 4.7
+    (:func:`top_gear_ratio_iterative`); a callable with this function's
+    arguments (without `method`) is used as it is.
+
+    Parameters
+    ----------
+    target_speed : array_like
+        Target top speed :math:`v^*`. [m/s]
+    torque_curve : callable
+        ``torque_curve(speed)`` full-load torque [N·m], broadcasting.
+    idle_speed : array_like
+        Lowest engine speed. [rad/s]
+    max_speed : array_like
+        Highest engine speed. [rad/s]
+    max_power_speed : array_like
+        Speed of maximum power. [rad/s]
+    max_power : array_like
+        Maximum power. [W]
+    vehicle_mass : array_like
+        Vehicle mass. [kg]
+    wheel_radius : array_like
+        Effective tyre radius. [m]
+    rolling_resistance_coefficient : array_like
+        :math:`f_R`. [-]
+    aerodynamic_coefficient : array_like
+        Lumped :math:`c`. [kg/m]
+    driveline_efficiency : array_like, default 1
+        :math:`\eta_d`. [-]
+    method : {'power', 'iterative'} or callable, default 'power'
+        A name of :data:`TOP_GEAR_METHODS` or a callable.
+
+    Returns
+    -------
+    ratio : float or ndarray
+        Overall top-gear ratio :math:`n_H`. [-]
+
+    Raises
+    ------
+    ParameterError
+        If `method` is neither a registered name nor a callable.
+
+    Notes
+    -----
+    Power method: :math:`P^* = F_R(v^*) v^*/\eta_d` on the full-load power
+    curve below the maximum-power speed gives :math:`\omega^*`, and
+    :math:`n_H = r_w\omega^*/v^*`, Eqs. (4.32), (4.35).
+
+    References
+    ----------
+    .. [1] M. Mashadi and D. Crolla, "Transmissions," in *Vehicle Powertrain
+       Systems*. Chichester, U.K.: Wiley, 2012, ch. 4, sec. 4.3.2.
+
+    Examples
+    --------
+    Example 4.3.3 (180 km/h target, book n_H ≈ 3.13):
+
+    >>> from drivetrain.engine import polynomial_torque, polynomial_coefficients_from_rpm
+    >>> c = polynomial_coefficients_from_rpm([-4.45e-6, 0.0317, 55.24])
+    >>> n = top_gear_ratio_for_target(50.0, lambda w: polynomial_torque(w, c),
+    ...     104.72, 628.3, 576.08, 55.0e3, 1000, 0.3, 0.02, 0.35)
+    >>> round(n, 2)
+    3.13
+    """
+    fn = TOP_GEAR_METHODS.resolve(method, "method")
+    return fn(target_speed, torque_curve, idle_speed, max_speed, max_power_speed,
+              max_power, vehicle_mass, wheel_radius, rolling_resistance_coefficient,
+              aerodynamic_coefficient, driveline_efficiency)

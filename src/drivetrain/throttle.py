@@ -56,11 +56,11 @@ import math
 
 import numpy as np
 
+from drivetrain._registry import Registry
 from drivetrain._validation import (
     as_float_array,
     check_fraction,
     check_positive,
-    lookup,
     scalar_or_array,
 )
 
@@ -75,18 +75,12 @@ __all__ = [
 DEFAULT_PROGRESSION_SPEED = 230.0
 
 
-def _linear(t_wot, theta, speed, w_p):
-    return theta * t_wot
-
-
-def _progressive(t_wot, theta, speed, w_p):
-    w = np.maximum(np.abs(speed), 1e-9)
-    x = w_p / w
-    return t_wot * (-np.expm1(-theta * x)) / (-np.expm1(-x))
-
-
-#: Part-throttle models by name.
-PART_THROTTLE_MODELS = {"linear": _linear, "progressive": _progressive}
+#: Part-throttle models: name → ``f(full_throttle_torque, throttle, speed,
+#: progression_speed)`` (broadcasting). Each registered model carries a
+#: ``scalar`` attribute, the same law for Python floats (no array overhead, for
+#: ODE right-hand sides). Read by :func:`part_throttle_torque`, the engagement
+#: workflow and the launch-file schema (``[launch] part_throttle_model``).
+PART_THROTTLE_MODELS = Registry("part-throttle model", field="part_throttle_model")
 
 
 def _linear_scalar(t_wot, theta, speed, w_p):
@@ -98,8 +92,24 @@ def _progressive_scalar(t_wot, theta, speed, w_p):
     return t_wot * math.expm1(-theta * x) / math.expm1(-x)
 
 
-#: The same models for Python floats (no array overhead), for ODE right-hand sides.
-PART_THROTTLE_SCALAR = {"linear": _linear_scalar, "progressive": _progressive_scalar}
+@PART_THROTTLE_MODELS.register(
+    "progressive", summary="T = T_WOT (1 - exp(-θ ω_p/ω)) / (1 - exp(-ω_p/ω))")
+def _progressive(t_wot, theta, speed, w_p):
+    w = np.maximum(np.abs(speed), 1e-9)
+    x = w_p / w
+    return t_wot * (-np.expm1(-theta * x)) / (-np.expm1(-x))
+
+
+@PART_THROTTLE_MODELS.register("linear", summary="T = θ T_WOT")
+def _linear(t_wot, theta, speed, w_p):
+    return theta * t_wot
+
+
+_linear.scalar = _linear_scalar
+_progressive.scalar = _progressive_scalar
+
+#: The registered models for Python floats, by name (from the registry).
+PART_THROTTLE_SCALAR = {e.name: e.obj.scalar for e in PART_THROTTLE_MODELS.entries()}
 
 
 def part_throttle_torque(
@@ -123,8 +133,9 @@ def part_throttle_torque(
         Throttle opening θ in [0, 1]. [-]
     speed : array_like
         Engine speed ω. [rad/s]
-    method : {'progressive', 'linear'}, default 'progressive'
-        Part-throttle model.
+    method : {'progressive', 'linear'} or callable, default 'progressive'
+        Part-throttle model of :data:`PART_THROTTLE_MODELS`, or a callable
+        ``f(full_throttle_torque, throttle, speed, progression_speed)``.
     progression_speed : array_like, default 230
         :math:`\omega_p` of the 'progressive' model. [rad/s]
 
@@ -158,7 +169,7 @@ def part_throttle_torque(
     >>> part_throttle_torque(100.0, 1.0, 300.0)
     100.0
     """
-    model = lookup(PART_THROTTLE_MODELS, method, "method")
+    model = PART_THROTTLE_MODELS.resolve(method, "method")
     theta = check_fraction(throttle, "throttle")
     w_p = check_positive(progression_speed, "progression_speed")
     t_wot = as_float_array(full_throttle_torque, "full_throttle_torque")

@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from drivetrain._registry import Registry
 from drivetrain._validation import as_float_array, check_positive
 from drivetrain.exceptions import ParameterError
 from drivetrain.gear_teeth import maximum_gear_teeth
@@ -435,3 +436,14 @@ def _reason(s, ok, best, targets, tol, centre, c_min, c_max, layshaft, lay):
         f"distances {1e3 * c.min():.4g}–{1e3 * c.max():.4g} mm with the module "
         f"series, none within [{1e3 * c_min:.4g}, {1e3 * c_max:.4g}] mm"
     )
+
+
+#: Box layouts and their tooth searches (Fig. 4.22): name → search function
+#: with the arguments of :func:`transaxle_tooth_search`. Read by the
+#: tooth-number workflow, the box-file schema (``[box] layout``) and the design
+#: report.
+LAYOUTS = Registry("box layout", field="layout")
+LAYOUTS.register("layshaft", layshaft_tooth_search,
+                 summary="constant input pair and one pair per gear on a layshaft")
+LAYOUTS.register("transaxle", transaxle_tooth_search,
+                 summary="two shafts, one pair per gear")

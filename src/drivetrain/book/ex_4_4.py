@@ -109,7 +109,7 @@ def _example_4_4_1():
                           pressure_angle=20 * DEG, helix_angle=25 * DEG,
                           modules=(1 * MM,), min_teeth=int(lim), max_teeth=80,
                           max_ratio_error=0.0, max_candidates=5).run()
-    b = d.result.best
+    b = d.results.best
     out.append(ExampleRecord(
         "4.4.1", "exhaustive search: smallest tooth sum for ratio 4 exactly",
         b.tooth_sum, None, "teeth",
@@ -186,7 +186,7 @@ def _problem_4_16():
                               min_teeth=12, max_teeth=200,
                               min_centre_distance=100 * MM + 1e-9,
                               max_ratio_error=0.0, max_candidates=3).run()
-        c = d.result.best
+        c = d.results.best
         (p0, g0), (p1, g1) = c.pairs
         out.append(ExampleRecord(
             "P4.16", f"option {label}: centre distance", c.centre_distance / MM, None,

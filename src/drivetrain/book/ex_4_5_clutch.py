@@ -138,7 +138,7 @@ def _spring_records(label, spring):
 
 def _ex_4_5_7_and_8():
     system = example_4_5_8_system()
-    r = ClutchStudy(system, release_time=EX_4_5_8_RELEASE_TIME).run().result
+    r = ClutchStudy(system, release_time=EX_4_5_8_RELEASE_TIME).run().results
     cal = "calibrated stand-in (reproduced by construction): "
     gain = 1.0 / (r.linkage_ratio * r.plate_gain)
     return [

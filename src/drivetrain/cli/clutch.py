@@ -22,7 +22,7 @@ from drivetrain.io.clutch import clutch_to_dict, default_clutch, load_clutch
 def command(clutch_file, output, as_json):
     """Study a dry clutch (built-in Example 4.5.8 clutch if no file is given)."""
     inputs = load_clutch(clutch_file) if clutch_file else default_clutch()
-    result = inputs.study().run().result
+    result = inputs.study().run().results
     html = None
     if output:
         from drivetrain.report.clutch import clutch_system_section

@@ -2,84 +2,38 @@
 
 from __future__ import annotations
 
-import math
-
 import click
 
 from drivetrain.cli._common import dumps, print_table, write_atomic
 from drivetrain.exceptions import InfeasibleDesignError
+from drivetrain.progression import SPACINGS
 
 DEFAULT_REPORT = "drivetrain-report.html"
 
 
-def run_design(path=None):
-    """Load inputs (or the default vehicle) and run the ratio design.
+def run_design(path=None, full=True, spacing=None):
+    """Load inputs (or the default vehicle) and run the design project.
 
-    Returns ``(inputs, file_dict, source, design_result, adhesion_study, need)``.
+    Returns ``(inputs, project)``: the file's inputs and the
+    :class:`~drivetrain.workflows.project.DesignProjectResult` bundle (with
+    ``full=False`` only the ratio design, gearbox need and adhesion studies).
+    `spacing` overrides the file's ``[design] spacing``.
     """
-    from drivetrain.io.vehicle import (
-        default_inputs,
-        design_from_inputs,
-        inputs_to_dict,
-        load_design,
-    )
-    from drivetrain.workflows.ratio_design import (
-        adhesion_study,
-        gearbox_need,
-    )
+    from dataclasses import replace
+
+    from drivetrain.io.vehicle import default_inputs, load_design, project_from_inputs
 
     inputs = default_inputs() if path is None else load_design(path)
+    if spacing is not None:
+        inputs = replace(inputs, design={**inputs.design, "spacing": spacing})
     source = (
         "built-in default vehicle (Example 4.3.1/4.3.3)" if path is None else str(path)
     )
+    project = project_from_inputs(inputs, source, full=full)
     try:
-        design = design_from_inputs(inputs, source).run()
+        return inputs, project.run().results
     except InfeasibleDesignError as exc:
         raise InfeasibleDesignError(f"{source}: {exc}") from None
-    study = adhesion_study(inputs.vehicle, inputs.engine.max_torque)
-    need = gearbox_need(
-        inputs.vehicle,
-        inputs.engine,
-        final_drive_ratio=design.results.final_drive_ratio,
-    )
-    return inputs, inputs_to_dict(inputs), source, design.results, study, need
-
-
-def build_report(inputs, file_dict, source, result, study, need) -> str:
-    """The whole HTML report as a string (nothing is written here)."""
-    from drivetrain.report import design as rdesign
-    from drivetrain.report.clutch import clutch_section
-    from drivetrain.report.gears import tooth_section
-    from drivetrain.report.html import render
-    from drivetrain.report.performance import performance_section
-
-    sections = [rdesign.inputs_section(file_dict, source), rdesign.need_section(need)]
-    sections += rdesign.ratio_sections(result, study)
-    # full-throttle performance with the designed ratios (sec. 4.3.4)
-    sections.append(
-        performance_section(
-            inputs.vehicle, inputs.engine, result.gearbox(), inputs.road
-        )
-    )
-    # tooth numbers for the designed gearbox ratios (sec. 4.4): transaxle for a
-    # front-wheel drive, layshaft box otherwise
-    layout = "transaxle" if inputs.vehicle.drive == "fwd" else "layshaft"
-    gear_ratios = [float(x) for x in result.gearbox_ratios]
-    # a transaxle makes each ratio in one pair on one tooth sum: allow up to 80
-    # teeth (enough for the ~4.4:1 first gear of the default car on a 14-tooth
-    # pinion with every gear within 2 %); interference limits Eq. 4.81 still apply
-    max_teeth = 80 if layout == "transaxle" else 60
-    max_teeth = max(max_teeth, math.ceil(14 * max(gear_ratios) * 1.02) + 1)
-    sections.append(tooth_section(gear_ratios, layout=layout, max_teeth=max_teeth))
-    # a single-plate dry clutch sized for the engine's maximum torque (sec. 4.5.2)
-    sections.append(clutch_section(inputs.engine.max_torque, figures=False))
-    name = inputs.vehicle.name or "vehicle"
-    return render(
-        f"drivetrain design — {name}",
-        sections,
-        subtitle="Gear-ratio design after Mashadi & Crolla, Vehicle "
-        "Powertrain Systems (2012), ch. 4. All equations cited by number.",
-    )
 
 
 def _summary(result):
@@ -138,14 +92,18 @@ def _summary(result):
     type=click.Path(dir_okay=False),
     help="Also write the inputs back as a TOML design file (round trip).",
 )
-def command(vehicle_file, output, as_json, no_report, save_inputs):
+@click.option(
+    "--spacing",
+    type=click.Choice(SPACINGS.names()),
+    default=None,
+    help="Intermediate-gear spacing method (overrides the file's [design] spacing).",
+)
+def command(vehicle_file, output, as_json, no_report, save_inputs, spacing):
     """Design the gear ratios of VEHICLE_FILE (default: the chapter's car)."""
-    inputs, file_dict, source, result, study, need = run_design(vehicle_file)
-    html = (
-        None
-        if no_report
-        else build_report(inputs, file_dict, source, result, study, need)
-    )
+    from drivetrain.report.design import design_report
+
+    inputs, project = run_design(vehicle_file, full=not no_report, spacing=spacing)
+    html = None if no_report else design_report(project)
     # everything is computed before anything is written
     if save_inputs:
         from drivetrain.io.vehicle import dumps_toml
@@ -155,9 +113,15 @@ def command(vehicle_file, output, as_json, no_report, save_inputs):
         write_atomic(output, html)
     if as_json:
         click.echo(
-            dumps({"inputs": file_dict, "source": source, "ratio_design": result})
+            dumps(
+                {
+                    "inputs": project.inputs,
+                    "source": project.source,
+                    "ratio_design": project.ratio_design,
+                }
+            )
         )
     else:
-        _summary(result)
+        _summary(project.ratio_design)
         if html is not None:
             click.echo(f"report written to {output}")

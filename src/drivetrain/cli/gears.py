@@ -62,7 +62,7 @@ def command(box_file, as_json, tables):
         _tables(as_json)
         return
     design = load_box(box_file) if box_file else box_from_dict(DEFAULT_BOX, "default")
-    result = design.run().result
+    result = design.run().results
     if as_json:
         click.echo(dumps(result))
         return

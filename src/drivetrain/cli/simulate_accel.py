@@ -19,15 +19,17 @@ DEFAULT_SOURCE = "built-in default vehicle (Example 4.3.1/4.3.3)"
 
 
 def load_inputs(path=None):
-    """Inputs and gearbox: ``(inputs, gearbox, source)``."""
+    """Inputs and gearbox: ``(inputs, gearbox, source)``.
+
+    The gearbox is the file's ``[gearbox]`` table, or the ratios its
+    ``[design]`` table designs (:func:`~drivetrain.workflows.project.gearbox_or_design`).
+    """
     from drivetrain.io.vehicle import default_inputs, load_design
-    from drivetrain.workflows.ratio_design import GearRatioDesign
+    from drivetrain.workflows.project import gearbox_or_design
 
     inputs = default_inputs() if path is None else load_design(path)
-    gearbox = inputs.gearbox
-    if gearbox is None:
-        gearbox = GearRatioDesign(inputs.vehicle, inputs.engine, inputs.road,
-                                  **inputs.design).run().results.gearbox()
+    gearbox = gearbox_or_design(inputs.vehicle, inputs.engine, inputs.road,
+                                inputs.gearbox, inputs.design)
     return inputs, gearbox, DEFAULT_SOURCE if path is None else str(path)
 
 
@@ -46,45 +48,30 @@ def _shift(text):
 
 
 def _sweep(inputs, gearbox, n, seed, options, as_json):
-    import numpy as np
     from rich.progress import Progress
 
     from drivetrain.exceptions import ParameterError
     from drivetrain.units import KPH
-    from drivetrain.workflows.performance import PerformanceStudy
+    from drivetrain.workflows.project import performance_sweep
 
     if n < 1:
         raise ParameterError(f"--sweep must be >= 1, got {n}")
-    rng = np.random.default_rng(seed)
-    base = gearbox.overall_ratios
-    g = base.size
-    lo = base[0] * rng.uniform(0.8, 1.2, n)
-    hi = base[-1] * rng.uniform(0.85, 1.15, n)
-    ratios = np.geomspace(lo, hi, g).T if g > 1 else lo[:, None]
     with Progress(transient=True) as bar:
         task = bar.add_task(f"{n} designs", total=n)
-        res = PerformanceStudy.batch(
-            inputs.vehicle, inputs.engine, ratios, inputs.road,
+        sweep = performance_sweep(
+            inputs.vehicle, inputs.engine, gearbox, inputs.road, n, seed,
             progress=lambda done, total: bar.update(task, completed=done), **options)
-    t = np.where(res.reached_100, res.time_0_100, np.inf)
-    best = int(np.argmin(t))
-    summary = {
-        "designs": n, "feasible": int(res.feasible.sum()),
-        "reached_100": int(res.reached_100.sum()),
-        "best_overall_ratios": ratios[best].tolist(),
-        "best_time_0_100_s": float(t[best]) if np.isfinite(t[best]) else None,
-        "median_time_0_100_s": (float(np.median(t[np.isfinite(t)]))
-                                if np.isfinite(t).any() else None),
-    }
     if as_json:
-        click.echo(dumps({"sweep": summary, "results": res.to_dict()}))
+        click.echo(dumps(sweep))
         return
+    summary, res, best = sweep.summary(), sweep.batch, sweep.best
     click.echo(f"{n} geometric designs around the file's ratios: "
                f"{summary['feasible']} feasible, {summary['reached_100']} reach "
                f"100 km/h")
     if summary["best_time_0_100_s"] is not None:
         click.echo(f"best 0–100 km/h {summary['best_time_0_100_s']:.2f} s with "
-                   f"overall ratios {', '.join(f'{x:.2f}' for x in ratios[best])}; "
+                   f"overall ratios "
+                   f"{', '.join(f'{x:.2f}' for x in sweep.overall_ratios[best])}; "
                    f"median {summary['median_time_0_100_s']:.2f} s; best 400 m "
                    f"{res.time_400m[best]:.2f} s at "
                    f"{res.exit_speed_400m[best] / KPH:.1f} km/h")
@@ -110,7 +97,7 @@ def command(vehicle_file, as_json, shift, shift_time, launch_rpm, report_path, s
             seed):
     """Full-throttle 0–100 km/h, 80–120 km/h, 400 m of VEHICLE_FILE."""
     from drivetrain.units import RPM
-    from drivetrain.workflows.performance import PerformanceStudy
+    from drivetrain.workflows.project import performance_run
 
     inputs, gearbox, source = load_inputs(vehicle_file)
     options = dict(shift=_shift(shift), shift_time=shift_time,
@@ -118,17 +105,15 @@ def command(vehicle_file, as_json, shift, shift_time, launch_rpm, report_path, s
     if sweep is not None:
         _sweep(inputs, gearbox, sweep, seed, options, as_json)
         return
-    study = PerformanceStudy(inputs.vehicle, inputs.engine, gearbox, inputs.road,
-                             **options).run()
-    result = study.results
+    run = performance_run(inputs.vehicle, inputs.engine, gearbox, inputs.road,
+                          **options)
+    result = run.results
     html = None
     if report_path:
         from drivetrain.report.html import render
         from drivetrain.report.performance import performance_section
 
-        html = render("drivetrain simulate accel",
-                      [performance_section(inputs.vehicle, inputs.engine, gearbox,
-                                           inputs.road, **options)],
+        html = render("drivetrain simulate accel", [performance_section(run)],
                       subtitle=f"{inputs.vehicle.name or 'vehicle'} — {source}")
     if as_json:
         click.echo(dumps({"source": source, **result.to_dict()}))

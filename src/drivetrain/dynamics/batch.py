@@ -31,9 +31,11 @@ References
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import ClassVar
 
 import numpy as np
 
+from drivetrain._results import Result
 from drivetrain._validation import check_positive
 from drivetrain.dynamics.clutch_engagement import (
     ClutchBreakaway,
@@ -86,9 +88,12 @@ def _stack(d, n):
     return out
 
 
-@dataclass(frozen=True)
-class BatchEngagementSolution:
+@dataclass(frozen=True, repr=False)
+class BatchEngagementSolution(Result):
     """Result of :func:`simulate_engagement_batch`, one entry per scenario.
+
+    ``to_dataframe()`` gives one row per scenario (the per-scenario scalars;
+    the states stay in ``state``, ``initial_state`` and ``lockup_state``).
 
     Attributes
     ----------
@@ -140,6 +145,11 @@ class BatchEngagementSolution:
     switches: np.ndarray
     events: np.ndarray
     steps: int
+
+    TABLE_FIELDS: ClassVar[tuple] = (
+        "time", "mode", "stopped_by", "lockup_time", "lockup_shock", "stall_time",
+        "peak_jerk", "min_clutch_speed", "switches", "events")
+    REPR_FIELDS: ClassVar[tuple] = ("time", "steps")
 
     @property
     def locked(self):

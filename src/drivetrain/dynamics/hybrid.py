@@ -16,10 +16,12 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import ClassVar
 
 import numpy as np
 from scipy.integrate import solve_ivp
 
+from drivetrain._results import Result
 from drivetrain.exceptions import ParameterError, SimulationError
 
 
@@ -82,9 +84,12 @@ class Segment:
     nfev: int
 
 
-@dataclass(frozen=True)
-class HybridSolution:
+@dataclass(frozen=True, repr=False)
+class HybridSolution(Result):
     """Concatenated result of :func:`simulate_hybrid`.
+
+    ``to_dataframe()`` gives one row per sample: ``t``, ``mode`` and the
+    states ``y_1 … y_m``.
 
     Attributes
     ----------
@@ -112,6 +117,14 @@ class HybridSolution:
     segments: tuple = field(repr=False)
     stopped_by: str | None
     nfev: int
+
+    REPR_FIELDS: ClassVar[tuple] = ("t", "y", "events", "stopped_by", "nfev")
+    TABLE_FIELDS: ClassVar[tuple] = ("t", "mode", "y")
+
+    def _table_columns(self) -> dict:
+        cols = {"t": self.t, "mode": list(self.mode)}
+        cols.update({f"y_{i + 1}": row for i, row in enumerate(np.atleast_2d(self.y))})
+        return cols
 
     def count(self, name):
         """Number of recorded events called `name`."""

@@ -39,14 +39,18 @@ from drivetrain.components.gear_train import (
     builtin_train,
 )
 from drivetrain.io._base import Schema, build, load_file, validate
+from drivetrain.tooth_search import LAYOUTS
 from drivetrain.units import DEG, MM
 from drivetrain.workflows.tooth_design import MODULE_SERIES, ToothNumberDesign
+
+#: ``[box] layout`` choices, read from the layout registry.
+LayoutName = Literal[LAYOUTS.names()]
 
 
 class BoxSchema(Schema):
     """``[box]``: a manual box whose tooth numbers are searched."""
 
-    layout: Literal["layshaft", "transaxle"] = "layshaft"
+    layout: LayoutName = "layshaft"
     gear_ratios: list[float] = Field(min_length=1)
     pressure_angle_deg: float = Field(20.0, gt=0, lt=45)
     helix_angle_deg: float = Field(0.0, ge=0, lt=60)

@@ -53,9 +53,12 @@ from pydantic import Field, model_validator
 from drivetrain.exceptions import InputFileError, ParameterError
 from drivetrain.io._base import Schema, load_file, loads, validate
 from drivetrain.io.vehicle import EngineSchema, VehicleSchema, _engine, _vehicle
+from drivetrain.throttle import PART_THROTTLE_MODELS
 from drivetrain.units import DEG, KPH, RPM
 
 Number = float
+#: ``[launch] part_throttle_model`` choices, read from the model registry.
+PartThrottleModel = Literal[PART_THROTTLE_MODELS.names()]
 
 
 class DrivelineSchema(Schema):
@@ -110,7 +113,7 @@ class LaunchSchema(Schema):
     initial_throttle_percent: Number = Field(0.0, ge=0, le=100)
     throttle_rate_per_s: Number = Field(3.0, gt=0)
     throttle_lead_time_s: Number = Field(0.5, ge=0)
-    part_throttle_model: Literal["progressive", "linear"] = "progressive"
+    part_throttle_model: PartThrottleModel = "progressive"
     progression_speed_rad_per_s: Number | None = Field(None, gt=0)
     stall_speed_rpm: Number = Field(400.0, ge=0)
     thermal_mass_J_per_K: Number = Field(2300.0, gt=0)

@@ -44,9 +44,16 @@ from pydantic import Field, model_validator
 from drivetrain.components import ElectricMotor, Engine, Gearbox, Road, Vehicle
 from drivetrain.exceptions import InputFileError
 from drivetrain.io._base import Schema, build, load_file, loads, validate
+from drivetrain.progression import SPACINGS
+from drivetrain.ratios import TOP_GEAR_METHODS
 from drivetrain.units import DEG, KPH, RPM
+from drivetrain.workflows.ratio_design import TOP_GEAR_RULES
 
 Number = float
+#: The model choices of ``[design]``, read from their registries.
+SpacingName = Literal[SPACINGS.names()]
+TopGearRule = Literal[TOP_GEAR_RULES.names()]
+TopGearMethod = Literal[TOP_GEAR_METHODS.names()]
 
 
 class VehicleSchema(Schema):
@@ -135,22 +142,15 @@ class RoadSchema(Schema):
 
 class DesignSchema(Schema):
     number_of_gears: int = Field(5, strict=True)
-    spacing: Literal[
-        "geometric",
-        "progressive",
-        "equal_dv",
-        "two_level",
-        "linear_locus",
-        "shift_speeds",
-    ] = "geometric"
+    spacing: SpacingName = "geometric"
     progression_factor: Number = 0.9
     two_level_speed_ratio: Number = 1.1
     relative_low_speeds: list[Number] | None = None
     locus_slope: Number = 0.1
-    top_gear: Literal["max_speed", "target_speed", "engine_speed"] = "max_speed"
+    top_gear: TopGearRule = "max_speed"
     target_top_speed_kph: Number | None = None
     top_engine_speed_factor: Number = 1.1
-    top_gear_method: Literal["power", "iterative"] = "power"
+    top_gear_method: TopGearMethod = "power"
     overdrive: Number = 0.0
     lowest_gear_margin: Number = 0.0
     final_drive_ratio: Number | None = None
@@ -374,26 +374,56 @@ def inputs_from_dict(data: dict, source: str = "<input>") -> DesignInputs:
     )
 
 
-def design_from_inputs(inputs: DesignInputs, source: str = "<input>"):
-    """Build the :class:`GearRatioDesign` of a design file; errors name the file key."""
-    from drivetrain.workflows.ratio_design import GearRatioDesign
-
-    d = inputs.design
+def _design_keys(d: dict) -> dict:
+    """Design option → (file key, file value), for errors in the file's terms."""
     ts = d.get("target_top_speed")
     keys = {name: (name, d.get(name)) for name in d}
     keys["target_top_speed"] = (
         "target_top_speed_kph",
         None if ts is None else ts / KPH,
     )
+    return keys
+
+
+def design_from_inputs(inputs: DesignInputs, source: str = "<input>"):
+    """Build the :class:`GearRatioDesign` of a design file; errors name the file key."""
+    from drivetrain.workflows.ratio_design import GearRatioDesign
+
+    d = inputs.design
     return build(
         GearRatioDesign,
         source,
         "design",
-        keys,
+        _design_keys(d),
         vehicle=inputs.vehicle,
         engine=inputs.engine,
         road=inputs.road,
         **d,
+    )
+
+
+def project_from_inputs(inputs: DesignInputs, source: str = "<input>",
+                        full: bool = True):
+    """Build the :class:`~drivetrain.workflows.project.DesignProject` of a design file.
+
+    The file's tables are echoed into the project's result; errors name the
+    file key.
+    """
+    from functools import partial
+
+    from drivetrain.workflows.project import DesignProject
+
+    project = partial(DesignProject, source=source, inputs=inputs_to_dict(inputs),
+                      full=full)
+    return build(
+        project,
+        source,
+        "design",
+        _design_keys(inputs.design),
+        vehicle=inputs.vehicle,
+        engine=inputs.engine,
+        road=inputs.road,
+        design=inputs.design,
     )
 
 

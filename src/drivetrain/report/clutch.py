@@ -7,46 +7,26 @@ import numpy as np
 from drivetrain.report.html import Section
 from drivetrain.report.html import fmt as _f
 from drivetrain.units import KGF, MM
-from drivetrain.workflows.clutch_design import ClutchSizing, ClutchStudyResult
+from drivetrain.workflows.clutch_design import ClutchSizingResult, ClutchStudyResult
 
 
-def clutch_section(
-    engine_max_torque,
-    friction_coefficient=0.3,
-    static_friction_coefficient=0.4,
-    service_factor=1.3,
-    max_pressure=0.25e6,
-    max_outer_radius=0.15,
-    inner_radius_rule="min_pressure",
-    figures=True,
-) -> Section:
-    """Section sizing a single-plate dry clutch for an engine's maximum torque.
+def clutch_section(sizing: ClutchSizingResult, figures=True) -> Section:
+    """Section on a single-plate dry clutch sized for an engine's maximum torque.
 
     Parameters
     ----------
-    engine_max_torque : float
-        Engine maximum torque [N·m].
-    friction_coefficient, static_friction_coefficient : float
-        Kinetic and static lining coefficients [-] (0.3 is the chapter's
-        typical kinetic value).
-    service_factor : float
-        Margin on the engine torque [-].
-    max_pressure : float
-        Allowed peak lining pressure [Pa].
-    max_outer_radius : float
-        Housing limit on the lining outer radius [m].
-    inner_radius_rule : {'min_pressure', 'max_torque'}
-        r_i = r_o/2 (Eq. 4.132) or r_o/√3.
+    sizing : ClutchSizingResult
+        The sized plate with its design data (:class:`ClutchSizing`); an
+        infeasible sizing (pressure limit not met within the size limit) gives
+        a section that says so, with the numbers.
     figures : bool
         Add the torque-against-radius-ratio figures (Figs 4.36, 4.37).
-
-    An infeasible request (pressure limit not met within the size limit)
-    gives a section that says so, with the numbers, instead of raising.
     """
-    sizing = ClutchSizing(engine_max_torque, friction_coefficient,
-                          static_friction_coefficient, service_factor, max_pressure,
-                          max_outer_radius, inner_radius_rule).run()
-    r = sizing.result
+    r = sizing
+    friction_coefficient = r.friction_coefficient
+    static_friction_coefficient = r.static_friction_coefficient
+    service_factor, max_pressure = r.service_factor, r.max_pressure
+    engine_max_torque = r.engine_max_torque
     sec = Section("Clutch sizing")
     sec.text(
         f"Single-plate dry clutch (two faces) for an engine maximum torque of "

@@ -139,3 +139,35 @@ def ratio_sections(result, study) -> list[Section]:
         rplots.plot_gradeability(study), "Gradeability against μp (Fig. 4.5)"
     )
     return [summary, table, diagrams, adhesion]
+
+
+def design_report(project) -> str:
+    """The whole HTML report of ``drivetrain design`` as a string (nothing written).
+
+    Parameters
+    ----------
+    project : DesignProjectResult
+        The bundle of :class:`~drivetrain.workflows.project.DesignProject`
+        (run with ``full=True``); this function only formats it.
+    """
+    from drivetrain.report.clutch import clutch_section
+    from drivetrain.report.gears import tooth_section
+    from drivetrain.report.html import render
+    from drivetrain.report.performance import performance_section
+
+    p = project
+    sections = [inputs_section(p.inputs, p.source), need_section(p.gearbox_need)]
+    sections += ratio_sections(p.ratio_design, p.adhesion)
+    if p.performance is not None:  # full-throttle performance (sec. 4.3.4)
+        sections.append(performance_section(p.performance))
+    if p.tooth_numbers is not None:  # tooth numbers (sec. 4.4)
+        sections.append(tooth_section(p.tooth_numbers))
+    if p.clutch_sizing is not None:  # a single-plate dry clutch (sec. 4.5.2)
+        sections.append(clutch_section(p.clutch_sizing, figures=False))
+    name = p.vehicle_name or "vehicle"
+    return render(
+        f"drivetrain design — {name}",
+        sections,
+        subtitle="Gear-ratio design after Mashadi & Crolla, Vehicle "
+        "Powertrain Systems (2012), ch. 4. All equations cited by number.",
+    )

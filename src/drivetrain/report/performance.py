@@ -6,7 +6,6 @@ import numpy as np
 
 from drivetrain.report.html import Section
 from drivetrain.units import DEG, KPH
-from drivetrain.workflows.performance import PerformanceStudy
 
 
 def _s(x, digits=2):
@@ -59,24 +58,26 @@ GEAR_COLUMNS = ["gear", "overall ratio", "upshift at [km/h]", "top speed [km/h]"
                 "gradeability [°]", "80–120 km/h [s]"]
 
 
-def performance_section(vehicle, engine, gearbox, road=None, **options) -> Section:
+def performance_section(run) -> Section:
     """Section with the acceleration measures, per-gear table and plots.
 
-    `options` go to :class:`~drivetrain.workflows.performance.PerformanceStudy`
-    (shift rule, shift time, launch speed, targets).
+    Parameters
+    ----------
+    run : PerformanceRun
+        A performance study's result with its settings
+        (:func:`drivetrain.workflows.project.performance_run`).
     """
     from drivetrain.plotting.performance import plot_acceleration, plot_traction_path
 
-    study = PerformanceStudy(vehicle, engine, gearbox, road, **options).run()
-    r = study.results
+    r = run.results
     sec = Section("Full-throttle performance (sec. 4.3.4)")
-    shift = study.shift if isinstance(study.shift, str) else (
-        f"{study.shift * 60 / (2 * np.pi):.0f} rpm")
+    shift = run.shift if isinstance(run.shift, str) else (
+        f"{run.shift * 60 / (2 * np.pi):.0f} rpm")
     sec.text(
         f"Standing start at full throttle: the clutch slips with the engine held at "
-        f"{study.launch_speed * 60 / (2 * np.pi):.0f} rpm until it locks in first "
+        f"{run.launch_speed * 60 / (2 * np.pi):.0f} rpm until it locks in first "
         f"gear, upshifts at {shift} with the torque interrupted for "
-        f"{study.shift_time:.2f} s (the vehicle coasts), tractive force capped by "
+        f"{run.shift_time:.2f} s (the vehicle coasts), tractive force capped by "
         f"the adhesion limit of the driven axle with load transfer (Eqs. 4.19–4.20) "
         f"and rotating inertias reflected to the wheels. The passing test follows "
         f"Example 4.3.9 (lowest gear that reaches the upper speed within the "

@@ -22,12 +22,13 @@ The chapter's built-in clutches are here too, with their stand-ins:
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass
 from typing import ClassVar
 
 import numpy as np
 
 from drivetrain import clutch, clutch_linkage
+from drivetrain._results import Result, deprecated_result_alias
 from drivetrain.components.clutch import (
     ClutchActuation,
     ClutchSystem,
@@ -103,8 +104,8 @@ def example_4_5_8_system() -> ClutchSystem:
 # ---------------------------------------------------------------------------
 # sizing for an engine
 # ---------------------------------------------------------------------------
-@dataclass(frozen=True)
-class ClutchSizingResult:
+@dataclass(frozen=True, repr=False)
+class ClutchSizingResult(Result):
     """Plate sized by :class:`ClutchSizing`; SI units.
 
     Attributes
@@ -127,6 +128,16 @@ class ClutchSizingResult:
         False if the pressure limit cannot be met within the size limit.
     reason : str
         Why not ('' if feasible).
+    friction_coefficient, static_friction_coefficient : float or None
+        Lining coefficients the plate was sized with. [-]
+    service_factor : float or None
+        Margin on the engine torque. [-]
+    max_pressure : float or None
+        Allowed lining pressure. [Pa]
+    max_outer_radius : float or None
+        Housing limit on the outer radius. [m]
+    inner_radius_rule : str or None
+        Radius-ratio rule ('min_pressure' or 'max_torque').
     """
 
     engine_max_torque: float
@@ -142,10 +153,21 @@ class ClutchSizingResult:
     torque_ratio: float
     feasible: bool
     reason: str
+    friction_coefficient: float | None = None
+    static_friction_coefficient: float | None = None
+    service_factor: float | None = None
+    max_pressure: float | None = None
+    max_outer_radius: float | None = None
+    inner_radius_rule: str | None = None
 
-    def to_dict(self) -> dict:
-        """JSON-ready dict (SI)."""
-        return asdict(self)
+    REPR_FIELDS: ClassVar[tuple] = (
+        "design_torque", "outer_radius", "inner_radius", "clamp_force", "feasible")
+    UNITS: ClassVar[dict] = {
+        "engine_max_torque": "N·m", "design_torque": "N·m", "outer_radius": "m",
+        "inner_radius": "m", "clamp_force": "N", "peak_pressure": "Pa",
+        "uniform_pressure": "Pa", "kinetic_capacity_uniform_wear": "N·m",
+        "kinetic_capacity_uniform_pressure": "N·m", "static_capacity": "N·m",
+        "torque_ratio": "-", "max_pressure": "Pa", "max_outer_radius": "m"}
 
 
 class ClutchSizing:
@@ -195,10 +217,12 @@ class ClutchSizing:
         self.max_outer_radius = max_outer_radius
         self.inner_radius_rule = inner_radius_rule
         self.friction_faces = friction_faces
-        self.result: ClutchSizingResult | None = None
+        self.results: ClutchSizingResult | None = None
+
+    result = deprecated_result_alias()
 
     def run(self) -> ClutchSizing:
-        """Size the plate; results in ``self.result``."""
+        """Size the plate; results in ``self.results``."""
         k = self._RATIOS[self.inner_radius_rule]
         t_d = float(self.engine_max_torque) * float(self.service_factor)
         r_need = clutch.outer_radius_for_pressure(
@@ -216,7 +240,7 @@ class ClutchSizing:
             reason = (f"a {t_d:.1f} N·m design torque needs r_o = {r_need * 1e3:.1f} mm "
                       f"at {self.max_pressure / 1e3:.0f} kPa, above the "
                       f"{self.max_outer_radius * 1e3:.1f} mm limit")
-        self.result = ClutchSizingResult(
+        self.results = ClutchSizingResult(
             engine_max_torque=float(self.engine_max_torque), design_torque=t_d,
             outer_radius=float(d.outer_radius), inner_radius=float(d.inner_radius),
             clamp_force=d.clamp_force, peak_pressure=d.peak_pressure,
@@ -225,14 +249,19 @@ class ClutchSizing:
             kinetic_capacity_uniform_pressure=d.kinetic_capacity_uniform_pressure,
             static_capacity=d.static_capacity,
             torque_ratio=clutch.torque_ratio(k), feasible=bool(d.feasible),
-            reason=reason)
+            reason=reason, friction_coefficient=float(self.friction_coefficient),
+            static_friction_coefficient=float(self.static_friction_coefficient),
+            service_factor=float(self.service_factor),
+            max_pressure=float(self.max_pressure),
+            max_outer_radius=float(self.max_outer_radius),
+            inner_radius_rule=self.inner_radius_rule)
         return self
 
     def plate(self) -> DryClutch:
         """The sized plate as a component (after :meth:`run`)."""
-        if self.result is None:
+        if self.results is None:
             self.run()
-        r = self.result
+        r = self.results
         return DryClutch(r.outer_radius, r.inner_radius, self.friction_coefficient,
                          self.static_friction_coefficient, self.friction_faces,
                          self.max_pressure)
@@ -241,14 +270,16 @@ class ClutchSizing:
 # ---------------------------------------------------------------------------
 # the clutch-system study
 # ---------------------------------------------------------------------------
-@dataclass(frozen=True)
-class ClutchStudyResult:
+@dataclass(frozen=True, repr=False)
+class ClutchStudyResult(Result):
     """Everything :class:`ClutchStudy` computes; SI units, arrays 1-D.
 
     Scalars: set load [N], seesaw gain [-], linkage ratio [-], travels [m],
     contact time [s], capacities [N·m], pressures [Pa]. Curves: ``spring_*``
     against spring deflection, ``bearing_*`` against bearing travel,
     ``pedal_*`` against pedal travel, ``release_*`` against time.
+    ``to_dataframe()`` gives one row per curve sample (each column pair keeps
+    its own abscissa); the wear-in points stay in ``to_dict()``.
     """
 
     set_deflection: float
@@ -292,9 +323,16 @@ class ClutchStudyResult:
     release_plate_travel: np.ndarray
     release_clamp_force: np.ndarray
 
-    def to_dict(self) -> dict:
-        """JSON-ready dict (SI; arrays as lists via the CLI's encoder)."""
-        return asdict(self)
+    TABLE_FIELDS: ClassVar[tuple] = (
+        "spring_deflection", "spring_force", "spring_force_classic",
+        "bearing_travel", "bearing_plate_travel", "bearing_force",
+        "bearing_clamp_force", "pedal_travel", "pedal_bearing_travel",
+        "pedal_plate_travel", "pedal_clamp_force", "pedal_force",
+        "pedal_torque_capacity", "release_time_points", "release_pedal_travel",
+        "release_bearing_travel", "release_plate_travel", "release_clamp_force")
+    REPR_FIELDS: ClassVar[tuple] = (
+        "set_load", "kinetic_capacity", "max_pedal_force", "contact_time",
+        "spring_deflection")
 
 
 class ClutchStudy:
@@ -320,10 +358,12 @@ class ClutchStudy:
         self.system = system
         self.release_time = float(release_time)
         self.points = int(points)
-        self.result: ClutchStudyResult | None = None
+        self.results: ClutchStudyResult | None = None
+
+    result = deprecated_result_alias()
 
     def run(self) -> ClutchStudy:
-        """Compute every quantity; results in ``self.result``."""
+        """Compute every quantity; results in ``self.results``."""
         s, n = self.system, self.points
         sp, act, plate = s.spring, s.actuation, s.plate
         f_star = s.set_load
@@ -339,7 +379,7 @@ class ClutchStudy:
                                                   act.max_pedal_travel)
         d_b_t = act.bearing_travel(x_t)
         lift_b = s.lift_off_bearing_travel
-        self.result = ClutchStudyResult(
+        self.results = ClutchStudyResult(
             set_deflection=sp.set_deflection, set_load=f_star,
             seesaw_gain=sp.seesaw_gain, plate_gain=s.gain,
             linkage_ratio=act.linkage_ratio, cushion_deflection=s.cushion_deflection,

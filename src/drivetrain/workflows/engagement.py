@@ -31,6 +31,7 @@ from scipy.integrate import solve_ivp
 
 from drivetrain import engagement as cf
 from drivetrain import throttle as thr
+from drivetrain._results import Result, jsonable
 from drivetrain._validation import check_choice, check_fraction, check_positive
 from drivetrain.components import Vehicle
 from drivetrain.dynamics.batch import simulate_engagement_batch
@@ -61,8 +62,8 @@ def table_4_11_vehicle() -> Vehicle:
                    name="Table 4.11 vehicle")
 
 
-@dataclass(frozen=True)
-class EngagementResult:
+@dataclass(frozen=True, repr=False)
+class EngagementResult(Result):
     """One clutch engagement; all arrays and values in SI.
 
     Time histories (one value per sample; a switching instant appears twice):
@@ -83,7 +84,7 @@ class EngagementResult:
     [K] (all friction energy into the lumped thermal mass),
     ``peak_jerk`` [m/s³] (slip phase), ``lockup_shock`` [m/s²] (jump of the
     vehicle acceleration at lock-up), ``events`` ((time, name) pairs) and a
-    one-line ``message``.
+    one-line ``message``. ``to_dataframe()`` gives one row per time sample.
     """
 
     time: np.ndarray
@@ -165,6 +166,10 @@ class EngagementResult:
         "friction_power": "W", "load_power": "W", "vehicle_acceleration": "m/s^2",
         "vehicle_speed": "m/s", "vehicle_distance": "m", "throttle": "-",
     }
+    TABLE_FIELDS: ClassVar[tuple] = (*HISTORY, "mode")
+    REPR_FIELDS: ClassVar[tuple] = (
+        "lockup_time", "stall_time", "efficiency", "friction_loss",
+        "temperature_rise", "time")
 
     def to_dict(self, histories: bool = True) -> dict:
         """JSON-ready dict: summary, events, scenario, units (and histories)."""
@@ -176,7 +181,7 @@ class EngagementResult:
             d["history"] = {k: getattr(self, k) for k in self.HISTORY}
             d["history"]["mode"] = list(self.mode)
         d["units"] = dict(self.UNITS)
-        return d
+        return jsonable(d)
 
 
 def _fast_full_torque(engine):
@@ -247,8 +252,9 @@ class ClutchEngagementStudy:
     throttle_lead_time : float, default 0.5
         'constant' scenario: how long the throttle is open before the release
         begins (the engine runs up with the clutch open). [s]
-    part_throttle_model : {'progressive', 'linear'}
-        See :mod:`drivetrain.throttle`.
+    part_throttle_model : {'progressive', 'linear'} or callable
+        A name of :data:`drivetrain.throttle.PART_THROTTLE_MODELS` or a
+        callable ``f(full_throttle_torque, throttle, speed, progression_speed)``.
     progression_speed : float
         ω_p of the 'progressive' model. [rad/s]
     static_capacity_ratio : float, default 1
@@ -353,8 +359,7 @@ class ClutchEngagementStudy:
         self.throttle_rate = float(check_positive(throttle_rate, "throttle_rate"))
         self.throttle_lead_time = float(check_positive(
             throttle_lead_time, "throttle_lead_time", allow_zero=True))
-        check_choice(part_throttle_model, "part_throttle_model",
-                     thr.PART_THROTTLE_MODELS)
+        thr.PART_THROTTLE_MODELS.resolve(part_throttle_model, "part_throttle_model")
         self.part_throttle_model = part_throttle_model
         self.progression_speed = float(check_positive(progression_speed,
                                                       "progression_speed"))
@@ -414,7 +419,8 @@ class ClutchEngagementStudy:
             return lambda t, w: te + 0.0 * w
         if hasattr(eng, "torque"):
             full = _fast_full_torque(eng)
-            model = thr.PART_THROTTLE_SCALAR[self.part_throttle_model]
+            model = thr.PART_THROTTLE_MODELS.resolve(self.part_throttle_model)
+            model = getattr(model, "scalar", model)  # the float version if it has one
             w_p = self.progression_speed
             s = self.throttle_scenario
             if s == "none":
@@ -628,8 +634,8 @@ def _postprocess(study, sol, te_fn, tc_fn, ie, i_d, load, w0):
 # ------------------------------------------------------------ batch map ---
 
 
-@dataclass(frozen=True)
-class LaunchMapResult:
+@dataclass(frozen=True, repr=False)
+class LaunchMapResult(Result):
     """Launch-quality map: one value per scenario (broadcast shape), SI.
 
     ``lockup_time`` [s], ``friction_loss`` [J], ``efficiency`` [-],
@@ -638,7 +644,8 @@ class LaunchMapResult:
     ``simulated`` (rows that needed the simulation), and the broadcast inputs
     ``release_time`` [s], ``engine_torque`` [N·m], ``slope`` [rad],
     ``gear_ratio`` [-]; ``energy_balance_error`` [-] (relative, per row; NaN
-    where nothing was solved).
+    where nothing was solved). ``to_dataframe()`` gives one row per scenario
+    (the broadcast shape flattened in C order).
     """
 
     release_time: np.ndarray
@@ -656,9 +663,30 @@ class LaunchMapResult:
     simulated: np.ndarray
     energy_balance_error: np.ndarray | None = None
 
-    def to_dict(self) -> dict:
-        """JSON-ready dict of arrays."""
-        return {k: getattr(self, k) for k in self.__dataclass_fields__}
+    TABLE_FIELDS: ClassVar[tuple] = (
+        "release_time", "engine_torque", "slope", "gear_ratio", "lockup_time",
+        "friction_loss", "efficiency", "temperature_rise", "peak_jerk",
+        "lockup_shock", "feasible", "reason", "simulated", "energy_balance_error")
+    REPR_FIELDS: ClassVar[tuple] = ("shape", "feasible_count")
+    UNITS: ClassVar[dict] = {
+        "release_time": "s", "engine_torque": "N·m", "slope": "rad",
+        "gear_ratio": "-", "lockup_time": "s", "friction_loss": "J",
+        "efficiency": "-", "temperature_rise": "K", "peak_jerk": "m/s^3",
+        "lockup_shock": "m/s^2", "energy_balance_error": "-"}
+
+    @property
+    def shape(self) -> tuple:
+        """Broadcast shape of the scenarios."""
+        return tuple(np.shape(self.feasible))
+
+    @property
+    def feasible_count(self) -> int:
+        """Number of feasible scenarios."""
+        return int(np.count_nonzero(self.feasible))
+
+    def _table_columns(self) -> dict:
+        return {k: np.ravel(v) for k in self.TABLE_FIELDS
+                if (v := getattr(self, k)) is not None}
 
 
 def launch_quality_map(
@@ -868,7 +896,7 @@ def _engine_torque_law(engine, theta, model, w_p):
     full = engine.torque
     if theta is None:
         return lambda t, w, rows: full(w) + 0.0 * t
-    scale = thr.PART_THROTTLE_MODELS[model]
+    scale = thr.PART_THROTTLE_MODELS.resolve(model, "part_throttle_model")
     return lambda t, w, rows: scale(full(w), theta(t, rows), w, w_p)
 
 
@@ -985,7 +1013,7 @@ def _batch_throttle_map(vehicle, final_drive_ratio, engine, initial_engine_speed
                         progression_speed=thr.DEFAULT_PROGRESSION_SPEED,
                         initial_throttle=0.0, throttle_rate=3.0, throttle_lead_time=0.5,
                         **rows_options):
-    check_choice(part_throttle_model, "part_throttle_model", thr.PART_THROTTLE_MODELS)
+    thr.PART_THROTTLE_MODELS.resolve(part_throttle_model, "part_throttle_model")
     check_fraction(initial_throttle, "initial_throttle")
     check_positive(throttle_rate, "throttle_rate")
     check_positive(progression_speed, "progression_speed")

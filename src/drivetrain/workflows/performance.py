@@ -15,11 +15,13 @@ which agrees with the measures to well within 0.2 %.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import ClassVar
 
 import numpy as np
 
 from drivetrain import performance as perf
 from drivetrain import performance_reference as ref
+from drivetrain._results import Result, jsonable
 from drivetrain._validation import check_positive
 from drivetrain.components import Gearbox, Road, Vehicle
 from drivetrain.exceptions import ParameterError
@@ -40,9 +42,11 @@ def _finite_or_none(x):
     return x if np.isfinite(x) else None
 
 
-@dataclass(frozen=True)
-class PerformanceResult:
+@dataclass(frozen=True, repr=False)
+class PerformanceResult(Result):
     """Result of :class:`PerformanceStudy`; all values SI.
+
+    ``to_dataframe()`` gives one row per sample of the time history.
 
     Attributes
     ----------
@@ -129,6 +133,20 @@ class PerformanceResult:
     reason: str
     events: tuple = ()
 
+    TABLE_FIELDS: ClassVar[tuple] = (
+        "time", "speed", "acceleration", "distance", "engine_speed", "gear",
+        "tractive_force")
+    REPR_FIELDS: ClassVar[tuple] = (
+        "time_0_100", "time_80_120", "time_400m", "top_speed", "reason",
+        "overall_ratios", "time")
+    UNITS: ClassVar[dict] = {
+        "time": "s", "speed": "m/s", "acceleration": "m/s²", "distance": "m",
+        "engine_speed": "rad/s", "tractive_force": "N", "time_0_100": "s",
+        "time_80_120": "s", "time_400m": "s", "exit_speed_400m": "m/s",
+        "max_speed_attained": "m/s", "top_speed": "m/s", "top_speed_per_gear": "m/s",
+        "gradeability_per_gear": "rad", "upshift_speeds": "m/s",
+        "lockup_speed": "m/s"}
+
     @property
     def number_of_gears(self) -> int:
         """Number of gears simulated."""
@@ -166,7 +184,7 @@ class PerformanceResult:
 
     def to_dict(self) -> dict:
         """JSON-ready dict (SI units; not-reached and not-possible values are None)."""
-        return {
+        return jsonable({
             "measures": self.measures(),
             "time_0_100": self.time_0_100, "time_80_120": self.time_80_120,
             "passing_gear": self.passing_gear,
@@ -195,14 +213,18 @@ class PerformanceResult:
             "units": {"time": "s", "speed": "m/s", "acceleration": "m/s²",
                       "distance": "m", "engine_speed": "rad/s",
                       "gradeability_per_gear": "rad", "top_speed": "m/s"},
-        }
+        })
 
 
-@dataclass(frozen=True)
-class BatchPerformanceResult:
+@dataclass(frozen=True, repr=False)
+class BatchPerformanceResult(Result):
     """Measures of many designs (one row each) from :meth:`PerformanceStudy.batch`.
 
     Times not reached / not possible are ``inf`` with the matching flag False.
+    `reason` holds one string per design (``performance.REASONS``; "ok" where
+    the run completed); integer reason codes given to the constructor are
+    converted, and :attr:`reason_code` gives them back.
+    ``to_dataframe()`` gives one row per design.
     """
 
     overall_ratios: np.ndarray = field(repr=False)
@@ -217,15 +239,49 @@ class BatchPerformanceResult:
     feasible: np.ndarray = field(repr=False)
     reason: np.ndarray = field(repr=False)
 
+    TABLE_FIELDS: ClassVar[tuple] = (
+        "overall_ratios", "time_0_100", "reached_100", "time_80_120", "passing_gear",
+        "time_400m", "exit_speed_400m", "reached_400m", "max_speed_attained",
+        "feasible", "reason")
+    TABLE_INDEX: ClassVar[str] = "design"
+    REPR_FIELDS: ClassVar[tuple] = ("designs", "feasible_count", "overall_ratios")
+    UNITS: ClassVar[dict] = {
+        "time_0_100": "s", "time_80_120": "s", "time_400m": "s",
+        "exit_speed_400m": "m/s", "max_speed_attained": "m/s"}
+
+    def __post_init__(self):
+        codes = np.asarray(self.reason)
+        if codes.dtype.kind in "iu":  # the batch engine's codes → their strings
+            table = np.array([perf.REASONS[i] for i in range(max(perf.REASONS) + 1)])
+            object.__setattr__(self, "reason", table[codes])
+
     def __len__(self):
         return int(self.time_0_100.size)
+
+    @property
+    def designs(self) -> int:
+        """Number of designs."""
+        return len(self)
+
+    @property
+    def feasible_count(self) -> int:
+        """Number of feasible designs."""
+        return int(np.count_nonzero(self.feasible))
+
+    @property
+    def reason_code(self) -> np.ndarray:
+        """The reasons as the batch engine's integer codes (keys of REASONS)."""
+        code = {text: c for c, text in perf.REASONS.items()}
+        texts, inverse = np.unique(np.asarray(self.reason), return_inverse=True)
+        return np.array([code[str(t)] for t in texts], dtype=int)[inverse].reshape(
+            np.shape(self.reason))
 
     def to_dict(self) -> dict:
         """JSON-ready dict of arrays (inf → None)."""
         def clean(a):
             return [_finite_or_none(x) for x in np.asarray(a, dtype=float)]
 
-        return {
+        return jsonable({
             "overall_ratios": self.overall_ratios.tolist(),
             "time_0_100": clean(self.time_0_100), "reached_100": self.reached_100.tolist(),
             "time_80_120": clean(self.time_80_120),
@@ -235,8 +291,8 @@ class BatchPerformanceResult:
             "reached_400m": self.reached_400m.tolist(),
             "max_speed_attained": self.max_speed_attained.tolist(),
             "feasible": self.feasible.tolist(),
-            "reason": [perf.REASONS[int(c)] for c in self.reason],
-        }
+            "reason": np.asarray(self.reason).tolist(),
+        })
 
 
 class PerformanceStudy:

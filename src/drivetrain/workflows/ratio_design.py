@@ -14,54 +14,32 @@ from typing import ClassVar
 import numpy as np
 
 from drivetrain import progression, ratios, road_loads
-from drivetrain._validation import check_choice, check_positive, lookup
+from drivetrain._registry import Registry
+from drivetrain._results import Result, jsonable
+from drivetrain._validation import check_positive, lookup
 from drivetrain.components import Gearbox, Road, Vehicle
 from drivetrain.exceptions import InfeasibleDesignError, ParameterError, RangeWarning
 from drivetrain.units import KPH, RPM
 
-SPACINGS = (
-    "geometric",
-    "progressive",
-    "equal_dv",
-    "two_level",
-    "linear_locus",
-    "shift_speeds",
-)
-TOP_GEAR_RULES = ("max_speed", "target_speed", "engine_speed")
-TOP_GEAR_METHODS = ("power", "iterative")
+#: Intermediate-gear spacing methods (defined with the functions they name in
+#: :mod:`drivetrain.progression`); the `spacing` slot also takes a callable
+#: ``f(lowest, highest, number_of_gears) -> ratios``.
+SPACINGS = progression.SPACINGS
+#: Top-gear methods for a target top speed (:mod:`drivetrain.ratios`).
+TOP_GEAR_METHODS = ratios.TOP_GEAR_METHODS
+#: Top-gear rules: which ratio the top gear gets (filled below, after the
+#: design class whose steps they are).
+TOP_GEAR_RULES = Registry("top-gear rule", field="top_gear")
 DESIGN_SLOPES = (0.0, 0.05, 0.10, 0.20, 0.30)  # grades [-] drawn in traction diagrams
 
 
-def _spacing(
-    name,
-    n1,
-    nn,
-    number_of_gears,
-    progression_factor,
-    speed_ratio,
-    relative_low_speeds,
-    locus_slope=0.1,
-):
-    if name == "geometric":
-        return progression.geometric_ratios(n1, nn, number_of_gears)
-    if name == "progressive":
-        return progression.progressive_ratios(
-            n1, nn, number_of_gears, progression_factor
-        )
-    if name == "equal_dv":
-        return progression.equal_dv_ratios(n1, nn, number_of_gears)
-    if name == "two_level":
-        return progression.two_level_ratios(n1, nn, number_of_gears, speed_ratio)
-    if name == "linear_locus":
-        return progression.linear_locus_ratios(n1, nn, number_of_gears, locus_slope)
-    if relative_low_speeds is None:
-        raise ParameterError("spacing 'shift_speeds' needs relative_low_speeds")
-    return progression.shift_speed_ratios(n1, nn, number_of_gears, relative_low_speeds)
-
-
-@dataclass(frozen=True)
-class GearCurves:
+@dataclass(frozen=True, repr=False)
+class GearCurves(Result):
     """Sampled full-load curves of one gear, for traction and speed diagrams."""
+
+    TABLE_FIELDS: ClassVar[tuple] = (
+        "vehicle_speed", "engine_speed", "tractive_force", "wheel_power")
+    REPR_FIELDS: ClassVar[tuple] = ("gear", "overall_ratio", "vehicle_speed")
 
     gear: int
     overall_ratio: float
@@ -71,9 +49,13 @@ class GearCurves:
     wheel_power: np.ndarray  # [W]
 
 
-@dataclass(frozen=True)
-class RatioDesignResult:
+@dataclass(frozen=True, repr=False)
+class RatioDesignResult(Result):
     """Result of :class:`GearRatioDesign`; all values SI.
+
+    ``to_dataframe()`` gives one row per gear (index ``gear`` from 1): ratios,
+    steps (gear to the next), speeds, gradeability, landing speeds and
+    reserve power.
 
     Attributes
     ----------
@@ -152,6 +134,33 @@ class RatioDesignResult:
     inputs: dict = field(repr=False, default_factory=dict)
     warnings: tuple = ()
 
+    TABLE_FIELDS: ClassVar[tuple] = (
+        "overall_ratios", "gearbox_ratios", "steps", "speed_at_max_engine_speed",
+        "speed_spans", "top_speed_per_gear", "gradeability_torque",
+        "shift_landing_engine_speed", "reserve_power")
+    TABLE_INDEX: ClassVar[str] = "gear"
+    REPR_FIELDS: ClassVar[tuple] = (
+        "number_of_gears", "final_drive_ratio", "overall_ratios", "top_speed",
+        "gradeability")
+    UNITS: ClassVar[dict] = {
+        "overall_ratios": "-",
+        "gearbox_ratios": "-",
+        "steps": "-",
+        "max_top_speed": "m/s",
+        "top_speed": "m/s",
+        "top_speed_per_gear": "m/s",
+        "speed_at_max_engine_speed": "m/s",
+        "speed_spans": "m/s",
+        "top_speed_engine_speed": "rad/s",
+        "gradeability_friction": "rad",
+        "gradeability_torque": "rad",
+        "gradeability": "rad",
+        "required_power_at_target": "W",
+        "shift_landing_engine_speed": "rad/s",
+        "reserve_speed": "m/s",
+        "reserve_power": "W",
+    }
+
     @property
     def number_of_gears(self) -> int:
         """Number of gears."""
@@ -175,25 +184,8 @@ class RatioDesignResult:
         }
         d["number_of_gears"] = self.number_of_gears
         d["speed_spans"] = self.speed_spans
-        d["units"] = {
-            "overall_ratios": "-",
-            "gearbox_ratios": "-",
-            "steps": "-",
-            "max_top_speed": "m/s",
-            "top_speed": "m/s",
-            "top_speed_per_gear": "m/s",
-            "speed_at_max_engine_speed": "m/s",
-            "speed_spans": "m/s",
-            "top_speed_engine_speed": "rad/s",
-            "gradeability_friction": "rad",
-            "gradeability_torque": "rad",
-            "gradeability": "rad",
-            "required_power_at_target": "W",
-            "shift_landing_engine_speed": "rad/s",
-            "reserve_speed": "m/s",
-            "reserve_power": "W",
-        }
-        return d
+        d["units"] = dict(self.UNITS)
+        return jsonable(d)
 
 
 class GearRatioDesign:
@@ -209,8 +201,11 @@ class GearRatioDesign:
         Design road (adhesion for the lowest gear); default level, μp = 0.9.
     number_of_gears : int, default 5
         Number of forward gears N >= 2.
-    spacing : {'geometric', 'progressive', 'equal_dv', 'two_level', 'linear_locus', 'shift_speeds'}
-        Intermediate-gear rule (sec. 4.3.3, Problems 4.7–4.9).
+    spacing : str or callable, default 'geometric'
+        Intermediate-gear rule (sec. 4.3.3, Problems 4.7–4.9): a name of
+        :data:`SPACINGS` ('geometric', 'progressive', 'equal_dv', 'two_level',
+        'linear_locus', 'shift_speeds') or ``f(lowest, highest,
+        number_of_gears) -> ratios`` (overall ratios, first to top).
     progression_factor : float, default 0.9
         k of the progressive design (Eq. (4.51)).
     two_level_speed_ratio : float, default 1.1
@@ -221,15 +216,18 @@ class GearRatioDesign:
         Relative rise t of the landing speed per gear for 'linear_locus'
         (Problem 4.8).
     top_gear : {'max_speed', 'target_speed', 'engine_speed'}, default 'max_speed'
-        'max_speed': n* of Eq. (4.36); 'target_speed': the ratio that gives
+        A name of :data:`TOP_GEAR_RULES`. 'max_speed': n* of Eq. (4.36);
+        'target_speed': the ratio that gives
         `target_top_speed` (Eq. (4.35) or Fig. 4.7); 'engine_speed': top speed
         at `top_engine_speed_factor` × the maximum-power speed (Problem 4.4).
     target_top_speed : float, optional
         Target top speed for 'target_speed'. [m/s]
     top_engine_speed_factor : float, default 1.1
         For 'engine_speed'. [-]
-    top_gear_method : {'power', 'iterative'}, default 'power'
-        Power method of Eq. (4.35) or the iterative procedure of Fig. 4.7.
+    top_gear_method : {'power', 'iterative'} or callable, default 'power'
+        Power method of Eq. (4.35) or the iterative procedure of Fig. 4.7 (a
+        name of :data:`TOP_GEAR_METHODS`), or a callable with the arguments of
+        :func:`drivetrain.ratios.top_gear_ratio_for_target`.
     overdrive : float, default 0
         Overdrive applied to the top gear, Eq. (4.37) (0.1 = 10 %). [-]
     lowest_gear_margin : float, default 0
@@ -299,14 +297,16 @@ class GearRatioDesign:
                 f"number_of_gears must be an integer >= 2, got {number_of_gears!r}",
                 "number_of_gears", number_of_gears, "must be an integer >= 2")
         self.number_of_gears = int(number_of_gears)
-        self.spacing = check_choice(spacing, "spacing", SPACINGS)
+        SPACINGS.resolve(spacing)  # a registered name or a callable
+        self.spacing = spacing
         check_positive(progression_factor, "progression_factor")
         self.progression_factor = float(progression_factor)
         check_positive(two_level_speed_ratio, "two_level_speed_ratio")
         self.two_level_speed_ratio = float(two_level_speed_ratio)
         self.relative_low_speeds = relative_low_speeds
         self.locus_slope = float(locus_slope)
-        self.top_gear = check_choice(top_gear, "top_gear", TOP_GEAR_RULES)
+        TOP_GEAR_RULES.get(top_gear)
+        self.top_gear = top_gear
         if top_gear == "target_speed":
             if target_top_speed is None:
                 raise ParameterError(
@@ -316,9 +316,8 @@ class GearRatioDesign:
         self.target_top_speed = target_top_speed
         check_positive(top_engine_speed_factor, "top_engine_speed_factor")
         self.top_engine_speed_factor = float(top_engine_speed_factor)
-        self.top_gear_method = check_choice(
-            top_gear_method, "top_gear_method", TOP_GEAR_METHODS
-        )
+        TOP_GEAR_METHODS.resolve(top_gear_method)
+        self.top_gear_method = top_gear_method
         check_positive(overdrive, "overdrive", allow_zero=True)
         self.overdrive = float(overdrive)
         check_positive(lowest_gear_margin, "lowest_gear_margin", allow_zero=True)
@@ -365,57 +364,8 @@ class GearRatioDesign:
         eta = v.driveline_efficiency
         v_max = ratios.max_top_speed(e.max_power, m, f, c, eta)
         n_star = ratios.highest_gear_ratio(e.max_power_speed, v_max, r)
-        p_star = None
-        if self.top_gear == "max_speed":
-            n_h = n_star
-        elif self.top_gear == "engine_speed":
-            w0 = self.top_engine_speed_factor * e.max_power_speed
-            if w0 > e.max_speed:
-                raise InfeasibleDesignError(
-                    f"top_engine_speed_factor {self.top_engine_speed_factor:g} puts the "
-                    f"engine at {w0 / RPM:.0f} rpm, above its maximum "
-                    f"{e.max_speed / RPM:.0f} rpm"
-                )
-            n_h = ratios.top_gear_ratio_at_engine_point(
-                float(e.torque(w0)), w0, m, r, f, c, eta
-            )
-        else:
-            target = float(self.target_top_speed)
-            p_star = float(road_loads.resistive_power(target, m, f, c, 0.0, eta))
-            if p_star > e.max_power:
-                raise InfeasibleDesignError(
-                    f"target_top_speed {target / KPH:.1f} km/h needs "
-                    f"{p_star / 1e3:.2f} kW at the engine, but the engine's maximum "
-                    f"power is {e.max_power / 1e3:.2f} kW (at "
-                    f"{e.max_power_speed / RPM:.0f} rpm); the highest reachable top "
-                    f"speed is {v_max / KPH:.1f} km/h"
-                )
-            if self.top_gear_method == "power":
-                n_h = ratios.top_gear_ratio_power_method(
-                    target,
-                    e.torque,
-                    max(e.idle_speed, 1e-3),
-                    e.max_power_speed,
-                    m,
-                    r,
-                    f,
-                    c,
-                    eta,
-                )
-            else:
-                n_h = ratios.top_gear_ratio_iterative(
-                    target,
-                    e.torque,
-                    e.idle_speed,
-                    e.max_speed,
-                    e.max_power_speed,
-                    e.max_power,
-                    m,
-                    r,
-                    f,
-                    c,
-                    eta,
-                )
+        rule = TOP_GEAR_RULES.get(self.top_gear)
+        n_h, p_star = rule(self, float(n_star), float(v_max))
         if self.overdrive:
             n_h = ratios.overdrive_ratio(n_h, self.overdrive)
         return float(n_h), float(n_star), float(v_max), p_star
@@ -438,15 +388,15 @@ class GearRatioDesign:
                     f"torque multiplication than the top gear already gives, so no "
                     f"gearbox spread is possible"
                 )
-            overall = _spacing(
-                self.spacing,
+            overall = progression.spaced_ratios(
                 n1,
                 n_h,
                 self.number_of_gears,
-                self.progression_factor,
-                self.two_level_speed_ratio,
-                self.relative_low_speeds,
-                self.locus_slope,
+                self.spacing,
+                progression_factor=self.progression_factor,
+                two_level_speed_ratio=self.two_level_speed_ratio,
+                relative_low_speeds=self.relative_low_speeds,
+                locus_slope=self.locus_slope,
             )
         overall = np.asarray(overall, dtype=float)
         nf = (
@@ -554,9 +504,60 @@ class GearRatioDesign:
         return self
 
 
-@dataclass(frozen=True)
-class RatioSweepResult:
-    """Ratios of many candidate designs; rows where `feasible` is False carry a reason."""
+# -- the top-gear rules ------------------------------------------------------------
+# rule(design, max_speed_ratio, max_top_speed) -> (top overall ratio before the
+# overdrive, power needed at the target or None)
+@TOP_GEAR_RULES.register("max_speed", summary="n* at the maximum top speed, Eq. (4.36)")
+def _top_at_max_speed(design, n_star, v_max):
+    return n_star, None
+
+
+@TOP_GEAR_RULES.register(
+    "target_speed", summary="the ratio that gives target_top_speed (Eq. 4.35, Fig. 4.7)")
+def _top_at_target_speed(design, n_star, v_max):
+    v, e = design.vehicle, design.engine
+    m, r, f, c = design._vehicle_args()
+    eta = v.driveline_efficiency
+    target = float(design.target_top_speed)
+    p_star = float(road_loads.resistive_power(target, m, f, c, 0.0, eta))
+    if p_star > e.max_power:
+        raise InfeasibleDesignError(
+            f"target_top_speed {target / KPH:.1f} km/h needs "
+            f"{p_star / 1e3:.2f} kW at the engine, but the engine's maximum "
+            f"power is {e.max_power / 1e3:.2f} kW (at "
+            f"{e.max_power_speed / RPM:.0f} rpm); the highest reachable top "
+            f"speed is {v_max / KPH:.1f} km/h"
+        )
+    n_h = ratios.top_gear_ratio_for_target(
+        target, e.torque, e.idle_speed, e.max_speed, e.max_power_speed, e.max_power,
+        m, r, f, c, eta, method=design.top_gear_method)
+    return n_h, p_star
+
+
+@TOP_GEAR_RULES.register(
+    "engine_speed", summary="top speed at a factor × the maximum-power speed (P4.4)")
+def _top_at_engine_speed(design, n_star, v_max):
+    v, e = design.vehicle, design.engine
+    m, r, f, c = design._vehicle_args()
+    w0 = design.top_engine_speed_factor * e.max_power_speed
+    if w0 > e.max_speed:
+        raise InfeasibleDesignError(
+            f"top_engine_speed_factor {design.top_engine_speed_factor:g} puts the "
+            f"engine at {w0 / RPM:.0f} rpm, above its maximum "
+            f"{e.max_speed / RPM:.0f} rpm"
+        )
+    n_h = ratios.top_gear_ratio_at_engine_point(
+        float(e.torque(w0)), w0, m, r, f, c, v.driveline_efficiency
+    )
+    return n_h, None
+
+
+@dataclass(frozen=True, repr=False)
+class RatioSweepResult(Result):
+    """Ratios of many candidate designs; rows where `feasible` is False carry a reason.
+
+    ``to_dataframe()`` gives one row per design (``overall_ratios_1`` … per gear).
+    """
 
     overall_ratios: np.ndarray  # (n_designs, N) [-]
     lowest_ratio: np.ndarray  # (n_designs,) [-]
@@ -565,9 +566,23 @@ class RatioSweepResult:
     feasible: np.ndarray  # (n_designs,) bool
     reason: np.ndarray  # (n_designs,) str, '' where feasible
 
-    def to_dict(self) -> dict:
-        """JSON-ready dict."""
-        return asdict(self)
+    TABLE_FIELDS: ClassVar[tuple] = (
+        "overall_ratios", "lowest_ratio", "highest_ratio", "max_top_speed",
+        "feasible", "reason")
+    TABLE_INDEX: ClassVar[str] = "design"
+    REPR_FIELDS: ClassVar[tuple] = ("designs", "feasible_count", "overall_ratios")
+    UNITS: ClassVar[dict] = {"overall_ratios": "-", "lowest_ratio": "-",
+                             "highest_ratio": "-", "max_top_speed": "m/s"}
+
+    @property
+    def designs(self) -> int:
+        """Number of designs."""
+        return int(np.size(self.feasible))
+
+    @property
+    def feasible_count(self) -> int:
+        """Number of feasible designs."""
+        return int(np.count_nonzero(self.feasible))
 
 
 def design_sweep(
@@ -593,12 +608,14 @@ def design_sweep(
     """Closed-form ratio design of many candidate vehicles in one vectorized call.
 
     Lowest gear by Eq. (4.24), top gear by the maximum-speed ratio (4.36) with an
-    optional overdrive (4.37), intermediate gears by `spacing`. Every argument
+    optional overdrive (4.37), intermediate gears by `spacing` (a name of
+    :data:`SPACINGS` with its default options, or a callable
+    ``f(lowest, highest, number_of_gears)`` that broadcasts). Every argument
     broadcasts; units SI as in :class:`GearRatioDesign`. Infeasible rows
     (lowest ratio not above the top ratio) are flagged, not raised, and their
     ratios are set to 0.
     """
-    check_choice(spacing, "spacing", ("geometric", "progressive", "equal_dv"))
+    SPACINGS.resolve(spacing)
     n1 = np.asarray(
         ratios.lowest_gear_ratio(
             vehicle_mass,
@@ -643,16 +660,20 @@ def design_sweep(
     safe_nh = np.where(ok, n_h, 1.0)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", RangeWarning)
-        overall = _spacing(
-            spacing, safe_n1, safe_nh, number_of_gears, progression_factor, None, None
+        overall = progression.spaced_ratios(
+            safe_n1, safe_nh, number_of_gears, spacing,
+            progression_factor=progression_factor,
         )
     overall = np.where(ok[..., None], overall, 0.0)
     return RatioSweepResult(overall, n1, n_h, v_max, ok, reason)
 
 
-@dataclass(frozen=True)
-class AdhesionStudyResult:
-    """Traction coefficients, low-gear ratios and gradeability against μp (Figs 4.3–4.5)."""
+@dataclass(frozen=True, repr=False)
+class AdhesionStudyResult(Result):
+    """Traction coefficients, low-gear ratios and gradeability against μp (Figs 4.3–4.5).
+
+    ``to_dataframe()`` gives one row per (weight distribution, μp) pair.
+    """
 
     adhesion_coefficient: np.ndarray  # (M,) [-]
     front_weight_fraction: np.ndarray  # (K,) [-]
@@ -663,9 +684,17 @@ class AdhesionStudyResult:
     gradeability_fwd: np.ndarray  # (K, M) [rad]
     gradeability_rwd: np.ndarray  # (K, M) [rad]
 
-    def to_dict(self) -> dict:
-        """JSON-ready dict."""
-        return asdict(self)
+    TABLE_FIELDS: ClassVar[tuple] = (
+        "k_front", "k_rear", "lowest_ratio_fwd", "lowest_ratio_rwd",
+        "gradeability_fwd", "gradeability_rwd")
+    REPR_FIELDS: ClassVar[tuple] = ("adhesion_coefficient", "front_weight_fraction")
+    UNITS: ClassVar[dict] = {"gradeability_fwd": "rad", "gradeability_rwd": "rad"}
+
+    def _table_columns(self) -> dict:
+        mu, b_l = np.meshgrid(self.adhesion_coefficient, self.front_weight_fraction)
+        cols = {"front_weight_fraction": b_l.ravel(), "adhesion_coefficient": mu.ravel()}
+        cols.update({k: np.asarray(getattr(self, k)).ravel() for k in self.TABLE_FIELDS})
+        return cols
 
 
 def adhesion_study(
@@ -714,8 +743,8 @@ def adhesion_study(
     )
 
 
-@dataclass(frozen=True)
-class GearboxNeedResult:
+@dataclass(frozen=True, repr=False)
+class GearboxNeedResult(Result):
     """Section 4.2: the single overall ratio a source needs, and where it runs out."""
 
     target_speed: float  # [m/s]
@@ -727,9 +756,9 @@ class GearboxNeedResult:
     speed_limit: float  # [m/s], Eq. (4.7) at the source's maximum speed
     needs_gearbox: bool  # the ratio cannot also reach the target speed
 
-    def to_dict(self) -> dict:
-        """JSON-ready dict."""
-        return asdict(self)
+    REPR_FIELDS: ClassVar[tuple] = ("overall_ratio", "speed_limit", "needs_gearbox")
+    UNITS: ClassVar[dict] = {"target_speed": "m/s", "target_time": "s",
+                             "peak_wheel_torque": "N·m", "speed_limit": "m/s"}
 
 
 def gearbox_need(

@@ -13,22 +13,23 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import ClassVar
 
 import numpy as np
 
+from drivetrain._results import Result, deprecated_result_alias, jsonable
 from drivetrain.exceptions import InfeasibleDesignError, ParameterError
-from drivetrain.tooth_search import layshaft_tooth_search, transaxle_tooth_search
+from drivetrain.tooth_search import LAYOUTS
 from drivetrain.units import DEG, MM
 
 #: Module series 1.0, 1.25, …, 6.0 mm (the 0.25 mm spacing of Problem 4.16).
 MODULE_SERIES = tuple(round((1.0 + 0.25 * i) * MM, 6) for i in range(21))
 
-_LAYOUTS = ("layshaft", "transaxle")
 _DIRECT_TOL = 1e-9
 
 
-@dataclass(frozen=True)
-class ToothCandidate:
+@dataclass(frozen=True, repr=False)
+class ToothCandidate(Result):
     """One ranked tooth-number solution of a box.
 
     Attributes
@@ -66,9 +67,13 @@ class ToothCandidate:
     worst_ratio_error: float
     hunting_pairs: int
 
+    REPR_FIELDS: ClassVar[tuple] = (
+        "rank", "module", "tooth_sum", "centre_distance", "pairs",
+        "worst_ratio_error")
+
     def to_dict(self) -> dict:
         """JSON-ready dict (SI units, keys with unit suffixes for lengths)."""
-        return {
+        return jsonable({
             "rank": self.rank,
             "module_mm": self.module / MM,
             "tooth_sum": self.tooth_sum,
@@ -79,12 +84,12 @@ class ToothCandidate:
             "ratio_errors": list(self.ratio_errors),
             "worst_ratio_error": self.worst_ratio_error,
             "hunting_pairs": self.hunting_pairs,
-        }
+        })
 
 
-@dataclass(frozen=True)
-class ToothDesignResult:
-    """Result of :class:`ToothNumberDesign`.
+@dataclass(frozen=True, repr=False)
+class ToothDesignResult(Result):
+    """Result of :class:`ToothNumberDesign`; ``to_dataframe()``: one row per candidate.
 
     Attributes
     ----------
@@ -106,6 +111,11 @@ class ToothDesignResult:
     feasible_count: int
     examined: int
 
+    TABLE_FIELDS: ClassVar[tuple] = ("candidates",)
+    REPR_FIELDS: ClassVar[tuple] = (
+        "layout", "target_ratios", "candidates", "feasible_count", "examined")
+    UNITS: ClassVar[dict] = {"module": "m", "centre_distance": "m"}
+
     @property
     def best(self) -> ToothCandidate:
         """The first-ranked candidate."""
@@ -113,13 +123,13 @@ class ToothDesignResult:
 
     def to_dict(self) -> dict:
         """JSON-ready dict."""
-        return {
+        return jsonable({
             "layout": self.layout,
             "target_ratios": list(self.target_ratios),
             "feasible_count": self.feasible_count,
             "examined": self.examined,
             "candidates": [c.to_dict() for c in self.candidates],
-        }
+        })
 
 
 @dataclass
@@ -132,7 +142,8 @@ class ToothNumberDesign:
         Gearbox ratios, lowest gear first; a ratio of 1 in a layshaft box is
         direct drive and needs no pair.
     layout : {'layshaft', 'transaxle'}
-        Box layout (Fig. 4.22).
+        Box layout (Fig. 4.22), a name of
+        :data:`drivetrain.tooth_search.LAYOUTS`.
     pressure_angle : float
         (Normal) pressure angle [rad].
     helix_angle : float
@@ -166,12 +177,12 @@ class ToothNumberDesign:
     addendum_coefficient: float = 1.0
     prefer_hunting: bool = False
     max_candidates: int = 20
-    result: ToothDesignResult | None = field(default=None, init=False)
+    results: ToothDesignResult | None = field(default=None, init=False)
+
+    result = deprecated_result_alias()
 
     def _validate(self):
-        if self.layout not in _LAYOUTS:
-            raise ParameterError(f"layout must be one of {list(_LAYOUTS)}, got "
-                                 f"{self.layout!r}")
+        LAYOUTS.get(self.layout)  # a registered box layout
         ratios = np.asarray(self.gear_ratios, dtype=float).ravel()
         if ratios.size == 0:
             raise ParameterError("gear_ratios must not be empty")
@@ -189,7 +200,7 @@ class ToothNumberDesign:
         return ratios
 
     def run(self) -> ToothNumberDesign:
-        """Run the search; results in ``self.result``. Returns self."""
+        """Run the search; results in ``self.results``. Returns self."""
         ratios = self._validate()
         lo, hi = int(self.min_teeth), int(self.max_teeth)
         if self.layout == "layshaft":
@@ -213,9 +224,7 @@ class ToothNumberDesign:
                 f"[{1 / reach:.4g}, {reach:.4g}], what a {self.layout} box with "
                 f"{lo}..{hi} teeth per gear can give"
             )
-        search = (layshaft_tooth_search if self.layout == "layshaft"
-                  else transaxle_tooth_search)
-        raw = search(
+        raw = LAYOUTS.get(self.layout)(
             geared, np.asarray(self.modules, dtype=float), lo, hi,
             self.min_centre_distance, self.max_centre_distance,
             self.max_ratio_error, self.pressure_angle, self.helix_angle,
@@ -256,7 +265,7 @@ class ToothNumberDesign:
                 worst_ratio_error=float(raw["worst_ratio_error"][k]),
                 hunting_pairs=int(raw["hunting"][k]),
             ))
-        self.result = ToothDesignResult(
+        self.results = ToothDesignResult(
             layout=self.layout, target_ratios=tuple(float(r) for r in ratios),
             candidates=tuple(cands), feasible_count=raw["feasible_count"],
             examined=raw["examined"],
