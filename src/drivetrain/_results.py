@@ -105,10 +105,8 @@ def deprecated_result_alias():
 def _pandas():
     try:
         import pandas
-    except ImportError:
+    except ImportError:  # not installed (or blocked by sys.modules["pandas"] = None)
         raise DrivetrainError(PANDAS_MISSING) from None
-    if pandas is None:  # sys.modules["pandas"] = None also blocks the import
-        raise DrivetrainError(PANDAS_MISSING)
     return pandas
 
 
