@@ -11,6 +11,7 @@ from drivetrain.components.powertrain import Powertrain, ShiftLogic, SlippingClu
 from drivetrain.exceptions import DrivetrainError
 from drivetrain.library import default_engine, default_road, default_vehicle
 from drivetrain.workflows.performance import PerformanceStudy
+from drivetrain.workflows.project import performance_run
 
 GEARBOX = Gearbox((3.58, 2.02, 1.35, 0.98, 0.81), final_drive_ratio=4.06)
 
@@ -50,8 +51,8 @@ def test_plots_return_figures(result, mplcleanup):
 def test_report_section(mplcleanup):
     from drivetrain.report.performance import performance_section
 
-    sec = performance_section(default_vehicle(), Powertrain(default_engine(), GEARBOX),
-                              default_road())
+    sec = performance_section(performance_run(
+        default_vehicle(), Powertrain(default_engine(), GEARBOX), default_road()))
     html = "".join(sec.blocks)
     assert "0–100 km/h" in html and "N/P" in html
     assert html.count("<figure>") == 2 and html.count("<table>") == 2

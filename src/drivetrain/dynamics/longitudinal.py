@@ -42,11 +42,12 @@ References
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import NamedTuple
+from typing import ClassVar
 
 import numpy as np
 
 from drivetrain import axle_loads, road_loads
+from drivetrain._results import Result
 from drivetrain.dynamics.hybrid import Event, Mode, simulate_hybrid
 from drivetrain.exceptions import ParameterError
 from drivetrain.performance import equivalent_mass
@@ -182,14 +183,21 @@ class DrivelineModel:
         return -self.road_load(v) / self.m_coast
 
 
-class LongitudinalRun(NamedTuple):
+@dataclass(frozen=True, repr=False)
+class LongitudinalRun(Result):
     """Time histories and measures of one run (SI units).
 
     ``gear`` is 0 while the coupling slips at launch, -1 during a shift, else
     the engaged gear (1-based); ``engine_speed`` is NaN while declutched;
     ``grip_limited`` marks samples on the adhesion limit. Targets not reached
-    have ``inf`` times; ``events`` lists ``(time, name)``.
+    have ``inf`` times; ``events`` lists ``(time, name)``. ``to_dataframe()``
+    gives one row per sample.
     """
+
+    TABLE_FIELDS: ClassVar[tuple] = ("time", "distance", "speed", "acceleration",
+                                     "gear", "engine_speed", "grip_limited")
+    REPR_FIELDS: ClassVar[tuple] = ("time_to_speed", "time_to_distance",
+                                    "max_speed_attained", "time")
 
     time: np.ndarray
     distance: np.ndarray

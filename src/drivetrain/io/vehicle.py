@@ -59,26 +59,56 @@ from drivetrain.schemas.vehicle import VehicleSchema as VehicleSchema
 from drivetrain.units import DEG, KPH, RPM
 
 
-def design_from_inputs(inputs: DesignInputs, source: str = "<input>"):
-    """Build the :class:`GearRatioDesign` of a design file; errors name the file key."""
-    from drivetrain.workflows.ratio_design import GearRatioDesign
-
-    d = inputs.design
+def _design_keys(d: dict) -> dict:
+    """Design option → (file key, file value), for errors in the file's terms."""
     ts = d.get("target_top_speed")
     keys = {name: (name, d.get(name)) for name in d}
     keys["target_top_speed"] = (
         "target_top_speed_kph",
         None if ts is None else ts / KPH,
     )
+    return keys
+
+
+def design_from_inputs(inputs: DesignInputs, source: str = "<input>"):
+    """Build the :class:`GearRatioDesign` of a design file; errors name the file key."""
+    from drivetrain.workflows.ratio_design import GearRatioDesign
+
+    d = inputs.design
     return build(
         GearRatioDesign,
         source,
         "design",
-        keys,
+        _design_keys(d),
         vehicle=inputs.vehicle,
         engine=inputs.engine,
         road=inputs.road,
         **d,
+    )
+
+
+def project_from_inputs(inputs: DesignInputs, source: str = "<input>",
+                        full: bool = True):
+    """Build the :class:`~drivetrain.workflows.project.DesignProject` of a design file.
+
+    The file's tables are echoed into the project's result; errors name the
+    file key.
+    """
+    from functools import partial
+
+    from drivetrain.workflows.project import DesignProject
+
+    project = partial(DesignProject, source=source, inputs=inputs_to_dict(inputs),
+                      full=full)
+    return build(
+        project,
+        source,
+        "design",
+        _design_keys(inputs.design),
+        vehicle=inputs.vehicle,
+        engine=inputs.engine,
+        road=inputs.road,
+        design=inputs.design,
     )
 
 

@@ -18,10 +18,18 @@ from pydantic import Field, model_validator
 
 from drivetrain.components import ElectricMotor, Engine, Gearbox, Road, Vehicle
 from drivetrain.exceptions import InputFileError
+from drivetrain.progression import SPACINGS
+from drivetrain.ratios import TOP_GEAR_METHODS
 from drivetrain.schemas._base import Schema, build, validate
 from drivetrain.units import DEG, KPH, RPM
 
 Number = float
+#: The model choices of ``[design]``, read from their registries. The top-gear
+#: rules are registered with the design workflow (a layer above the schemas);
+#: tests/test_registries.py keeps this list equal to ``TOP_GEAR_RULES``.
+SpacingName = Literal[SPACINGS.names()]
+TopGearRule = Literal["max_speed", "target_speed", "engine_speed"]
+TopGearMethod = Literal[TOP_GEAR_METHODS.names()]
 
 
 class VehicleSchema(Schema):
@@ -110,22 +118,15 @@ class RoadSchema(Schema):
 
 class DesignSchema(Schema):
     number_of_gears: int = Field(5, strict=True)
-    spacing: Literal[
-        "geometric",
-        "progressive",
-        "equal_dv",
-        "two_level",
-        "linear_locus",
-        "shift_speeds",
-    ] = "geometric"
+    spacing: SpacingName = "geometric"
     progression_factor: Number = 0.9
     two_level_speed_ratio: Number = 1.1
     relative_low_speeds: list[Number] | None = None
     locus_slope: Number = 0.1
-    top_gear: Literal["max_speed", "target_speed", "engine_speed"] = "max_speed"
+    top_gear: TopGearRule = "max_speed"
     target_top_speed_kph: Number | None = None
     top_engine_speed_factor: Number = 1.1
-    top_gear_method: Literal["power", "iterative"] = "power"
+    top_gear_method: TopGearMethod = "power"
     overdrive: Number = 0.0
     lowest_gear_margin: Number = 0.0
     final_drive_ratio: Number | None = None
