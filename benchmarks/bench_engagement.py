@@ -37,7 +37,11 @@ def main():
     from drivetrain.book.ex_4_5_engagement import example_4_5_3_study
     from drivetrain.dynamics.clutch_engagement import LoadModel, simulate_engagement
     from drivetrain.units import DEG, RPM
-    from drivetrain.workflows.engagement import launch_quality_map, table_4_11_vehicle
+    from drivetrain.workflows.engagement import (
+        launch_quality_map,
+        table_4_11_powertrain,
+        table_4_11_vehicle,
+    )
 
     study = example_4_5_3_study(torque_limit=True, stop_at_lockup=True)
     ie, i_d, load = study.engine_inertia, study.driveline_inertia, study.load
@@ -60,9 +64,9 @@ def main():
     te = np.linspace(40.0, 100.0, 10)[None, :, None, None]
     th = (np.linspace(0.0, 3.5, 8) * DEG)[None, None, :, None]
     ng = np.array([3.5, 3.2, 3.0, 2.8, 2.6])[None, None, None, :]
-    kw = dict(clutch_inertia=0.05, gearbox_output_inertia=0.1)
+    pt = table_4_11_powertrain()  # I_e 0.25, I_c 0.05, I_g 0.1 kg·m², n_f 4
     t0 = time.perf_counter()
-    m = launch_quality_map(veh, 4.0, 0.25, 1500 * RPM, 110.0, tr, te, th, ng, **kw)
+    m = launch_quality_map(veh, pt, 1500 * RPM, 110.0, tr, te, th, ng)
     t_map = time.perf_counter() - t0
     n = m.lockup_time.size
     print(f"launch-quality map, {n} scenarios (closed form, vectorized): "
@@ -100,20 +104,26 @@ def main():
 
 def throttle_map(scenario="sudden", sample=200):
     """10,000 throttle scenarios by the batch integrator vs one solve_ivp study each."""
+    from dataclasses import replace
+
     from drivetrain.components.defaults import default_engine
     from drivetrain.units import DEG, RPM
-    from drivetrain.workflows.engagement import simulated_launch_map, table_4_11_vehicle
+    from drivetrain.workflows.engagement import (
+        simulated_launch_map,
+        table_4_11_powertrain,
+        table_4_11_vehicle,
+    )
 
-    veh, eng = table_4_11_vehicle(), default_engine()
+    veh = table_4_11_vehicle()
+    pt = table_4_11_powertrain(replace(default_engine(), inertia=0.25))
     # 25 release times × 10 throttles × 8 slopes (incl. roll-back) × 5 gears
     tr = np.linspace(0.4, 2.5, 25)[:, None, None, None]
     th = np.linspace(0.2, 1.0, 10)[None, :, None, None]
     sl = (np.linspace(-2.0, 12.0, 8) * DEG)[None, None, :, None]
     ng = np.array([3.5, 3.2, 3.0, 2.8, 2.6])[None, None, None, :]
-    kw = dict(engine_inertia=0.25, clutch_inertia=0.05, gearbox_output_inertia=0.1)
-    args = (veh, 4.0, eng, 1000 * RPM, 110.0)
+    args = (veh, pt, 1000 * RPM, 110.0)
     t0 = time.perf_counter()
-    m = simulated_launch_map(*args, tr, th, sl, ng, throttle_scenario=scenario, **kw)
+    m = simulated_launch_map(*args, tr, th, sl, ng, throttle_scenario=scenario)
     t_map = time.perf_counter() - t0
     n = m.lockup_time.size
     stalls = int(np.char.startswith(m.reason, "engine stalls").sum())
@@ -128,7 +138,7 @@ def throttle_map(scenario="sudden", sample=200):
     t0 = time.perf_counter()
     ref = simulated_launch_map(*args, m.release_time[idx], m.engine_torque[idx],
                                m.slope[idx], m.gear_ratio[idx],
-                               throttle_scenario=scenario, method="loop", **kw)
+                               throttle_scenario=scenario, method="loop")
     t_ref = (time.perf_counter() - t0) / sample * n
     same = int((ref.feasible == m.feasible[idx]).sum())
     ok = ref.feasible & m.feasible[idx]

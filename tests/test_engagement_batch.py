@@ -1,5 +1,7 @@
 """Batch (vectorized) clutch engagement against the one-at-a-time solve_ivp driver."""
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 from hypothesis import assume, given, settings
@@ -7,7 +9,10 @@ from hypothesis import strategies as st
 from numpy.testing import assert_allclose
 
 from drivetrain import engagement as en
+from drivetrain.components import Gearbox, Road
 from drivetrain.components.defaults import default_engine
+from drivetrain.components.launch import LaunchScenario, UniformRelease
+from drivetrain.components.powertrain import Powertrain
 from drivetrain.dynamics.batch import MODE_NAMES, simulate_engagement_batch
 from drivetrain.dynamics.clutch_engagement import LoadModel, simulate_engagement
 from drivetrain.dynamics.inertia import driveline_inertia
@@ -17,12 +22,14 @@ from drivetrain.workflows.engagement import (
     ClutchEngagementStudy,
     launch_quality_map,
     simulated_launch_map,
+    table_4_11_powertrain,
     table_4_11_vehicle,
 )
 
 VEH = table_4_11_vehicle()
-ENG = default_engine()
-COMMON = dict(engine_inertia=0.25, clutch_inertia=0.05, gearbox_output_inertia=0.1)
+ENG = replace(default_engine(), inertia=0.25)
+PT = table_4_11_powertrain(ENG)  # I_e 0.25, I_c 0.05, I_g 0.1 kg·m², n_f 4
+PT_60 = table_4_11_powertrain()  # constant 60 N·m
 IE = 0.25
 ID = driveline_inertia(0.05, 0.1, 2.0, 1000, 0.30, 3.5, 4.0)
 LOAD = LoadModel.from_vehicle(1000, 0.30, 14.0, 0.02)
@@ -35,20 +42,21 @@ def _random_rows(seed, n):
             rng.uniform(-3.0, 12.0, n) * DEG, rng.choice([3.5, 2.8, 2.0, 1.4], n))
 
 
-def _study(tr, th, sl, ng, scenario, **kw):
+def _study(tr, th, sl, ng, scenario):
+    pt = PT.with_gearbox(replace(PT.gearbox, gear_ratios=(float(ng),)))
     return ClutchEngagementStudy(
-        VEH, float(ng), 4.0, ENG, W0, release="uniform", release_time=float(tr),
-        max_torque=110.0, slope=float(sl), throttle_scenario=scenario,
-        throttle=float(th), t_end=float(tr) + 5.0, stop_at_lockup=True,
-        sample_step=5e-3, **COMMON, **kw).run().results
+        VEH, pt, UniformRelease(float(tr), 110.0),
+        LaunchScenario(initial_engine_speed=W0, throttle_scenario=scenario,
+                       throttle=float(th)), road=Road(slope=float(sl)),
+        t_end=float(tr) + 5.0, stop_at_lockup=True, sample_step=5e-3).run().results
 
 
 @pytest.mark.parametrize("scenario, seed", [("sudden", 1), ("exponential", 2),
                                             ("constant", 3)])
 def test_batch_map_matches_solve_ivp_studies(scenario, seed):
     tr, th, sl, ng = _random_rows(seed, 30)
-    m = simulated_launch_map(VEH, 4.0, ENG, W0, 110.0, tr, th, sl, ng,
-                             throttle_scenario=scenario, **COMMON)
+    m = simulated_launch_map(VEH, PT, W0, 110.0, tr, th, sl, ng,
+                             throttle_scenario=scenario)
     rolled_back = 0
     for i in range(tr.size):
         try:
@@ -76,9 +84,9 @@ def test_batch_map_matches_solve_ivp_studies(scenario, seed):
 def test_batch_and_loop_methods_agree_and_stall_is_a_result():
     tr = np.array([0.3, 1.0])
     th = np.array([[0.02], [0.5]])
-    kw = dict(stall_speed=500 * RPM, **COMMON)
-    b = simulated_launch_map(VEH, 4.0, ENG, W0, 110.0, tr, th, **kw)
-    lo = simulated_launch_map(VEH, 4.0, ENG, W0, 110.0, tr, th, method="loop", **kw)
+    kw = dict(stall_speed=500 * RPM)
+    b = simulated_launch_map(VEH, PT, W0, 110.0, tr, th, **kw)
+    lo = simulated_launch_map(VEH, PT, W0, 110.0, tr, th, method="loop", **kw)
     assert b.lockup_time.shape == (2, 2)
     assert_allclose(b.feasible, lo.feasible)
     assert not b.feasible[0, 0] and b.reason[0, 0].startswith("engine stalls at")
@@ -197,10 +205,10 @@ def test_rest_rule_holds_plate_and_downshift_drives_engine():
 
 def test_step_halving_changes_results_below_tolerance():
     tr, th, sl, ng = _random_rows(7, 40)
-    a = simulated_launch_map(VEH, 4.0, ENG, W0, 110.0, tr, th, sl, ng,
-                             throttle_scenario="exponential", **COMMON)
-    b = simulated_launch_map(VEH, 4.0, ENG, W0, 110.0, tr, th, sl, ng,
-                             throttle_scenario="exponential", max_step=5e-3, **COMMON)
+    a = simulated_launch_map(VEH, PT, W0, 110.0, tr, th, sl, ng,
+                             throttle_scenario="exponential")
+    b = simulated_launch_map(VEH, PT, W0, 110.0, tr, th, sl, ng,
+                             throttle_scenario="exponential", max_step=5e-3)
     assert np.array_equal(a.feasible, b.feasible) and a.feasible.any()
     f = a.feasible
     assert_allclose(a.lockup_time[f], b.lockup_time[f], rtol=1e-5)
@@ -210,21 +218,19 @@ def test_step_halving_changes_results_below_tolerance():
 def test_closed_form_map_reports_energy_balance_and_batches_rollback_rows():
     # 60 N·m limit reached while the car still rolls back on 10°: no closed form
     tr = np.array([0.2, 0.3, 0.5])
-    m = launch_quality_map(VEH, 4.0, 0.25, 2000 * RPM, 60.0, tr, 40.0, 10 * DEG, 3.5,
-                           clutch_inertia=0.05, gearbox_output_inertia=0.1)
+    m = launch_quality_map(VEH, PT_60, 2000 * RPM, 60.0, tr, 40.0, 10 * DEG, 3.5)
     assert m.simulated.all() and m.feasible.all()
     assert np.all(m.energy_balance_error < 1e-3)
     for i in range(tr.size):
         r = ClutchEngagementStudy(
-            VEH, 3.5, 4.0, 40.0, 2000 * RPM, release_time=tr[i], max_torque=60.0,
-            slope=10 * DEG, stop_at_lockup=True, t_end=tr[i] + 5.0, include_aero=False,
-            **COMMON).run().results
+            VEH, table_4_11_powertrain(replace(PT_60.source, torque_value=40.0)),
+            UniformRelease(tr[i], 60.0), LaunchScenario(initial_engine_speed=2000 * RPM),
+            road=Road(slope=10 * DEG), stop_at_lockup=True, t_end=tr[i] + 5.0,
+            include_aero=False).run().results
         assert r.clutch_speed.min() < 0
         assert_allclose(m.lockup_time[i], r.lockup_time, rtol=1e-3)
         assert_allclose(m.efficiency[i], r.efficiency, rtol=1e-3)
-    level = launch_quality_map(VEH, 4.0, 0.25, 2000 * RPM, 110.0, 1.5, 80.0, 0.0, 3.5,
-                               **{k: COMMON[k] for k in ("clutch_inertia",
-                                                         "gearbox_output_inertia")})
+    level = launch_quality_map(VEH, PT_60, 2000 * RPM, 110.0, 1.5, 80.0, 0.0, 3.5)
     assert not level.simulated and level.energy_balance_error < 1e-9
 
 
@@ -240,18 +246,23 @@ def test_bad_input_is_reported():
     with pytest.raises(ParameterError, match="max_step"):
         simulate_engagement_batch(IE, ID, 60.0, clutch, 0.0, 4.0, 0.0, W0, max_step=0.0)
     with pytest.raises(ParameterError, match="throttle"):
-        simulated_launch_map(VEH, 4.0, ENG, W0, 110.0, 1.0, 1.5, **COMMON)
+        simulated_launch_map(VEH, PT, W0, 110.0, 1.0, 1.5)
     with pytest.raises(ParameterError, match="release_time"):
-        simulated_launch_map(VEH, 4.0, ENG, W0, 110.0, 0.0, 0.5, **COMMON)
+        simulated_launch_map(VEH, PT, W0, 110.0, 0.0, 0.5)
     with pytest.raises(ParameterError, match="not supported by method 'batch'"):
-        simulated_launch_map(VEH, 4.0, ENG, W0, 110.0, 1.0, 0.5, sample_step=1e-3)
+        simulated_launch_map(VEH, PT, W0, 110.0, 1.0, 0.5, sample_step=1e-3)
+    with pytest.raises(ParameterError, match="not supported by method 'loop'"):
+        simulated_launch_map(VEH, PT, W0, 110.0, 1.0, 0.5, method="loop", max_step=1e-3)
     with pytest.raises(ParameterError, match="needs an Engine"):
-        simulated_launch_map(VEH, 4.0, 60.0, W0, 110.0, 1.0, 0.5)
+        simulated_launch_map(VEH, PT_60, W0, 110.0, 1.0, 0.5)
+    with pytest.raises(ParameterError, match="engine_torque"):
+        launch_quality_map(VEH, PT, W0, 110.0, 1.0)
+    with pytest.raises(ParameterError, match="gear"):
+        launch_quality_map(VEH, PT_60, W0, 110.0, 1.0, gear=3)
 
 
 def test_slope_the_vehicle_cannot_hold_is_an_infeasible_row():
-    m = simulated_launch_map(VEH, 4.0, ENG, W0, 110.0, 1.0, 0.5,
-                             np.array([0.0, 40 * DEG]), **COMMON)
+    m = simulated_launch_map(VEH, PT, W0, 110.0, 1.0, 0.5, np.array([0.0, 40 * DEG]))
     assert m.feasible.tolist() == [True, False]
     assert "cannot be held" in m.reason[1]
 
@@ -293,9 +304,10 @@ def test_batch_options_match_loop(opts):
     tr = np.array([0.5, 1.0, 2.0])
     th = np.array([[0.3], [0.8]])
     sl = np.array([[[0.0]], [[9 * DEG]]])
-    args = (VEH, 4.0, ENG, 1200 * RPM, 110.0, tr, th, sl, 3.0)
-    a = simulated_launch_map(*args, engine_inertia=0.2, **opts)
-    b = simulated_launch_map(*args, engine_inertia=0.2, method="loop", **opts)
+    pt = Powertrain(default_engine(), Gearbox((3.0,), 4.0))  # I_e 0.2, no box inertia
+    args = (VEH, pt, 1200 * RPM, 110.0, tr, th, sl)
+    a = simulated_launch_map(*args, **opts)
+    b = simulated_launch_map(*args, method="loop", **opts)
     assert a.lockup_time.shape == (2, 2, 3)
     assert np.array_equal(a.feasible, b.feasible) and b.feasible.sum() >= 6
     f = b.feasible

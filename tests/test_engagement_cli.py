@@ -49,16 +49,20 @@ def test_round_trip():
 @pytest.mark.parametrize(
     "table, key, value, match",
     [
-        ("clutch", "release_time_s", 0.0, "clutch.release_time_s"),
-        ("clutch", "release_time_s", -1.0, "clutch.release_time_s"),
+        ("release", "release_time_s", 0.0, "release.release_time_s"),
+        ("release", "release_time_s", -1.0, "release.release_time_s"),
         ("launch", "throttle_percent", 120.0, "launch.throttle_percent"),
-        ("launch", "slope_deg", 95.0, "launch.slope_deg"),
+        ("road", "slope_deg", 95.0, "road.slope_deg"),
         ("launch", "release_s", 1.0, "not a known key"),
+        ("launch", "gear", 2, "launch.gear = 2"),
+        ("constant_torque", "inertia_kg_m2", 0.0, "constant_torque.inertia_kg_m2"),
+        ("constant_torque", "torque_Nm", -5.0, "constant_torque.torque_Nm"),
+        ("gearbox", "output_inertia_kg_m2", -0.1, "gearbox.output_inertia_kg_m2"),
     ],
 )
 def test_bad_files_give_one_line_errors(tmp_path, table, key, value, match):
     d = default_launch_dict()
-    d[table][key] = value
+    d.setdefault(table, {})[key] = value
     p = tmp_path / "bad.toml"
     p.write_text(dumps_toml(d))
     out = tmp_path / "r.html"
@@ -72,7 +76,7 @@ def test_slope_the_vehicle_cannot_hold(tmp_path):
     from drivetrain.exceptions import InfeasibleDesignError
 
     d = default_launch_dict()
-    d["launch"]["slope_deg"] = 45.0
+    d["road"] = {"slope_deg": 45.0}
     p = tmp_path / "steep.toml"
     p.write_text(dumps_toml(d))
     with pytest.raises(InfeasibleDesignError, match="cannot be held"):
@@ -92,12 +96,16 @@ def test_engine_table_with_throttle_runs():
     from drivetrain.io.launch import launch_from_dict
 
     d = default_launch_dict()
-    del d["launch"]["engine_torque_Nm"]
-    d["engine"] = {"idle_speed_rpm": 1000, "max_speed_rpm": 6000,
+    del d["constant_torque"]
+    d["engine"] = {"idle_speed_rpm": 1000, "max_speed_rpm": 6000, "inertia_kg_m2": 0.25,
                    "torque_polynomial_rpm": [-4.45e-6, 0.0317, 55.24]}
     d["launch"].update(throttle_scenario="sudden", throttle_percent=35)
     r = launch_from_dict(d).study.run().results
     assert r.locked and r.energy_balance_error < 1e-3
+    # the engine's inertia is the engine side of the two-inertia model: > 0
+    d["engine"]["inertia_kg_m2"] = 0.0
+    with pytest.raises(InputFileError, match=r"engine\.inertia_kg_m2 = 0\.0: must be > 0"):
+        launch_from_dict(d, "x.toml")
 
 
 def test_plots_return_figures(mplcleanup):
@@ -105,13 +113,17 @@ def test_plots_return_figures(mplcleanup):
 
     from drivetrain.plotting import engagement as ep
     from drivetrain.units import RPM
-    from drivetrain.workflows.engagement import launch_quality_map, table_4_11_vehicle
+    from drivetrain.workflows.engagement import (
+        launch_quality_map,
+        table_4_11_powertrain,
+        table_4_11_vehicle,
+    )
 
     _, r = run_launch()
     for f in (ep.plot_speeds_torques, ep.plot_powers, ep.plot_vehicle_motion,
               ep.plot_throttle_turns):
         fig = f(r)
         assert fig.axes
-    m = launch_quality_map(table_4_11_vehicle(), 4.0, 0.25, 1000 * RPM, 110.0,
-                           np.linspace(0.5, 2, 5), np.array([[40.0], [60.0]]))
+    m = launch_quality_map(table_4_11_vehicle(), table_4_11_powertrain(), 1000 * RPM,
+                           110.0, np.linspace(0.5, 2, 5), np.array([[40.0], [60.0]]))
     assert ep.plot_launch_map(m, "friction_loss").axes

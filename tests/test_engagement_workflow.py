@@ -1,42 +1,51 @@
 """ClutchEngagementStudy and the launch-quality map."""
 
 import json
+from dataclasses import replace
 
 import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
 from drivetrain.book import ex_4_5_engagement as ex
+from drivetrain.components import ConstantTorque, Road
 from drivetrain.components.defaults import default_engine
+from drivetrain.components.launch import LaunchScenario, UniformRelease
 from drivetrain.exceptions import InfeasibleDesignError, ParameterError
 from drivetrain.units import DEG, RPM
 from drivetrain.workflows.engagement import (
     ClutchEngagementStudy,
     launch_quality_map,
+    table_4_11_powertrain,
     table_4_11_vehicle,
 )
 
 VEH = table_4_11_vehicle()
-COMMON = dict(engine_inertia=0.25, clutch_inertia=0.05, gearbox_output_inertia=0.1)
+PT = table_4_11_powertrain()  # constant 60 N·m, I_e 0.25, I_c 0.05, I_g 0.1 kg·m²
+ENG = replace(default_engine(), inertia=0.25)
+RELEASE_KEYS = ("release_time", "max_torque", "torque_limit")
+SCENARIO_KEYS = ("throttle_scenario", "throttle", "throttle_lead_time")
 
 
-def study(**kw):
-    base = dict(release="uniform", release_time=1.0, max_torque=110.0)
-    base.update(COMMON)
-    base.update(kw)
-    engine = base.pop("engine", 60.0)
-    w0 = base.pop("w0", 1000 * RPM)
-    return ClutchEngagementStudy(VEH, 3.5, 4.0, engine, w0, **base)
+def study(engine=60.0, w0=1000 * RPM, slope=0.0, **kw):
+    """Table 4.11 launch; `engine` a constant torque [N·m] or an Engine."""
+    rel = dict(release_time=1.0, max_torque=110.0)
+    rel.update({k: kw.pop(k) for k in RELEASE_KEYS if k in kw})
+    sc = {k: kw.pop(k) for k in SCENARIO_KEYS if k in kw}
+    source = ConstantTorque(engine, inertia=0.25) if np.isscalar(engine) else engine
+    return ClutchEngagementStudy(
+        VEH, table_4_11_powertrain(source), UniformRelease(**rel),
+        LaunchScenario(initial_engine_speed=w0, **sc), road=Road(slope=slope), **kw)
 
 
 SCENARIOS = {
     "constant": dict(),
     "unlimited": dict(torque_limit=False),
     "slope": dict(slope=5 * DEG, release_time=1.5),
-    "sudden": dict(engine=default_engine(), throttle_scenario="sudden", throttle=0.4),
-    "constant_throttle": dict(engine=default_engine(), throttle_scenario="constant",
+    "sudden": dict(engine=ENG, throttle_scenario="sudden", throttle=0.4),
+    "constant_throttle": dict(engine=ENG, throttle_scenario="constant",
                               throttle=0.3, throttle_lead_time=0.3),
-    "exponential": dict(engine=default_engine(), throttle_scenario="exponential",
+    "exponential": dict(engine=ENG, throttle_scenario="exponential",
                         throttle=0.6, slope=8 * DEG, release_time=1.5, t_end=3.5),
     "aero_downhill": dict(slope=-3 * DEG),
 }
@@ -55,7 +64,7 @@ def test_energy_balance_closes_every_scenario(name):
 
 def test_constant_throttle_starts_faster_than_sudden():
     s = study(**SCENARIOS["sudden"]).run().results
-    c = study(engine=default_engine(), throttle_scenario="constant", throttle=0.4).run()
+    c = study(engine=ENG, throttle_scenario="constant", throttle=0.4).run()
     assert c.results.initial_engine_speed > s.initial_engine_speed
 
 
@@ -90,20 +99,30 @@ def test_power_histories_consistent():
 
 
 @pytest.mark.parametrize(
-    "kw, match",
+    "make, match",
     [
-        (dict(release_time=0.0), "release_time"),
-        (dict(release_time=-1.0), "release_time"),
-        (dict(engine=default_engine(), throttle_scenario="sudden", throttle=1.5),
+        (lambda: study(release_time=0.0), "release_time"),
+        (lambda: study(release_time=-1.0), "release_time"),
+        (lambda: study(engine=ENG, throttle_scenario="sudden", throttle=1.5),
          "throttle"),
-        (dict(throttle_scenario="sudden", throttle=0.5), "needs an Engine"),
-        (dict(release="pedal"), "release"),
-        (dict(slope=2.0), "slope"),
+        (lambda: study(throttle_scenario="sudden", throttle=0.5), "needs an Engine"),
+        (lambda: study(slope=2.0), "slope"),
+        (lambda: ClutchEngagementStudy(VEH, PT, "uniform"), "release"),
+        (lambda: ClutchEngagementStudy(VEH, PT, UniformRelease(1.0, 110.0), gear=2),
+         "gear"),
+        (lambda: ClutchEngagementStudy(VEH, 3.5, UniformRelease(1.0, 110.0)),
+         "powertrain"),
+        (lambda: ClutchEngagementStudy(VEH, table_4_11_powertrain(ConstantTorque(60.0)),
+                                       UniformRelease(1.0, 110.0)), "inertia"),
+        (lambda: ClutchEngagementStudy(VEH, PT, UniformRelease(1.0, 110.0)),
+         "initial_engine_speed"),
+        (lambda: UniformRelease(1.0, 110.0, static_capacity_ratio=0.8),
+         "static_capacity_ratio"),
     ],
 )
-def test_bad_input_is_reported(kw, match):
+def test_bad_input_is_reported(make, match):
     with pytest.raises(ParameterError, match=match):
-        study(**kw)
+        make()
 
 
 def test_slope_the_vehicle_cannot_hold():
@@ -114,8 +133,7 @@ def test_slope_the_vehicle_cannot_hold():
 def test_launch_map_matches_single_studies():
     tr = np.array([0.8, 1.2, 1.6])
     te = np.array([[50.0], [70.0]])
-    m = launch_quality_map(VEH, 4.0, 0.25, 1000 * RPM, 110.0, tr, te, 0.0, 3.5,
-                           clutch_inertia=0.05, gearbox_output_inertia=0.1)
+    m = launch_quality_map(VEH, PT, 1000 * RPM, 110.0, tr, te, 0.0)
     assert m.lockup_time.shape == (2, 3) and m.feasible.all()
     r = study(engine=70.0, release_time=1.2, include_aero=False).run().results
     assert_allclose(m.lockup_time[1, 1], r.lockup_time, rtol=1e-3)
@@ -127,8 +145,7 @@ def test_launch_map_matches_single_studies():
 
 def test_launch_map_rollback_in_closed_form_and_infeasible_rows():
     slopes = np.array([0.0, 10 * DEG, 40 * DEG])
-    m = launch_quality_map(VEH, 4.0, 0.25, 2000 * RPM, 110.0, 1.5, 80.0, slopes, 3.5,
-                           clutch_inertia=0.05, gearbox_output_inertia=0.1)
+    m = launch_quality_map(VEH, PT, 2000 * RPM, 110.0, 1.5, 80.0, slopes, 3.5)
     assert m.feasible.tolist() == [True, True, False]
     assert "cannot be moved" in m.reason[2]
     assert m.lockup_time[1] > m.lockup_time[0]
@@ -141,35 +158,32 @@ def test_launch_map_rollback_in_closed_form_and_infeasible_rows():
 
 def test_launch_map_simulates_rows_beyond_the_closed_form():
     # torque limit reached while the car still rolls back: simulated one by one
-    m = launch_quality_map(VEH, 4.0, 0.25, 2000 * RPM, 45.0, 0.3, 40.0, 8 * DEG, 3.5,
-                           clutch_inertia=0.05, gearbox_output_inertia=0.1)
+    m = launch_quality_map(VEH, PT, 2000 * RPM, 45.0, 0.3, 40.0, 8 * DEG, 3.5)
     assert bool(m.simulated)
     assert bool(m.feasible) == (m.reason.item() == "")
 
 
 def test_book_studies_build():
-    assert ex.example_4_5_9_study().release == "clamp_force"
+    assert ex.example_4_5_9_study().release.kind == "pedal"
 
 
 def test_simulated_map_with_throttle_and_stall_rows():
     from drivetrain.workflows.engagement import simulated_launch_map
 
-    m = simulated_launch_map(VEH, 4.0, default_engine(), 1000 * RPM, 110.0,
+    m = simulated_launch_map(VEH, table_4_11_powertrain(ENG), 1000 * RPM, 110.0,
                              np.array([0.3, 1.0]), np.array([[0.02], [0.5]]),
-                             engine_inertia=0.25, clutch_inertia=0.05,
-                             gearbox_output_inertia=0.1, stall_speed=500 * RPM)
+                             stall_speed=500 * RPM)
     assert m.lockup_time.shape == (2, 2)
     assert m.feasible[1].all()
     assert not m.feasible[0, 0] and "stalls" in m.reason[0, 0]
-    r = study(engine=default_engine(), throttle_scenario="sudden", throttle=0.5,
+    r = study(engine=ENG, throttle_scenario="sudden", throttle=0.5,
               release_time=1.0, stall_speed=500 * RPM).run().results
     assert_allclose(m.lockup_time[1, 1], r.lockup_time, rtol=1e-6)
     assert_allclose(m.lockup_shock[1, 1], r.lockup_shock, rtol=1e-6)
 
 
 def test_lockup_shock_matches_closed_form_map():
-    m = launch_quality_map(VEH, 4.0, 0.25, 1000 * RPM, 110.0, 1.0, 60.0, 0.0, 3.5,
-                           clutch_inertia=0.05, gearbox_output_inertia=0.1)
+    m = launch_quality_map(VEH, PT, 1000 * RPM, 110.0, 1.0)
     r = study(include_aero=False).run().results
     assert_allclose(m.lockup_shock, r.lockup_shock, rtol=1e-3)
 

@@ -113,7 +113,7 @@ def test_default_capacity():
     s = study(engaging())
     cap = s.powertrain.clutch_capacity()
     assert cap == pytest.approx(CLUTCH_CAPACITY_FACTOR * default_engine().max_torque)
-    assert s.engagement_study().max_torque == cap
+    assert s.engagement_study().release.max_torque == cap
 
 
 @pytest.mark.parametrize("make", [

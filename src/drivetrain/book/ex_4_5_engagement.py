@@ -17,30 +17,45 @@ Stand-ins (the chapter's data are incomplete):
   of Example 4.5.3.
 * Example 4.5.6: the exponential throttle of Eqs. (4.221)–(4.222) is stripped;
   first-order form with a = 3 1/s, θ0 = 0, θ_f = 50 %.
-* Example 4.5.9: the lever arms of Table 4.13 and the MG spring law are not
-  recoverable; the linkage ratio (0.13 m pedal → 5.456 mm bearing), the
-  seesaw gain (bearing 2.965 mm ↔ plate 0.943 mm) and the 406 kgf set load
-  come from the text of Example 4.5.8, with a linear cushion law in
-  :mod:`drivetrain.clutch_linkage`. The clutch of Table 4.12 (µ = 0.2, mean
-  radius 15 cm, two faces) gives K = 0.06 m.
+* Example 4.5.9 ("use the information of Examples 4.5.3, 4.5.7 and 4.5.8"):
+  the clutch is the Example 4.5.8 clutch system itself
+  (:func:`drivetrain.workflows.clutch_design.example_4_5_8_system`: Table 4.14
+  spring with its force factor calibrated to the 406 kgf set load, linkage
+  ratio 130 mm / 5.456 mm, cushion deflection putting plate contact at
+  1.087 s of the 2 s pedal release; Table 4.13 and the MG spring law are not
+  recoverable), with the friction plate of Table 4.12 (µ = 0.2, mean radius
+  15 cm, two faces: K = 0.06 m), the plate of the engagement examples. The
+  clamp force comes from :meth:`ClutchSystem.clamp_force_from_pedal_travel
+  <drivetrain.components.clutch.ClutchSystem.clamp_force_from_pedal_travel>`
+  through a :class:`~drivetrain.components.launch.PedalRelease` — the same
+  clutch format as ``drivetrain clutch`` reads.
 """
 
 from __future__ import annotations
 
 import functools
 import math
+from dataclasses import replace
 
 import numpy as np
 from scipy.optimize import brentq
 
-from drivetrain import clutch, clutch_linkage
 from drivetrain import engagement as cf
 from drivetrain.book import ExampleRecord
+from drivetrain.components import ConstantTorque, Gearbox, Road
+from drivetrain.components.clutch import ClutchSystem, DryClutch
 from drivetrain.components.defaults import default_engine
-from drivetrain.units import DEG, KGF, KPH, RPM
+from drivetrain.components.launch import LaunchScenario, PedalRelease, UniformRelease
+from drivetrain.components.powertrain import Powertrain
+from drivetrain.units import DEG, KPH, RPM
+from drivetrain.workflows.clutch_design import (
+    EX_4_5_8_RELEASE_TIME,
+    example_4_5_8_system,
+)
 from drivetrain.workflows.engagement import (
     ClutchEngagementStudy,
     EngagementResult,
+    table_4_11_powertrain,
     table_4_11_vehicle,
 )
 
@@ -59,45 +74,39 @@ LOCKUP_4_5_5 = 1.091  # s, Example 4.5.5
 #: Table 4.12 clutch: µ = 0.2, mean radius 15 cm (radii 17/13 cm), two faces.
 TABLE_4_12_CLUTCH = {"outer_radius": 0.17, "inner_radius": 0.13,
                      "friction_coefficient": 0.2, "friction_faces": 2}
-# Example 4.5.8 (pedal release): surviving numbers of the text
-PEDAL_TRAVEL = 0.13  # m
-BEARING_TRAVEL_FULL = 5.456e-3  # m
-BEARING_TRAVEL_CONTACT = 2.965e-3  # m: 5.456 mm × 1.087 s / 2 s, the text's "3 mm"
-PLATE_TRAVEL_CONTACT = 0.943e-3  # m
-SET_LOAD = 406 * KGF  # N
-PEDAL_RELEASE_TIME = 2.0  # s
 
 
-def _common(**overrides):
+def _powertrain(source=None) -> Powertrain:
+    """Table 4.11 driveline with `source` (default: constant 60 N·m, I_e 0.25)."""
     t = TABLE_4_11
-    kw = dict(
-        engine_inertia=t["engine_inertia"], clutch_inertia=t["clutch_inertia"],
-        gearbox_output_inertia=t["gearbox_output_inertia"],
-    )
-    kw.update(overrides)
-    return kw
+    if source is None:
+        source = ConstantTorque(t["engine_torque"], inertia=t["engine_inertia"])
+    return table_4_11_powertrain(source)
 
 
-def example_4_5_3_study(torque_limit=False, **overrides) -> ClutchEngagementStudy:
+def _scenario(**kw) -> LaunchScenario:
+    return LaunchScenario(initial_engine_speed=TABLE_4_11["initial_engine_speed"], **kw)
+
+
+def example_4_5_3_study(torque_limit=False, **options) -> ClutchEngagementStudy:
     """Example 4.5.3 (torque_limit=False) / 4.5.4 (True): uniform 1 s release."""
-    t = TABLE_4_11
     return ClutchEngagementStudy(
-        table_4_11_vehicle(), t["gear_ratio"], t["final_drive_ratio"],
-        t["engine_torque"], t["initial_engine_speed"], release="uniform",
-        release_time=1.0, max_torque=t["max_torque"], torque_limit=torque_limit,
-        **_common(**overrides))
+        table_4_11_vehicle(), _powertrain(),
+        UniformRelease(1.0, TABLE_4_11["max_torque"], torque_limit=torque_limit),
+        _scenario(), **options)
 
 
-def _throttle_study(progression_speed, **overrides):
-    t = TABLE_4_11
-    eng = default_engine()
-    kw = dict(release="uniform", release_time=1.0, max_torque=eng.max_torque,
-              throttle_scenario="sudden", throttle=0.35,
-              progression_speed=progression_speed)
-    kw.update(overrides)
+def _throttle_study(progression_speed, release_time=1.0, slope=0.0, throttle=0.35,
+                    throttle_scenario="sudden", initial_throttle=0.0,
+                    throttle_rate=3.0, **options):
+    eng = replace(default_engine(), inertia=TABLE_4_11["engine_inertia"])
+    scenario = _scenario(throttle_scenario=throttle_scenario, throttle=throttle,
+                         initial_throttle=initial_throttle, throttle_rate=throttle_rate,
+                         progression_speed=progression_speed)
     return ClutchEngagementStudy(
-        table_4_11_vehicle(), t["gear_ratio"], t["final_drive_ratio"], eng,
-        t["initial_engine_speed"], **_common(**kw))
+        table_4_11_vehicle(), _powertrain(eng),
+        UniformRelease(release_time, eng.max_torque), scenario,
+        road=Road(slope=slope), **options)
 
 
 @functools.lru_cache(maxsize=1)
@@ -111,55 +120,46 @@ def fitted_progression_speed() -> float:
     return float(brentq(miss, 150.0, 2000.0, xtol=1e-6))
 
 
-def example_4_5_5_study(**overrides) -> ClutchEngagementStudy:
+def example_4_5_5_study(**options) -> ClutchEngagementStudy:
     """Example 4.5.5: sudden 35 % throttle, uniform 1 s release."""
-    return _throttle_study(fitted_progression_speed(), **overrides)
+    return _throttle_study(fitted_progression_speed(), **options)
 
 
-def example_4_5_6_study(**overrides) -> ClutchEngagementStudy:
+def example_4_5_6_study(**options) -> ClutchEngagementStudy:
     """Example 4.5.6: 10° uphill, 1.5 s release, exponential throttle to 50 %."""
     kw = dict(release_time=1.5, throttle_scenario="exponential", throttle=0.5,
               initial_throttle=0.0, throttle_rate=3.0, slope=10 * DEG, t_end=3.0)
-    kw.update(overrides)
+    kw.update(options)
     return _throttle_study(fitted_progression_speed(), **kw)
 
 
-def pedal_clamp_force():
-    """Clamp force F(t) [N] of Example 4.5.8's linear 2 s pedal release."""
-    i_l = PEDAL_TRAVEL / BEARING_TRAVEL_FULL
-    k_s = BEARING_TRAVEL_CONTACT / PLATE_TRAVEL_CONTACT
-    cushion = (BEARING_TRAVEL_FULL - BEARING_TRAVEL_CONTACT) / k_s
+def table_4_12_plate() -> DryClutch:
+    """The friction plate of Table 4.12 (µ 0.2, radii 17/13 cm, two faces)."""
+    return DryClutch(**TABLE_4_12_CLUTCH)
 
-    def force(t):
-        x_p = clutch_linkage.linear_pedal_release(t, PEDAL_RELEASE_TIME, PEDAL_TRAVEL)
-        return float(clutch_linkage.clamp_force_from_pedal_travel(
-            x_p, i_l, SET_LOAD, cushion, k_s))
 
-    t_contact = float(clutch_linkage.time_at_bearing_travel(
-        BEARING_TRAVEL_FULL - BEARING_TRAVEL_CONTACT, PEDAL_RELEASE_TIME,
-        BEARING_TRAVEL_FULL))
-    return force, t_contact
+def example_4_5_9_clutch() -> ClutchSystem:
+    """The Example 4.5.8 clutch system with the Table 4.12 plate (Example 4.5.9)."""
+    return replace(example_4_5_8_system(), plate=table_4_12_plate())
 
 
 def table_4_12_torque_constant() -> float:
     """K = T_c/F of the Table 4.12 clutch (uniform wear). [m]"""
-    c = TABLE_4_12_CLUTCH
-    return float(clutch.torque_capacity(1.0, c["outer_radius"], c["inner_radius"],
-                                        c["friction_coefficient"], c["friction_faces"]))
+    return float(table_4_12_plate().torque_capacity(1.0))
 
 
-def example_4_5_9_study(**overrides) -> ClutchEngagementStudy:
+def example_4_5_9_release() -> PedalRelease:
+    """Linear 2 s pedal release of the Example 4.5.9 clutch, limited to 110 N·m."""
+    return PedalRelease(example_4_5_9_clutch(), EX_4_5_8_RELEASE_TIME,
+                        max_torque=TABLE_4_11["max_torque"])
+
+
+def example_4_5_9_study(**options) -> ClutchEngagementStudy:
     """Example 4.5.9: pedal release in 2 s, constant 60 N·m, torque limit 110 N·m."""
-    t = TABLE_4_11
-    force, t_contact = pedal_clamp_force()
-    kw = dict(release="clamp_force", clamp_force=force,
-              torque_constant=table_4_12_torque_constant(),
-              max_torque=t["max_torque"], breakpoints=(t_contact, PEDAL_RELEASE_TIME),
-              t_end=3.0)
-    kw.update(overrides)
-    return ClutchEngagementStudy(
-        table_4_11_vehicle(), t["gear_ratio"], t["final_drive_ratio"],
-        t["engine_torque"], t["initial_engine_speed"], **_common(**kw))
+    kw = dict(t_end=3.0)
+    kw.update(options)
+    return ClutchEngagementStudy(table_4_11_vehicle(), _powertrain(),
+                                 example_4_5_9_release(), _scenario(), **kw)
 
 
 def problem_4_14_speeds():
@@ -169,22 +169,27 @@ def problem_4_14_speeds():
     return 1000 * RPM, w_wheel * n2, w_wheel
 
 
-def problem_4_14_study(**overrides) -> ClutchEngagementStudy:
+def problem_4_14_study(**options) -> ClutchEngagementStudy:
     """Problem 4.14 (b)(i): release the pedal into 2nd with the engine idling.
 
-    Table 4.11's inertias and clutch and a 1000 kg car on 33 cm tyres, 2nd gear
-    overall ratio 9 (final drive 4 assumed); no engine torque (the engine is
-    dragged up by the clutch).
+    Table 4.11's inertias and clutch and a 1000 kg car on 33 cm tyres at
+    36 km/h, 2nd gear overall ratio 9 (final drive 4 assumed); no engine
+    torque (the engine is dragged up by the clutch).
     """
     from drivetrain.components import Vehicle
 
-    w_e, w_c, _ = problem_4_14_speeds()
+    w_e, _, _ = problem_4_14_speeds()
+    t = TABLE_4_11
     veh = Vehicle(mass=1000.0, wheel_radius=0.33, rolling_resistance_coefficient=0.02,
                   aerodynamic_coefficient=0.0, wheel_inertia=2.0)
-    kw = dict(release="uniform", release_time=1.0, max_torque=110.0,
-              initial_clutch_speed=w_c, stall_speed=0.0, t_end=2.0)
-    kw.update(overrides)
-    return ClutchEngagementStudy(veh, 9.0 / 4.0, 4.0, 0.0, w_e, **_common(**kw))
+    pt = Powertrain(ConstantTorque(0.0, inertia=t["engine_inertia"]),
+                    Gearbox((9.0 / 4.0,), 4.0, input_inertia=t["clutch_inertia"],
+                            output_inertia=t["gearbox_output_inertia"]))
+    kw = dict(stall_speed=0.0, t_end=2.0)
+    kw.update(options)
+    return ClutchEngagementStudy(
+        veh, pt, UniformRelease(1.0, 110.0),
+        LaunchScenario(initial_engine_speed=w_e, initial_vehicle_speed=36 * KPH), **kw)
 
 
 def _closed_form(max_torque=np.inf, hold_at_rest=True):
@@ -306,18 +311,20 @@ def records() -> list[ExampleRecord]:
         R("4.5.6", "lock-up time", r6.lockup_time, None, "s"),
         R("4.5.6", "efficiency", 100 * r6.efficiency, None, "%"),
     ]
-    _force, t_contact = pedal_clamp_force()
+    t_contact = example_4_5_9_release().contact_time
     out += [
         R("4.5.9", "time the plates touch (pedal release)", t_contact, None, "s",
-          note="an input, not a check: Example 4.5.8's 1.087 s (bearing travel "
-          "2.965 mm ≈ the text's '3 mm' of 5.456 mm)"),
+          note="an input, not a check: the Example 4.5.8 clutch system's cushion "
+          "puts contact at the chapter's 1.087 s (bearing travel 2.965 mm ≈ the "
+          "text's '3 mm' of 5.456 mm)"),
         R("4.5.9", "peak engine speed before engagement",
           float(np.max(r9.engine_speed)) / RPM, 4000.0, "rpm", tolerance=0.1,
           note="book: 'close to 4000 rpm'"),
         R("4.5.9", "efficiency", 100 * r9.efficiency, 40.1, "%", tolerance=0.06,
-          note="linear cushion law from Example 4.5.8's text stands in for the MG "
-          "spring curve and Table 4.13's lever arms (not recoverable): the clamp load "
-          "builds faster than the book's, so less slip energy is lost"),
+          note="the Example 4.5.8 clutch system (linear cushion law, spring "
+          "calibrated to 406 kgf) stands in for the MG spring curve and Table "
+          "4.13's lever arms (not recoverable): the clamp load builds faster than "
+          "the book's, so less slip energy is lost"),
         R("4.5.9", "lock-up time", r9.lockup_time, None, "s"),
     ]
     w_e, w_c, w_w = problem_4_14_speeds()

@@ -8,6 +8,7 @@ Frozen dataclasses that validate once and delegate to
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
+from functools import cached_property
 
 import numpy as np
 
@@ -198,13 +199,13 @@ class DiaphragmSpring:
         return dict(force_factor=self.force_factor, height_factor=self.height_factor,
                     thickness_factor=self.thickness_factor)
 
-    @property
+    @cached_property  # frozen: computed once (ODE hot path)
     def seesaw_gain(self) -> float:
         """k_s, Eq. (4.155). [-]"""
         return diaphragm_spring.seesaw_gain(
             self.inner_diameter, self.outer_diameter, self.belleville_inner_diameter)
 
-    @property
+    @cached_property  # frozen: computed once (ODE hot path)
     def set_load(self) -> float:
         """Spring force at the set point, F_S*. [N]"""
         return self.spring_force(self.set_deflection)
@@ -278,7 +279,7 @@ class ClutchActuation:
                 f"dead_zone must be < the full-pedal bearing travel "
                 f"({self.max_bearing_travel!r} m), got {self.dead_zone!r}")
 
-    @property
+    @cached_property  # frozen: computed once (ODE hot path)
     def linkage_ratio(self) -> float:
         """i_L = F_B / F_P = x_P / δB, Eq. (4.149). [-]"""
         return clutch_linkage.linkage_ratio(

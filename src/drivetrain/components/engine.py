@@ -275,3 +275,70 @@ class ElectricMotor(_PowerSource):
         the motor's maximum speed).
         """
         return self.max_speed
+
+
+@dataclass(frozen=True)
+class ConstantTorque(_PowerSource):
+    """A torque source that delivers the same torque at every speed.
+
+    The stand-in engine of the chapter's clutch-engagement examples
+    (Examples 4.5.3, 4.5.4 and 4.5.9: a constant 60 N·m "maintained" during
+    the launch; Problem 4.14: 0 N·m, the engine dragged by the clutch).
+
+    Parameters
+    ----------
+    torque : float
+        Torque at every speed, >= 0. [N·m]
+    inertia : float, default 0
+        Rotating inertia of engine and flywheel. [kg·m²]
+    idle_speed : float, default 0
+        Lowest usable speed (0: none). [rad/s]
+    max_speed : float, default inf
+        Highest usable speed (inf: none). [rad/s]
+    name : str
+        A label.
+
+    Examples
+    --------
+    >>> src = ConstantTorque(60.0, inertia=0.25)
+    >>> float(src.torque(150.0)), src.max_torque, src.kind
+    (60.0, 60.0, 'constant_torque')
+    """
+
+    torque_value: float
+    inertia: float = 0.0
+    idle_speed: float = 0.0
+    max_speed: float = float("inf")
+    name: str = ""
+    kind: str = field(default="constant_torque", init=False, repr=False)
+
+    def __post_init__(self):
+        check_positive(self.torque_value, "torque", allow_zero=True)
+        check_positive(self.inertia, "inertia", allow_zero=True)
+        check_positive(self.idle_speed, "idle_speed", allow_zero=True)
+        if not float(self.max_speed) > float(self.idle_speed):
+            raise ParameterError(
+                f"max_speed must exceed idle_speed ({self.idle_speed!r} rad/s), got "
+                f"{self.max_speed!r}", "max_speed", self.max_speed,
+                "must exceed idle_speed")
+        for name in ("torque_value", "inertia", "idle_speed", "max_speed"):
+            object.__setattr__(self, name, float(getattr(self, name)))
+
+    def torque(self, speed):
+        """The constant torque, broadcast to the shape of `speed` [rad/s]. [N·m]"""
+        return self.torque_value + 0.0 * np.asarray(speed, dtype=float)
+
+    @property
+    def max_torque(self) -> float:
+        """The constant torque. [N·m]"""
+        return self.torque_value
+
+    @property
+    def max_torque_speed(self) -> float:
+        """Lowest speed of maximum torque (the idle speed). [rad/s]"""
+        return self.idle_speed
+
+    @property
+    def max_power_speed(self) -> float:
+        """Speed of maximum power (the maximum speed). [rad/s]"""
+        return self.max_speed

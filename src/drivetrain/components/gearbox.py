@@ -26,6 +26,10 @@ class Gearbox:
         Clutch plate and input shaft inertia. [kg·m²]
     efficiencies : tuple of float, optional
         Efficiency of the box in each gear, in (0, 1]. [-]
+    output_inertia : float, default 0
+        Gearbox output and differential input shafts, :math:`I_g` of
+        Eq. (4.178), about their own axis (referred to the input it is
+        :math:`I_g / n_g^2`). [kg·m²]
     """
 
     gear_ratios: tuple
@@ -33,6 +37,7 @@ class Gearbox:
     gear_inertias: tuple | None = None
     input_inertia: float = 0.0
     efficiencies: tuple | None = None
+    output_inertia: float = 0.0
 
     def __post_init__(self):
         r = as_float_array(self.gear_ratios, "gear_ratios")
@@ -48,6 +53,7 @@ class Gearbox:
         object.__setattr__(self, "gear_ratios", tuple(float(x) for x in r))
         check_positive(self.final_drive_ratio, "final_drive_ratio")
         check_positive(self.input_inertia, "input_inertia", allow_zero=True)
+        check_positive(self.output_inertia, "output_inertia", allow_zero=True)
         for name in ("gear_inertias", "efficiencies"):
             val = getattr(self, name)
             if val is None:
@@ -72,6 +78,17 @@ class Gearbox:
     def overall_ratios(self) -> np.ndarray:
         """Overall ratios n_i = n_g,i · n_f, Eq. (4.6). [-]"""
         return np.asarray(self.gear_ratios) * self.final_drive_ratio
+
+    def clutch_side_inertia(self, gear: int = 1) -> float:
+        """I_c of Eq. (4.178): input inertia plus the box's in `gear` (1-based). [kg·m²]"""
+        if isinstance(gear, bool) or int(gear) != gear or not 1 <= gear <= self.number_of_gears:
+            raise ParameterError(
+                f"gear must be a whole number from 1 to {self.number_of_gears}, got "
+                f"{gear!r}", "gear", gear, f"must be a gear from 1 to {self.number_of_gears}")
+        i_c = self.input_inertia
+        if self.gear_inertias is not None:
+            i_c += self.gear_inertias[int(gear) - 1]
+        return float(i_c)
 
     @property
     def steps(self) -> np.ndarray:

@@ -6,7 +6,9 @@ Every study that moves the vehicle takes a :class:`Powertrain` beside the
 
 - **source**: an :class:`~drivetrain.components.engine.Engine` or an
   :class:`~drivetrain.components.engine.ElectricMotor` (full-load curve,
-  speed range, inertia);
+  speed range, inertia), or a
+  :class:`~drivetrain.components.engine.ConstantTorque` (the chapter's
+  constant-torque clutch-launch examples);
 - **coupling** between source and transmission, a registered choice
   (:data:`COUPLINGS`): ``"none"`` (:class:`DirectCoupling`, a motor),
   ``"slipping_clutch"`` (:class:`SlippingClutch`, a dry clutch that holds the
@@ -33,7 +35,7 @@ import numpy as np
 
 from drivetrain._registry import Registry
 from drivetrain._validation import check_positive
-from drivetrain.components.engine import ElectricMotor, Engine
+from drivetrain.components.engine import ConstantTorque, ElectricMotor, Engine
 from drivetrain.components.gearbox import Gearbox
 from drivetrain.exceptions import ParameterError
 from drivetrain.shifting.rules import SHIFT_RULES
@@ -160,7 +162,7 @@ class Powertrain:
 
     Parameters
     ----------
-    source : Engine or ElectricMotor
+    source : Engine, ElectricMotor or ConstantTorque
         Torque source.
     gearbox : Gearbox
         Stepped transmission with the final drive.
@@ -178,15 +180,15 @@ class Powertrain:
     ('slipping_clutch', 'max_speed', 4)
     """
 
-    source: Engine | ElectricMotor
+    source: Engine | ElectricMotor | ConstantTorque
     gearbox: Gearbox
     coupling: object = None
     shift: ShiftLogic = field(default_factory=ShiftLogic)
 
     def __post_init__(self):
-        if not isinstance(self.source, (Engine, ElectricMotor)):
+        if not isinstance(self.source, (Engine, ElectricMotor, ConstantTorque)):
             raise ParameterError(
-                f"source must be an Engine or ElectricMotor, got "
+                f"source must be an Engine, ElectricMotor or ConstantTorque, got "
                 f"{type(self.source).__name__}", "source", self.source)
         if not isinstance(self.gearbox, Gearbox):
             raise ParameterError(
@@ -250,10 +252,17 @@ class Powertrain:
         return eta
 
     def gearbox_inertias(self) -> np.ndarray:
-        """Per-gear inertia referred to the gearbox input. [kg·m²]"""
-        i_g = np.full(self.number_of_gears, self.gearbox.input_inertia)
-        if self.gearbox.gear_inertias is not None:
-            i_g = i_g + np.asarray(self.gearbox.gear_inertias)
+        """Per-gear inertia referred to the gearbox input. [kg·m²]
+
+        Input side and gears, plus the output shaft referred to the input,
+        :math:`I_c + I_g / n_g^2` of Eq. (4.178).
+        """
+        gb = self.gearbox
+        i_g = np.full(self.number_of_gears, gb.input_inertia)
+        if gb.gear_inertias is not None:
+            i_g = i_g + np.asarray(gb.gear_inertias)
+        if gb.output_inertia:
+            i_g = i_g + gb.output_inertia / np.asarray(gb.gear_ratios) ** 2
         return i_g
 
     def torque_breakpoints(self) -> np.ndarray:

@@ -170,9 +170,14 @@ def _spring(s: SpringSchema, src: str) -> DiaphragmSpring:
     return spring
 
 
-def clutch_from_dict(data: dict, source: str = "<input>") -> ClutchInputs:
-    """Validate a clutch dict (file layout above) and build the system (SI)."""
-    s = validate(ClutchFileSchema, data, source)
+def clutch_system_from_tables(s, source: str = "<input>",
+                              plate_gain: float | None = None) -> ClutchSystem:
+    """ClutchSystem of validated ``[plate]``/``[spring]``/``[actuation]``/``[cushion]``.
+
+    `s` is any validated schema with those four tables as attributes
+    (:class:`ClutchFileSchema`, or the launch file's schema, which reuses
+    them); errors name the file and the key.
+    """
     p = s.plate
     plate = build(
         DryClutch, source, "plate",
@@ -191,12 +196,18 @@ def clutch_from_dict(data: dict, source: str = "<input>") -> ClutchInputs:
         hydraulic_ratio=a.hydraulic_ratio, max_pedal_travel=a.max_pedal_travel_mm * MM,
         dead_zone=a.dead_zone_mm * MM, efficiency=a.efficiency,
     )
-    system = build(
+    return build(
         ClutchSystem, source, "cushion",
         plate=plate, spring=spring, actuation=actuation,
         cushion_deflection=s.cushion.deflection_mm * MM,
-        cushion_exponent=s.cushion.exponent, plate_gain=s.study.plate_gain,
+        cushion_exponent=s.cushion.exponent, plate_gain=plate_gain,
     )
+
+
+def clutch_from_dict(data: dict, source: str = "<input>") -> ClutchInputs:
+    """Validate a clutch dict (file layout above) and build the system (SI)."""
+    s = validate(ClutchFileSchema, data, source)
+    system = clutch_system_from_tables(s, source, plate_gain=s.study.plate_gain)
     return ClutchInputs(system=system, release_time=s.study.release_time_s,
                         points=s.study.points, source=source)
 

@@ -1,45 +1,49 @@
 """Launch (clutch engagement) scenario files ↔ ClutchEngagementStudy.
 
-File format (every key carries its unit)::
+A launch file reuses the tables of the other files (every key carries its
+unit): ``[vehicle]``, ``[engine]``, ``[gearbox]`` and ``[road]`` are read as
+in the vehicle file (:mod:`drivetrain.io.vehicle`), and a pedal release takes
+its clutch from ``[plate]``, ``[spring]``, ``[actuation]`` and ``[cushion]``
+exactly as the clutch file does (:mod:`drivetrain.io.clutch`)::
 
-    [vehicle]                      # as in the vehicle design file
+    [vehicle]                      # as in the vehicle file
     mass_kg = 1000
     wheel_radius_m = 0.30
     rolling_resistance_coefficient = 0.02
     aerodynamic_coefficient_kg_per_m = 0.0
     wheel_inertia_kg_m2 = 2.0
 
-    [driveline]
-    gear_ratio = 3.5
-    final_drive_ratio = 4.0
-    engine_inertia_kg_m2 = 0.25
-    clutch_inertia_kg_m2 = 0.05
-    gearbox_output_inertia_kg_m2 = 0.1
+    [constant_torque]              # or an [engine] table (the vehicle file's)
+    torque_Nm = 60
+    inertia_kg_m2 = 0.25           # engine and flywheel (> 0)
 
-    [clutch]
-    release = "uniform"            # uniform | pedal
-    release_time_s = 1.0           # uniform release (pedal: pedal_release_time_s …)
-    max_torque_Nm = 110            # capacity at full clamp = torque limit
-    torque_limit = true
+    [gearbox]                      # as in the vehicle file
+    gear_ratios = [3.5]
+    final_drive_ratio = 4.0
+    input_inertia_kg_m2 = 0.05     # clutch plate and input shaft, I_c
+    output_inertia_kg_m2 = 0.1     # gearbox output and differential input, I_g
+
+    [road]                         # optional, as in the vehicle file
+    slope_deg = 0
+
+    [release]
+    kind = "uniform"               # uniform | pedal
+    release_time_s = 1.0           # uniform: time to full torque; pedal: pedal travel
+    max_torque_Nm = 110            # uniform: capacity = torque limit; pedal: limit
+    torque_limit = true            # uniform only (false: Example 4.5.3)
 
     [launch]
+    gear = 1
     initial_engine_speed_rpm = 1000
-    slope_deg = 0
-    engine_torque_Nm = 60          # constant torque, or an [engine] table + throttle
     throttle_scenario = "none"     # none | sudden | constant | exponential
-    throttle_percent = 35
     end_time_s = 2.0
 
-An ``[engine]`` table (the vehicle file's: idle_speed_rpm, max_speed_rpm,
-torque_polynomial_rpm or a torque table) replaces ``engine_torque_Nm`` and is
-driven through the part-throttle model.
-
-The pedal release (``release = "pedal"``, Eqs. (4.223)–(4.224)) takes
-``pedal_travel_m``, ``pedal_release_time_s``, ``linkage_ratio``,
-``seesaw_gain``, ``set_load_N``, ``cushion_deflection_m`` (and optionally
-``cushion_exponent``, ``dead_zone_m``) and the friction data
-``friction_coefficient``, ``outer_radius_m``, ``inner_radius_m``,
-``friction_faces``.
+A pedal release (``kind = "pedal"``, Eqs. (4.223)–(4.224)) adds the clutch
+file's ``[plate]``, ``[spring]``, ``[actuation]`` and ``[cushion]`` tables;
+the full pedal travel is ``actuation.max_pedal_travel_mm`` and the static
+capacity ratio the plate's µs/µk. An ``[engine]`` table (idle_speed_rpm,
+max_speed_rpm, inertia_kg_m2, a torque polynomial or table) replaces
+``[constant_torque]`` and is driven through the throttle scenario.
 """
 
 from __future__ import annotations
@@ -48,64 +52,69 @@ from dataclasses import dataclass
 from typing import Literal
 
 import tomli_w
-from pydantic import Field, model_validator
+from pydantic import Field
 
-from drivetrain.exceptions import InputFileError, ParameterError
-from drivetrain.io._base import Schema, load_file, loads, validate
-from drivetrain.io.vehicle import EngineSchema, VehicleSchema, _engine, _vehicle
-from drivetrain.units import DEG, KPH, RPM
+from drivetrain.components.launch import (
+    RELEASES,
+    THROTTLE_SCENARIOS,
+    LaunchScenario,
+    PedalRelease,
+    UniformRelease,
+)
+from drivetrain.exceptions import InputFileError
+from drivetrain.io._base import Schema, build, load_file, loads, validate
+from drivetrain.io.clutch import (
+    ActuationSchema,
+    CushionSchema,
+    PlateSchema,
+    SpringSchema,
+    clutch_system_from_tables,
+)
+from drivetrain.io.vehicle import (
+    EngineSchema,
+    GearboxSchema,
+    RoadSchema,
+    VehicleSchema,
+    _engine,
+    _gearbox,
+    _road,
+    _vehicle,
+)
+from drivetrain.units import KPH, RPM
 
 Number = float
 
-
-class DrivelineSchema(Schema):
-    gear_ratio: Number = Field(gt=0)
-    final_drive_ratio: Number = Field(gt=0)
-    engine_inertia_kg_m2: Number | None = Field(None, gt=0)
-    clutch_inertia_kg_m2: Number = Field(0.0, ge=0)
-    gearbox_output_inertia_kg_m2: Number = Field(0.0, ge=0)
+#: Release kinds a file can give (a torque law is a Python callable).
+FILE_RELEASES = tuple(k for k in RELEASES if k != "torque")
+#: The clutch file's tables that a pedal release reads.
+CLUTCH_TABLES = ("plate", "spring", "actuation", "cushion")
 
 
-class ClutchSchema(Schema):
-    release: Literal["uniform", "pedal"] = "uniform"
-    release_time_s: Number | None = Field(None, gt=0)
-    max_torque_Nm: Number = Field(gt=0)
-    torque_limit: bool = True
-    static_capacity_ratio: Number = Field(1.0, ge=1)
-    # pedal release
-    pedal_travel_m: Number | None = Field(None, gt=0)
-    pedal_release_time_s: Number | None = Field(None, gt=0)
-    linkage_ratio: Number | None = Field(None, gt=0)
-    seesaw_gain: Number | None = Field(None, gt=0)
-    set_load_N: Number | None = Field(None, gt=0)
-    cushion_deflection_m: Number | None = Field(None, gt=0)
-    cushion_exponent: Number = Field(1.0, gt=0)
-    dead_zone_m: Number = Field(0.0, ge=0)
-    friction_coefficient: Number | None = Field(None, gt=0)
-    outer_radius_m: Number | None = Field(None, gt=0)
-    inner_radius_m: Number | None = Field(None, ge=0)
-    friction_faces: int = Field(2, ge=1)
+class ConstantTorqueSchema(Schema):
+    """``[constant_torque]``: the chapter's constant-torque engine stand-in."""
 
-    @model_validator(mode="after")
-    def _release(self):
-        if self.release == "uniform" and self.release_time_s is None:
-            raise ValueError("a uniform release needs release_time_s (> 0)")
-        if self.release == "pedal":
-            need = ["pedal_travel_m", "pedal_release_time_s", "linkage_ratio",
-                    "seesaw_gain", "set_load_N", "cushion_deflection_m",
-                    "friction_coefficient", "outer_radius_m", "inner_radius_m"]
-            missing = [k for k in need if getattr(self, k) is None]
-            if missing:
-                raise ValueError(f"a pedal release needs {', '.join(missing)}")
-        return self
+    name: str = ""
+    torque_Nm: Number = Field(ge=0)
+    inertia_kg_m2: Number = Field(gt=0)
+
+
+class ReleaseSchema(Schema):
+    """``[release]``: how the clutch torque rises."""
+
+    kind: Literal[FILE_RELEASES] = "uniform"
+    release_time_s: Number = Field(gt=0)
+    max_torque_Nm: Number | None = Field(None, gt=0)
+    torque_limit: bool | None = None
+    static_capacity_ratio: Number | None = Field(None, ge=1)
 
 
 class LaunchSchema(Schema):
+    """``[launch]``: the driver's scenario and the simulation options."""
+
+    gear: int = Field(1, ge=1)
     initial_engine_speed_rpm: Number = Field(gt=0)
     initial_vehicle_speed_kph: Number = 0.0
-    slope_deg: Number = Field(0.0, gt=-90, lt=90)
-    engine_torque_Nm: Number | None = None
-    throttle_scenario: Literal["none", "sudden", "constant", "exponential"] = "none"
+    throttle_scenario: Literal[THROTTLE_SCENARIOS] = "none"
     throttle_percent: Number = Field(100.0, ge=0, le=100)
     initial_throttle_percent: Number = Field(0.0, ge=0, le=100)
     throttle_rate_per_s: Number = Field(3.0, gt=0)
@@ -119,27 +128,55 @@ class LaunchSchema(Schema):
 
 
 class LaunchFileSchema(Schema):
-    vehicle: VehicleSchema
-    driveline: DrivelineSchema
-    clutch: ClutchSchema
-    launch: LaunchSchema
-    engine: EngineSchema | None = None
+    """A whole launch file."""
 
-    @model_validator(mode="after")
-    def _torque_source(self):
-        if (self.engine is None) == (self.launch.engine_torque_Nm is None):
-            raise ValueError(
-                "give exactly one torque source: launch.engine_torque_Nm or an "
-                "[engine] table")
-        if self.engine is None and self.launch.throttle_scenario != "none":
-            raise ValueError(
-                "a throttle_scenario needs an [engine] table (full-throttle curve)")
-        if self.driveline.engine_inertia_kg_m2 is None and (
-            self.engine is None or not self.engine.inertia_kg_m2
-        ):
-            raise ValueError(
-                "give driveline.engine_inertia_kg_m2 (or engine.inertia_kg_m2 > 0)")
-        return self
+    vehicle: VehicleSchema
+    engine: EngineSchema | None = None
+    constant_torque: ConstantTorqueSchema | None = None
+    gearbox: GearboxSchema
+    road: RoadSchema = RoadSchema()
+    release: ReleaseSchema
+    launch: LaunchSchema
+    plate: PlateSchema | None = None
+    spring: SpringSchema | None = None
+    actuation: ActuationSchema | None = None
+    cushion: CushionSchema | None = None
+
+
+def _check_tables(s: LaunchFileSchema, src: str) -> None:
+    """Rules across tables: one source, a throttle needs an engine, clutch tables."""
+    def fail(msg):
+        raise InputFileError(f"{src}: {msg}")
+
+    if (s.engine is None) == (s.constant_torque is None):
+        fail("give exactly one torque source: an [engine] or a [constant_torque] table")
+    if s.engine is None and s.launch.throttle_scenario != "none":
+        fail(f"launch.throttle_scenario = {s.launch.throttle_scenario!r}: needs an "
+             "[engine] table (full-throttle curve); a constant torque has no throttle")
+    r = s.release
+    given = [t for t in CLUTCH_TABLES if getattr(s, t) is not None]
+    if r.kind == "uniform":
+        if r.max_torque_Nm is None:
+            fail("release.max_torque_Nm is missing (required for a uniform release: "
+                 "the clutch capacity)")
+        if given:
+            fail(f"the clutch tables {', '.join(f'[{t}]' for t in given)} belong to a "
+                 "pedal release (release.kind = 'pedal'); a uniform release takes "
+                 "release.max_torque_Nm")
+        return
+    missing = [f"[{t}]" for t in CLUTCH_TABLES if t not in given]
+    if missing:
+        fail(f"release.kind = 'pedal' needs the clutch tables {', '.join(missing)} "
+             "(as in the clutch file)")
+    for key, why in (
+        ("torque_limit", "max_torque_Nm is the pedal release's torque limit (omit it "
+         "for none)"),
+        ("static_capacity_ratio", "a pedal release takes µs/µk from "
+         "plate.static_friction_coefficient"),
+    ):
+        if getattr(r, key) is not None:
+            fail(f"release.{key} = {getattr(r, key)!r}: does not apply to a pedal "
+                 f"release: {why}")
 
 
 @dataclass(frozen=True)
@@ -160,73 +197,95 @@ def default_launch_dict() -> dict:
             "rolling_resistance_coefficient": 0.02,
             "aerodynamic_coefficient_kg_per_m": 0.0, "wheel_inertia_kg_m2": 2.0,
         },
-        "driveline": {
-            "gear_ratio": 3.5, "final_drive_ratio": 4.0, "engine_inertia_kg_m2": 0.25,
-            "clutch_inertia_kg_m2": 0.05, "gearbox_output_inertia_kg_m2": 0.1,
-        },
-        "clutch": {"release": "uniform", "release_time_s": 1.0, "max_torque_Nm": 110.0,
-                   "torque_limit": True},
-        "launch": {"initial_engine_speed_rpm": 1000.0, "slope_deg": 0.0,
-                   "engine_torque_Nm": 60.0, "end_time_s": 2.0},
+        "constant_torque": {"name": "Table 4.11 engine (constant 60 N·m)",
+                            "torque_Nm": 60.0, "inertia_kg_m2": 0.25},
+        "gearbox": {"gear_ratios": [3.5], "final_drive_ratio": 4.0,
+                    "input_inertia_kg_m2": 0.05, "output_inertia_kg_m2": 0.1},
+        "release": {"kind": "uniform", "release_time_s": 1.0, "max_torque_Nm": 110.0,
+                    "torque_limit": True},
+        "launch": {"initial_engine_speed_rpm": 1000.0, "end_time_s": 2.0},
     }
 
 
-def _pedal(c: ClutchSchema):
-    from drivetrain import clutch, clutch_linkage
+def _source(s: LaunchFileSchema, src: str):
+    """The torque source and the file key of its inertia."""
+    from drivetrain.components import ConstantTorque
 
-    def force(t):
-        x_p = clutch_linkage.linear_pedal_release(t, c.pedal_release_time_s,
-                                                  c.pedal_travel_m)
-        return float(clutch_linkage.clamp_force_from_pedal_travel(
-            x_p, c.linkage_ratio, c.set_load_N, c.cushion_deflection_m, c.seesaw_gain,
-            c.cushion_exponent, c.dead_zone_m))
-
-    k = float(clutch.torque_capacity(1.0, c.outer_radius_m, c.inner_radius_m,
-                                     c.friction_coefficient, c.friction_faces))
-    d_b_max = c.pedal_travel_m / c.linkage_ratio
-    contact = c.dead_zone_m + c.seesaw_gain * c.cushion_deflection_m
-    t_contact = c.pedal_release_time_s * max(0.0, 1.0 - contact / d_b_max)
-    return force, k, (t_contact, c.pedal_release_time_s)
+    if s.engine is not None:
+        return _engine(s.engine, src), ("engine.inertia_kg_m2", s.engine.inertia_kg_m2)
+    c = s.constant_torque
+    keys = {"torque": ("torque_Nm", c.torque_Nm),
+            "inertia": ("inertia_kg_m2", c.inertia_kg_m2)}
+    return (build(ConstantTorque, src, "constant_torque", keys, torque_value=c.torque_Nm,
+                  inertia=c.inertia_kg_m2, name=c.name),
+            ("constant_torque.inertia_kg_m2", c.inertia_kg_m2))
 
 
-def launch_from_dict(data: dict, source: str = "<input>") -> LaunchInputs:
-    """Validate a launch dict and build the study (SI) from it."""
-    from drivetrain.workflows.engagement import ClutchEngagementStudy
+def _release(s: LaunchFileSchema, src: str):
+    r = s.release
+    keys = {"release_time": ("release_time_s", r.release_time_s),
+            "max_torque": ("max_torque_Nm", r.max_torque_Nm),
+            "static_capacity_ratio": ("static_capacity_ratio", r.static_capacity_ratio)}
+    if r.kind == "uniform":
+        return build(
+            UniformRelease, src, "release", keys, release_time=r.release_time_s,
+            max_torque=r.max_torque_Nm,
+            torque_limit=True if r.torque_limit is None else r.torque_limit,
+            static_capacity_ratio=(1.0 if r.static_capacity_ratio is None
+                                   else r.static_capacity_ratio))
+    system = clutch_system_from_tables(s, src)
+    return build(PedalRelease, src, "release", keys, system=system,
+                 release_time=r.release_time_s, max_torque=r.max_torque_Nm)
 
-    s = validate(LaunchFileSchema, data, source)
-    veh = _vehicle(s.vehicle, source)
-    eng = _engine(s.engine, source) if s.engine is not None else s.launch.engine_torque_Nm
-    d, c, la = s.driveline, s.clutch, s.launch
-    kw = dict(
-        engine_inertia=d.engine_inertia_kg_m2,
-        clutch_inertia=d.clutch_inertia_kg_m2,
-        gearbox_output_inertia=d.gearbox_output_inertia_kg_m2,
-        initial_clutch_speed=la.initial_vehicle_speed_kph * KPH * d.gear_ratio
-        * d.final_drive_ratio / s.vehicle.wheel_radius_m,
-        max_torque=c.max_torque_Nm, torque_limit=c.torque_limit,
-        static_capacity_ratio=c.static_capacity_ratio, slope=la.slope_deg * DEG,
+
+def _scenario(la: LaunchSchema, src: str) -> LaunchScenario:
+    keys = {
+        "initial_engine_speed": ("initial_engine_speed_rpm", la.initial_engine_speed_rpm),
+        "initial_vehicle_speed": ("initial_vehicle_speed_kph",
+                                  la.initial_vehicle_speed_kph),
+        "progression_speed": ("progression_speed_rad_per_s",
+                              la.progression_speed_rad_per_s),
+    }
+    kw = {}
+    if la.progression_speed_rad_per_s is not None:
+        kw["progression_speed"] = la.progression_speed_rad_per_s
+    return build(
+        LaunchScenario, src, "launch", keys,
+        initial_engine_speed=la.initial_engine_speed_rpm * RPM,
+        initial_vehicle_speed=la.initial_vehicle_speed_kph * KPH,
         throttle_scenario=la.throttle_scenario, throttle=la.throttle_percent / 100,
         initial_throttle=la.initial_throttle_percent / 100,
         throttle_rate=la.throttle_rate_per_s, throttle_lead_time=la.throttle_lead_time_s,
-        part_throttle_model=la.part_throttle_model,
-        stall_speed=la.stall_speed_rpm * RPM, thermal_mass=la.thermal_mass_J_per_K,
-        t_end=la.end_time_s, include_aero=la.include_aero,
-    )
-    if la.progression_speed_rad_per_s is not None:
-        kw["progression_speed"] = la.progression_speed_rad_per_s
-    if c.release == "uniform":
-        kw.update(release="uniform", release_time=c.release_time_s)
-    else:
-        force, k, bps = _pedal(c)
-        kw.update(release="clamp_force", clamp_force=force, torque_constant=k,
-                  breakpoints=bps)
-        if la.end_time_s is None:
-            kw["t_end"] = c.pedal_release_time_s + 1.0
-    try:
-        study = ClutchEngagementStudy(veh, d.gear_ratio, d.final_drive_ratio, eng,
-                                      la.initial_engine_speed_rpm * RPM, **kw)
-    except ParameterError as exc:
-        raise InputFileError(f"{source}: {exc}") from None
+        part_throttle_model=la.part_throttle_model, **kw)
+
+
+def launch_from_dict(data: dict, source: str = "<input>") -> LaunchInputs:
+    """Validate a launch dict and build the study (SI) from its components."""
+    from drivetrain.components.powertrain import Powertrain
+    from drivetrain.workflows.engagement import ClutchEngagementStudy
+
+    if not isinstance(data, dict):
+        raise InputFileError(f"{source}: the top level must be a table")
+    s = validate(LaunchFileSchema, data, source)
+    _check_tables(s, source)
+    veh = _vehicle(s.vehicle, source)
+    src, inertia_key = _source(s, source)
+    gearbox = _gearbox(s.gearbox, source)
+    powertrain = build(lambda: Powertrain(src, gearbox), source)
+    release = _release(s, source)
+    la = s.launch
+    keys = {  # study checks → file keys (full names: the study spans tables)
+        "inertia": inertia_key,
+        "gear": ("launch.gear", la.gear),
+        "t_end": ("launch.end_time_s", la.end_time_s),
+        "stall_speed": ("launch.stall_speed_rpm", la.stall_speed_rpm),
+        "thermal_mass": ("launch.thermal_mass_J_per_K", la.thermal_mass_J_per_K),
+    }
+    study = build(
+        ClutchEngagementStudy, source, "", keys, vehicle=veh, powertrain=powertrain,
+        release=release, scenario=_scenario(la, source), road=_road(s.road, source),
+        gear=la.gear, t_end=la.end_time_s, stall_speed=la.stall_speed_rpm * RPM,
+        thermal_mass=la.thermal_mass_J_per_K, include_aero=la.include_aero)
     return LaunchInputs(study=study, data=s.model_dump(exclude_none=True), source=source)
 
 

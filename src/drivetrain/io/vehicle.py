@@ -29,7 +29,8 @@ File format (every key carries its unit; see README "Vehicle file")::
 
 A ``[motor]`` table (max_torque_Nm, base_speed_rpm, max_speed_rpm) replaces
 ``[engine]`` for an electric drive. A ``[gearbox]`` table (gear_ratios,
-final_drive_ratio) gives fixed ratios for simulations.
+final_drive_ratio, optional inertias and efficiencies) gives fixed ratios for
+simulations.
 """
 
 from __future__ import annotations
@@ -163,6 +164,7 @@ class GearboxSchema(Schema):
     gear_inertias_kg_m2: list[Number] | None = None
     input_inertia_kg_m2: Number = 0.0
     efficiencies: list[Number] | None = None
+    output_inertia_kg_m2: Number = 0.0
 
 
 class DesignFileSchema(Schema):
@@ -335,6 +337,7 @@ def _gearbox(s: GearboxSchema, src: str) -> Gearbox:
         "gear_inertias": ("gear_inertias_kg_m2", s.gear_inertias_kg_m2),
         "input_inertia": ("input_inertia_kg_m2", s.input_inertia_kg_m2),
         "efficiencies": ("efficiencies", s.efficiencies),
+        "output_inertia": ("output_inertia_kg_m2", s.output_inertia_kg_m2),
     }
     return build(
         Gearbox,
@@ -348,6 +351,7 @@ def _gearbox(s: GearboxSchema, src: str) -> Gearbox:
         else tuple(s.gear_inertias_kg_m2),
         input_inertia=s.input_inertia_kg_m2,
         efficiencies=None if s.efficiencies is None else tuple(s.efficiencies),
+        output_inertia=s.output_inertia_kg_m2,
     )
 
 
@@ -488,6 +492,7 @@ def gearbox_to_dict(g: Gearbox) -> dict:
             else list(g.gear_inertias),
             "input_inertia_kg_m2": g.input_inertia or None,
             "efficiencies": None if g.efficiencies is None else list(g.efficiencies),
+            "output_inertia_kg_m2": g.output_inertia or None,
         }
     )
 

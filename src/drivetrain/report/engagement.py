@@ -20,6 +20,8 @@ def summary_rows(result):
     r = result
     sc = r.scenario
     rows = [
+        ("clutch release, gear", f"{sc.get('release', '')}, gear {sc.get('gear', '')}",
+         "-"),
         ("driveline inertia at the plate I_d (Eq. 4.178)", _f(sc.get("driveline_inertia")),
          "kg·m²"),
         ("engine speed when the release begins", _f(r.initial_engine_speed / RPM), "rpm"),

@@ -1,11 +1,16 @@
 """Clutch engagement studies (chapter 4.5.4): one launch, and launch-quality maps.
 
-:class:`ClutchEngagementStudy` simulates one engagement (uniform release,
-pedal/clamp-force release or any clutch-torque law; constant engine torque, a
-callable, or an :class:`~drivetrain.components.Engine` with a part-throttle
-model and a throttle scenario) and returns a frozen :class:`EngagementResult`
-with the time histories, lock-up time, energies, efficiency, events and the
-stall (a stall is a result, not an exception).
+:class:`ClutchEngagementStudy` takes components — a
+:class:`~drivetrain.components.Vehicle`, a
+:class:`~drivetrain.components.powertrain.Powertrain` (source, gearbox and
+final drive, inertias), a clutch release from
+:mod:`drivetrain.components.launch` (uniform, pedal release of a
+:class:`~drivetrain.components.clutch.ClutchSystem`, or any torque law), a
+:class:`~drivetrain.components.launch.LaunchScenario` (start speeds, throttle
+scenario) and a :class:`~drivetrain.components.Road` — simulates one
+engagement and returns a frozen :class:`EngagementResult` with the time
+histories, lock-up time, energies, efficiency, events and the stall (a stall
+is a result, not an exception).
 
 :func:`launch_quality_map` evaluates many scenarios (release times, engine
 torques, slopes, gear ratios) at once: vectorized in closed form where it
@@ -15,9 +20,11 @@ integrator :func:`drivetrain.dynamics.batch.simulate_engagement_batch`.
 :func:`simulated_launch_map` does the same for an Engine with a throttle
 scenario (throttle- and speed-dependent torque, no closed form): all rows in
 one batch integration, or (``method='loop'``) one solve_ivp study per row as
-the reference. Both return lock-up time, dissipated energy, efficiency,
-plate temperature rise from a lumped thermal mass, jerk, lock-up shock and
-the energy-balance error, with a feasibility mask and a reason per row.
+the reference. Both take the vehicle and the powertrain as components and
+the swept quantities as arrays, and return lock-up time, dissipated energy,
+efficiency, plate temperature rise from a lumped thermal mass, jerk, lock-up
+shock and the energy-balance error, with a feasibility mask and a reason per
+row.
 """
 
 from __future__ import annotations
@@ -32,16 +39,22 @@ from scipy.integrate import solve_ivp
 from drivetrain import engagement as cf
 from drivetrain import throttle as thr
 from drivetrain._validation import check_choice, check_fraction, check_positive
-from drivetrain.components import Vehicle
+from drivetrain.components import ConstantTorque, Gearbox, Road, Vehicle
+from drivetrain.components.launch import (  # noqa: F401  (re-exported)
+    RELEASES,
+    THROTTLE_SCENARIOS,
+    LaunchScenario,
+    PedalRelease,
+    TorqueLaw,
+    UniformRelease,
+)
+from drivetrain.components.powertrain import Powertrain
 from drivetrain.dynamics.batch import simulate_engagement_batch
 from drivetrain.dynamics.clutch_engagement import LoadModel, simulate_engagement
 from drivetrain.dynamics.inertia import driveline_inertia
 from drivetrain.exceptions import InfeasibleDesignError, ParameterError, SimulationError
 from drivetrain.road_loads import g as _G
 from drivetrain.units import RPM
-
-RELEASES = ("uniform", "clamp_force", "torque")
-THROTTLE_SCENARIOS = ("none", "sudden", "constant", "exponential")
 
 #: Default lumped heat capacity of the clutch faces' thermal mass [J/K]:
 #: about 5 kg of cast iron/steel (pressure plate and flywheel face) at 460 J/(kg·K).
@@ -59,6 +72,19 @@ def table_4_11_vehicle() -> Vehicle:
     return Vehicle(mass=1000.0, wheel_radius=0.30, rolling_resistance_coefficient=0.02,
                    aerodynamic_coefficient=0.0, wheel_inertia=2.0,
                    name="Table 4.11 vehicle")
+
+
+def table_4_11_powertrain(source=None) -> Powertrain:
+    """The Example 4.5.3 driveline of Table 4.11 in first gear.
+
+    Gear 3.5, final drive 4.0, clutch-side inertia 0.05 kg·m², gearbox output
+    inertia 0.1 kg·m²; the source defaults to the constant 60 N·m of
+    Example 4.5.3 with the 0.25 kg·m² engine inertia.
+    """
+    if source is None:
+        source = ConstantTorque(60.0, inertia=0.25, name="Table 4.11 engine (60 N·m)")
+    return Powertrain(source, Gearbox((3.5,), 4.0, input_inertia=0.05,
+                                      output_inertia=0.1))
 
 
 @dataclass(frozen=True)
@@ -197,6 +223,27 @@ def _fast_full_torque(engine):
     return torque
 
 
+def _driveline(powertrain, gear):
+    """(gear ratio, final drive, I_c, I_g) of `gear` of a powertrain, Eq. (4.178)."""
+    if not isinstance(powertrain, Powertrain):
+        raise ParameterError(
+            f"powertrain must be a Powertrain, got {type(powertrain).__name__}",
+            "powertrain", powertrain)
+    gb = powertrain.gearbox
+    i_c = gb.clutch_side_inertia(gear)
+    return gb.gear_ratios[int(gear) - 1], gb.final_drive_ratio, i_c, gb.output_inertia
+
+
+def _source_inertia(source) -> float:
+    """I_e of the two-inertia model (the source's inertia), checked > 0. [kg·m²]"""
+    i_e = source.inertia
+    if not i_e > 0:
+        raise ParameterError(
+            f"inertia of the {source.kind} must be > 0 for a clutch engagement (the "
+            f"engine side of Eq. (4.179)), got {i_e!r}", "inertia", i_e, "must be > 0")
+    return float(i_e)
+
+
 class ClutchEngagementStudy:
     """A vehicle launch (or any engagement) through a dry clutch.
 
@@ -205,169 +252,124 @@ class ClutchEngagementStudy:
     vehicle : Vehicle
         Mass, wheel radius, rolling resistance, aerodynamic coefficient and
         wheel inertia (``Vehicle.wheel_inertia``).
-    gear_ratio, final_drive_ratio : float
-        Engaged gearbox ratio and final drive. [-]
-    engine : float, callable or Engine
-        Constant engine torque [N·m]; ``f(t, ω)`` [N·m]; or an
-        :class:`~drivetrain.components.Engine` (full-throttle curve) used with
-        the throttle scenario and part-throttle model.
-    engine_inertia : float, optional
-        :math:`I_e`; default ``engine.inertia``. [kg·m²]
-    clutch_inertia, gearbox_output_inertia : float
-        :math:`I_c`, :math:`I_g` of Eq. (4.178). [kg·m²]
-    initial_engine_speed : float
-        Engine speed when the release begins (for the 'constant' throttle
-        scenario: before the throttle is applied). [rad/s]
-    initial_clutch_speed : float, default 0
-        Plate speed at the start (0: launch from rest). [rad/s]
-    release : {'uniform', 'clamp_force', 'torque'}, default 'uniform'
-        Clutch torque law: uniform release (Eqs. (4.192)–(4.194)), a clamp
-        force ``clamp_force(t)`` [N] times `torque_constant` [m] (pedal
-        release, Eqs. (4.223)–(4.224)), or ``clutch_torque(t)`` [N·m].
-    release_time : float
-        Uniform release: time to full clamp. [s]
-    max_torque : float
-        Clutch torque at full clamp (design capacity, Example 4.5.3: the
-        maximum engine torque); also the torque limit. [N·m]
-    torque_limit : bool, default True
-        Apply the constraint of Eq. (4.214); False reproduces Example 4.5.3,
-        whose torque keeps rising after the release time.
-    clamp_force, torque_constant, clutch_torque :
-        Inputs of the 'clamp_force' and 'torque' releases.
-    breakpoints : sequence of float
-        Kinks of a custom clamp-force/torque law. [s]
-    slope : float, default 0
-        Road slope, positive uphill. [rad]
-    throttle_scenario : {'none', 'sudden', 'constant', 'exponential'}
-        Section 4.5.4.1 scenarios; 'none' = full throttle for an Engine.
-    throttle : float
-        θ0 (sudden/constant) or the final θ_f (exponential), in [0, 1]. [-]
-    initial_throttle, throttle_rate : float
-        θ0 [-] and a [1/s] of the exponential scenario.
-    throttle_lead_time : float, default 0.5
-        'constant' scenario: how long the throttle is open before the release
-        begins (the engine runs up with the clutch open). [s]
-    part_throttle_model : {'progressive', 'linear'}
-        See :mod:`drivetrain.throttle`.
-    progression_speed : float
-        ω_p of the 'progressive' model. [rad/s]
-    static_capacity_ratio : float, default 1
-        µ_s/µ_k for break-away after lock-up. [-]
-    stall_speed : float, default 400 rpm
-        Engine stall speed. [rad/s]
-    thermal_mass : float, default 2300
-        Lumped heat capacity of the friction faces. [J/K]
+    powertrain : Powertrain
+        The source: an :class:`~drivetrain.components.Engine` (full-throttle
+        curve, driven through the scenario's throttle and part-throttle
+        model), an :class:`~drivetrain.components.ElectricMotor` or a
+        :class:`~drivetrain.components.ConstantTorque`; its inertia is
+        :math:`I_e`. The gearbox gives the ratio of `gear` and the final
+        drive, the clutch-side inertia :math:`I_c` (input inertia plus the
+        gear's, :meth:`Gearbox.clutch_side_inertia
+        <drivetrain.components.Gearbox.clutch_side_inertia>`) and the output
+        inertia :math:`I_g` of Eq. (4.178). The coupling is not used: the
+        `release` describes the clutch.
+    release : UniformRelease, PedalRelease or TorqueLaw
+        How the clutch torque rises (:mod:`drivetrain.components.launch`,
+        registry :data:`~drivetrain.components.launch.RELEASES`): uniform
+        release (Eqs. (4.192)–(4.194), (4.214)), a linear pedal release of a
+        :class:`~drivetrain.components.clutch.ClutchSystem`
+        (Eqs. (4.223)–(4.224)), or any law ``T_c(t)``.
+    scenario : LaunchScenario, optional
+        Engine and vehicle speeds at the start and the throttle scenario;
+        default full throttle (or the constant torque) from the powertrain's
+        launch speed, vehicle at rest.
+    road : Road, optional
+        Slope (positive uphill); default level.
+    gear : int, default 1
+        Engaged gear (1-based).
     t_end : float, optional
-        End of the simulation; default release time + 1 s. [s]
+        End of the simulation; default the release's duration + 1 s. [s]
     stop_at_lockup : bool, default False
         End the simulation at lock-up.
     sample_step : float, default 2e-3
         Output sampling step. [s]
+    stall_speed : float, default 400 rpm
+        Engine stall speed. [rad/s]
+    thermal_mass : float, default 2300
+        Lumped heat capacity of the friction faces. [J/K]
     include_aero : bool, default True
         Include aerodynamic drag in the load torque.
+
+    Examples
+    --------
+    Example 4.5.4 (Table 4.11, constant 60 N·m, 1 s uniform release limited
+    to 110 N·m):
+
+    >>> from drivetrain.components import ConstantTorque, Gearbox
+    >>> from drivetrain.components.launch import LaunchScenario, UniformRelease
+    >>> from drivetrain.components.powertrain import Powertrain
+    >>> from drivetrain.units import RPM
+    >>> pt = Powertrain(ConstantTorque(60.0, inertia=0.25),
+    ...                 Gearbox((3.5,), 4.0, input_inertia=0.05, output_inertia=0.1))
+    >>> s = ClutchEngagementStudy(table_4_11_vehicle(), pt, UniformRelease(1.0, 110.0),
+    ...                           LaunchScenario(initial_engine_speed=1000 * RPM))
+    >>> round(s.driveline_inertia, 6)
+    0.527551
+    >>> round(s.run().results.lockup_time, 4)
+    1.0706
     """
 
     def __init__(
         self,
         vehicle,
-        gear_ratio,
-        final_drive_ratio,
-        engine,
-        initial_engine_speed,
-        engine_inertia=None,
-        clutch_inertia=0.0,
-        gearbox_output_inertia=0.0,
-        initial_clutch_speed=0.0,
-        release="uniform",
-        release_time=None,
-        max_torque=None,
-        torque_limit=True,
-        clamp_force=None,
-        torque_constant=None,
-        clutch_torque=None,
-        breakpoints=(),
-        slope=0.0,
-        throttle_scenario="none",
-        throttle=1.0,
-        initial_throttle=0.0,
-        throttle_rate=3.0,
-        throttle_lead_time=0.5,
-        part_throttle_model="progressive",
-        progression_speed=thr.DEFAULT_PROGRESSION_SPEED,
-        static_capacity_ratio=1.0,
-        stall_speed=DEFAULT_STALL_SPEED,
-        thermal_mass=DEFAULT_THERMAL_MASS,
+        powertrain,
+        release,
+        scenario=None,
+        road=None,
+        gear=1,
+        *,
         t_end=None,
         stop_at_lockup=False,
         sample_step=2e-3,
+        stall_speed=DEFAULT_STALL_SPEED,
+        thermal_mass=DEFAULT_THERMAL_MASS,
         include_aero=True,
     ):
         if not isinstance(vehicle, Vehicle):
             raise ParameterError(f"vehicle must be a Vehicle, got {type(vehicle).__name__}")
         self.vehicle = vehicle
-        self.gear_ratio = float(check_positive(gear_ratio, "gear_ratio"))
-        self.final_drive_ratio = float(check_positive(final_drive_ratio,
-                                                      "final_drive_ratio"))
-        self.engine = engine
-        if engine_inertia is None:
-            engine_inertia = getattr(engine, "inertia", 0.0)
-        self.engine_inertia = float(check_positive(engine_inertia, "engine_inertia"))
-        self.clutch_inertia = float(check_positive(clutch_inertia, "clutch_inertia",
-                                                   allow_zero=True))
-        self.gearbox_output_inertia = float(check_positive(
-            gearbox_output_inertia, "gearbox_output_inertia", allow_zero=True))
-        self.initial_engine_speed = float(check_positive(initial_engine_speed,
-                                                         "initial_engine_speed"))
-        self.initial_clutch_speed = float(initial_clutch_speed)
-        self.release = check_choice(release, "release", RELEASES)
-        if release == "uniform":
-            if release_time is None or max_torque is None:
-                raise ParameterError("a uniform release needs release_time and max_torque")
-            check_positive(release_time, "release_time")
-            check_positive(max_torque, "max_torque")
-        elif release == "clamp_force":
-            if not callable(clamp_force) or torque_constant is None:
-                raise ParameterError(
-                    "release 'clamp_force' needs a callable clamp_force(t) [N] and "
-                    "torque_constant [m]")
-            check_positive(torque_constant, "torque_constant")
-        elif not callable(clutch_torque):
-            raise ParameterError("release 'torque' needs a callable clutch_torque(t)")
-        if max_torque is not None:
-            check_positive(max_torque, "max_torque")
-        self.release_time = None if release_time is None else float(release_time)
-        self.max_torque = None if max_torque is None else float(max_torque)
-        self.torque_limit = bool(torque_limit)
-        self.clamp_force = clamp_force
-        self.torque_constant = torque_constant
-        self.clutch_torque = clutch_torque
-        self.breakpoints = tuple(float(b) for b in breakpoints)
-        if not -math.pi / 2 < float(slope) < math.pi / 2:
-            raise ParameterError(f"slope must be in (-pi/2, pi/2) rad, got {slope!r}")
-        self.slope = float(slope)
-        self.throttle_scenario = check_choice(throttle_scenario, "throttle_scenario",
-                                              THROTTLE_SCENARIOS)
-        self.throttle = float(check_fraction(throttle, "throttle"))
-        self.initial_throttle = float(check_fraction(initial_throttle,
-                                                     "initial_throttle"))
-        self.throttle_rate = float(check_positive(throttle_rate, "throttle_rate"))
-        self.throttle_lead_time = float(check_positive(
-            throttle_lead_time, "throttle_lead_time", allow_zero=True))
-        check_choice(part_throttle_model, "part_throttle_model",
-                     thr.PART_THROTTLE_MODELS)
-        self.part_throttle_model = part_throttle_model
-        self.progression_speed = float(check_positive(progression_speed,
-                                                      "progression_speed"))
-        if throttle_scenario != "none" and not hasattr(engine, "torque"):
+        self.gear_ratio, self.final_drive_ratio, self.clutch_inertia, \
+            self.gearbox_output_inertia = _driveline(powertrain, gear)
+        self.powertrain, self.gear = powertrain, int(gear)
+        if getattr(release, "kind", None) not in RELEASES or not isinstance(
+                release, RELEASES.get(release.kind)):
             raise ParameterError(
-                f"throttle_scenario {throttle_scenario!r} needs an Engine (full-throttle "
-                "curve); a constant or callable engine torque has no throttle")
-        self.static_capacity_ratio = float(static_capacity_ratio)
+                f"release must be one of the release components "
+                f"({', '.join(RELEASES.get(k).__name__ for k in RELEASES)}), got "
+                f"{release!r}", "release", release)
+        self.release = release
+        if scenario is None:
+            scenario = LaunchScenario()
+        if not isinstance(scenario, LaunchScenario):
+            raise ParameterError(
+                f"scenario must be a LaunchScenario, got {type(scenario).__name__}",
+                "scenario", scenario)
+        self.scenario = scenario
+        if road is None:
+            road = Road()
+        if not isinstance(road, Road):
+            raise ParameterError(f"road must be a Road, got {type(road).__name__}",
+                                 "road", road)
+        self.road = road
+        src = powertrain.source
+        self.engine = src
+        self.engine_inertia = _source_inertia(src)
+        w0 = scenario.initial_engine_speed
+        if w0 is None:
+            w0 = powertrain.launch_speed
+        self.initial_engine_speed = float(check_positive(w0, "initial_engine_speed"))
+        self.initial_clutch_speed = (scenario.initial_vehicle_speed * self.overall_ratio
+                                     / vehicle.wheel_radius)
+        if scenario.throttle_scenario != "none" and isinstance(src, ConstantTorque):
+            raise ParameterError(
+                f"throttle_scenario {scenario.throttle_scenario!r} needs an Engine "
+                "(full-throttle curve); a constant torque source has no throttle",
+                "throttle_scenario", scenario.throttle_scenario)
         self.stall_speed = float(check_positive(stall_speed, "stall_speed",
                                                 allow_zero=True))
         self.thermal_mass = float(check_positive(thermal_mass, "thermal_mass"))
         if t_end is None:
-            t_end = (self.release_time or max(self.breakpoints, default=1.0)) + 1.0
+            t_end = release.duration + 1.0
         self.t_end = float(check_positive(t_end, "t_end"))
         self.stop_at_lockup = bool(stop_at_lockup)
         self.sample_step = float(check_positive(sample_step, "sample_step"))
@@ -375,6 +377,16 @@ class ClutchEngagementStudy:
         self.results: EngagementResult | None = None
 
     # -- model pieces ------------------------------------------------------
+    @property
+    def slope(self) -> float:
+        """Road slope, positive uphill. [rad]"""
+        return self.road.slope
+
+    @property
+    def static_capacity_ratio(self) -> float:
+        """µs/µk of the release's clutch (break-away after lock-up). [-]"""
+        return self.release.static_capacity_ratio
+
     @property
     def overall_ratio(self) -> float:
         """Overall ratio n = n_g n_f. [-]"""
@@ -398,69 +410,46 @@ class ClutchEngagementStudy:
 
     def throttle_at(self, t):
         """Throttle θ(t) of the scenario (t from the start of the release). [-]"""
-        s = self.throttle_scenario
+        sc = self.scenario
+        s = sc.throttle_scenario
         if s == "none":
             return np.ones_like(np.asarray(t, dtype=float)) * (
-                1.0 if hasattr(self.engine, "torque") else np.nan)
+                np.nan if isinstance(self.engine, ConstantTorque) else 1.0)
         if s in ("sudden", "constant"):
-            return np.full_like(np.asarray(t, dtype=float), self.throttle)
-        return thr.exponential_throttle(t, self.throttle, self.initial_throttle,
-                                        self.throttle_rate)
+            return np.full_like(np.asarray(t, dtype=float), sc.throttle)
+        return thr.exponential_throttle(t, sc.throttle, sc.initial_throttle,
+                                        sc.throttle_rate)
 
     def _engine_torque_fn(self):
-        eng = self.engine
-        if isinstance(eng, (int, float)):
-            te = float(eng)
+        eng, sc = self.engine, self.scenario
+        if isinstance(eng, ConstantTorque):
+            te = eng.torque_value
             return lambda t, w: te + 0.0 * w
-        if hasattr(eng, "torque"):
-            full = _fast_full_torque(eng)
-            model = thr.PART_THROTTLE_SCALAR[self.part_throttle_model]
-            w_p = self.progression_speed
-            s = self.throttle_scenario
-            if s == "none":
-                return lambda t, w: full(w)
-            if s in ("sudden", "constant"):
-                th0 = self.throttle
-                return lambda t, w: model(full(w), th0, w, w_p)
-            th_f, th_0, a = self.throttle, self.initial_throttle, self.throttle_rate
+        full = _fast_full_torque(eng)
+        model = thr.PART_THROTTLE_SCALAR[sc.part_throttle_model]
+        w_p = sc.progression_speed
+        s = sc.throttle_scenario
+        if s == "none":
+            return lambda t, w: full(w)
+        if s in ("sudden", "constant"):
+            th0 = sc.throttle
+            return lambda t, w: model(full(w), th0, w, w_p)
+        th_f, th_0, a = sc.throttle, sc.initial_throttle, sc.throttle_rate
 
-            def te_exp(t, w):
-                th = th_f - (th_f - th_0) * math.exp(-a * t)
-                return model(full(w), th, w, w_p)
+        def te_exp(t, w):
+            th = th_f - (th_f - th_0) * math.exp(-a * t)
+            return model(full(w), th, w, w_p)
 
-            return te_exp
-        if callable(eng):
-            return eng
-        raise ParameterError(
-            f"engine must be a torque [N·m], a callable f(t, w) or an Engine, got {eng!r}")
-
-    def _clutch_torque_fn(self):
-        t_max = self.max_torque
-        if self.release == "uniform":
-            k = t_max / self.release_time
-            if self.torque_limit:
-                return lambda t: min(k * t, t_max) if t > 0 else 0.0
-            return lambda t: k * t if t > 0 else 0.0
-        if self.release == "clamp_force":
-            f, kk = self.clamp_force, float(self.torque_constant)
-            if t_max is not None and self.torque_limit:
-                return lambda t: min(kk * max(f(t), 0.0), t_max)
-            return lambda t: kk * max(f(t), 0.0)
-        tc = self.clutch_torque
-        if t_max is not None and self.torque_limit:
-            return lambda t: min(max(tc(t), 0.0), t_max)
-        return lambda t: max(tc(t), 0.0)
+        return te_exp
 
     def _kinks(self):
-        b = list(self.breakpoints)
-        if self.release == "uniform" and self.torque_limit:
-            b.append(self.release_time)
-        return sorted(set(b))
+        return sorted(set(self.release.breakpoints))
 
     def _start_speed(self, te_fn):
         """Engine speed when the release begins (runs up in the 'constant' case)."""
         w0 = self.initial_engine_speed
-        if self.throttle_scenario != "constant" or self.throttle_lead_time == 0:
+        lead = self.scenario.throttle_lead_time
+        if self.scenario.throttle_scenario != "constant" or lead == 0:
             return w0
         w_max = getattr(self.engine, "max_speed", np.inf)
         ie = self.engine_inertia
@@ -472,7 +461,7 @@ class ClutchEngagementStudy:
             return y[0] - w_max
 
         limiter.terminal = True
-        sol = solve_ivp(rhs, (0.0, self.throttle_lead_time), [w0], events=limiter,
+        sol = solve_ivp(rhs, (0.0, lead), [w0], events=limiter,
                         rtol=1e-9, atol=1e-9)
         if not sol.success:
             raise SimulationError(f"engine run-up failed: {sol.message}")
@@ -482,7 +471,7 @@ class ClutchEngagementStudy:
         """Raise InfeasibleDesignError if the clutch cannot move the vehicle up the slope."""
         load = self.load
         need = load.grade_torque + load.rolling_torque
-        cap = self.max_torque
+        cap = self.release.capacity
         if cap is not None and self.slope > 0 and cap * self.static_capacity_ratio <= need:
             raise InfeasibleDesignError(
                 f"slope {math.degrees(self.slope):.1f}° needs {need:.1f} N·m at the "
@@ -495,7 +484,7 @@ class ClutchEngagementStudy:
         """Simulate the engagement; results in ``self.results``; returns self."""
         self.check_slope()
         te_fn = self._engine_torque_fn()
-        tc_fn = self._clutch_torque_fn()
+        tc_fn = self.release.torque_law()
         ie, i_d, load = self.engine_inertia, self.driveline_inertia, self.load
         w0 = self._start_speed(te_fn)
         sol = simulate_engagement(
@@ -600,12 +589,15 @@ def _postprocess(study, sol, te_fn, tc_fn, ie, i_d, load, w0):
         msg = f"clutch locks up at {lock_t:.4g} s, efficiency {100 * eff:.1f} %"
     else:
         msg = f"clutch still slipping at {t[-1]:.3g} s (no lock-up)"
+    rel, sc = study.release, study.scenario
+    t_max = getattr(rel, "max_torque", None)
     scenario = {
-        "release": study.release, "release_time": study.release_time,
-        "max_torque": study.max_torque, "torque_limit": study.torque_limit,
-        "slope": study.slope, "gear_ratio": study.gear_ratio,
+        "release": rel.kind, "release_time": getattr(rel, "release_time", None),
+        "max_torque": t_max,
+        "torque_limit": getattr(rel, "torque_limit", t_max is not None),
+        "slope": study.slope, "gear": study.gear, "gear_ratio": study.gear_ratio,
         "final_drive_ratio": study.final_drive_ratio,
-        "throttle_scenario": study.throttle_scenario, "throttle": study.throttle,
+        "throttle_scenario": sc.throttle_scenario, "throttle": sc.throttle,
         "engine_inertia": ie, "driveline_inertia": i_d,
         "grade_torque": load.grade_torque, "rolling_torque": load.rolling_torque,
     }
@@ -661,18 +653,25 @@ class LaunchMapResult:
         return {k: getattr(self, k) for k in self.__dataclass_fields__}
 
 
+def _map_driveline(vehicle, powertrain, gear, gear_ratio):
+    """Shared inputs of the maps: (n_f, I_e, I_c, I_g, default gear ratio)."""
+    if not isinstance(vehicle, Vehicle):
+        raise ParameterError(f"vehicle must be a Vehicle, got {type(vehicle).__name__}")
+    n_g, n_f, i_c, i_g = _driveline(powertrain, gear)
+    i_e = _source_inertia(powertrain.source)
+    return n_f, i_e, i_c, i_g, n_g if gear_ratio is None else gear_ratio
+
+
 def launch_quality_map(
     vehicle,
-    final_drive_ratio,
-    engine_inertia,
+    powertrain,
     initial_engine_speed,
     max_torque,
     release_time,
-    engine_torque,
+    engine_torque=None,
     slope=0.0,
-    gear_ratio=3.5,
-    clutch_inertia=0.0,
-    gearbox_output_inertia=0.0,
+    gear_ratio=None,
+    gear=1,
     thermal_mass=DEFAULT_THERMAL_MASS,
     torque_limit=True,
     simulate_rollback=True,
@@ -680,8 +679,14 @@ def launch_quality_map(
 ):
     """Lock-up time, losses, temperature and jerk for many uniform-release launches.
 
-    `release_time`, `engine_torque`, `slope` and `gear_ratio` broadcast
-    against each other. Each row is solved in closed form
+    The vehicle and the powertrain (final drive, source inertia :math:`I_e`,
+    clutch-side inertia :math:`I_c` of `gear` and output inertia :math:`I_g`)
+    are components; `release_time` [s], `engine_torque` [N·m] (default the
+    constant torque of a :class:`~drivetrain.components.ConstantTorque`
+    source), `slope` [rad] and `gear_ratio` [-] (default the ratio of `gear`)
+    are swept: they broadcast against each other. `initial_engine_speed`
+    [rad/s] and `max_torque` [N·m] (capacity of the uniform release, also its
+    limit when `torque_limit`) are scalars. Each row is solved in closed form
     (:func:`drivetrain.engagement.uniform_release_engagement`, one vectorized
     call, aerodynamic drag neglected); rows where the vehicle rolls back at
     the start (slope steeper than rolling resistance holds) are simulated, all
@@ -695,6 +700,18 @@ def launch_quality_map(
     the clutch locks: :math:`(r_w/n)[(T^*-T_L)/(I_e+I_d) - (T_c(t_L)-T_L)/I_d]`.
     """
     v = vehicle
+    final_drive_ratio, engine_inertia, clutch_inertia, gearbox_output_inertia, \
+        gear_ratio = _map_driveline(vehicle, powertrain, gear, gear_ratio)
+    if engine_torque is None:
+        if not isinstance(powertrain.source, ConstantTorque):
+            raise ParameterError(
+                "launch_quality_map needs engine_torque (the closed form takes a "
+                "constant torque) unless the source is a ConstantTorque; use "
+                "simulated_launch_map for an engine's torque curve",
+                "engine_torque", None)
+        engine_torque = powertrain.source.torque_value
+    check_positive(initial_engine_speed, "initial_engine_speed")
+    check_positive(max_torque, "max_torque")
     tr, te, th, ng = np.broadcast_arrays(
         np.asarray(release_time, float), np.asarray(engine_torque, float),
         np.asarray(slope, float), np.asarray(gear_ratio, float))
@@ -756,43 +773,59 @@ def launch_quality_map(
 
 #: Options of :func:`simulated_launch_map` understood by the batch integrator.
 BATCH_OPTIONS = (
-    "engine_inertia", "clutch_inertia", "gearbox_output_inertia", "torque_limit",
-    "static_capacity_ratio", "stall_speed", "thermal_mass", "part_throttle_model",
-    "progression_speed", "initial_throttle", "throttle_rate", "throttle_lead_time",
-    "include_aero", "max_step",
+    "torque_limit", "static_capacity_ratio", "stall_speed", "thermal_mass",
+    "part_throttle_model", "progression_speed", "initial_throttle", "throttle_rate",
+    "throttle_lead_time", "include_aero", "max_step",
 )
+#: Options of the 'loop' method: the batch ones but ``max_step``, and the study's.
+LOOP_OPTIONS = (*(k for k in BATCH_OPTIONS if k != "max_step"),
+                "sample_step", "stop_at_lockup", "t_end")
+_RELEASE_OPTIONS = ("torque_limit", "static_capacity_ratio")
+_SCENARIO_OPTIONS = ("part_throttle_model", "progression_speed", "initial_throttle",
+                     "throttle_rate", "throttle_lead_time")
 
 
 def simulated_launch_map(
     vehicle,
-    final_drive_ratio,
-    engine,
+    powertrain,
     initial_engine_speed,
     max_torque,
     release_time,
     throttle,
     slope=0.0,
-    gear_ratio=3.5,
+    gear_ratio=None,
+    gear=1,
     throttle_scenario="sudden",
     method="batch",
     **study_options,
 ):
     """Launch-quality map for an Engine with throttle scenarios (no closed form).
 
-    `release_time`, `throttle`, `slope` and `gear_ratio` broadcast; every
-    row is a uniform release simulated to lock-up with the engine's
-    full-load curve scaled by the part-throttle model
-    (:mod:`drivetrain.throttle`). ``method='batch'`` (default) integrates
-    all rows at once with
+    The vehicle and the powertrain (its source's full-load curve and
+    inertia, final drive, the inertias of `gear`) are components;
+    `release_time` [s], `throttle` [-], `slope` [rad] and `gear_ratio` [-]
+    (default the ratio of `gear`) broadcast; every row is a uniform release
+    to `max_torque` [N·m] from `initial_engine_speed` [rad/s], simulated to
+    lock-up with the engine's full-load curve scaled by the part-throttle
+    model (:mod:`drivetrain.throttle`). ``method='batch'`` (default)
+    integrates all rows at once with
     :func:`drivetrain.dynamics.batch.simulate_engagement_batch` (RK4 step
     `max_step`, default 10 ms; options :data:`BATCH_OPTIONS`);
     ``method='loop'`` runs one :class:`ClutchEngagementStudy` (solve_ivp
-    hybrid driver) per row, the reference. A stall, an impossible slope or a
-    missing lock-up marks the row infeasible with the reason. Returns a
-    :class:`LaunchMapResult` (``engine_torque`` holds the throttle [-]).
+    hybrid driver) per row, the reference (options :data:`LOOP_OPTIONS`). A
+    stall, an impossible slope or a missing lock-up marks the row infeasible
+    with the reason. Returns a :class:`LaunchMapResult` (``engine_torque``
+    holds the throttle [-]).
     """
     check_choice(method, "method", ("batch", "loop"))
     check_choice(throttle_scenario, "throttle_scenario", THROTTLE_SCENARIOS)
+    final_drive_ratio, engine_inertia, clutch_inertia, gearbox_output_inertia, \
+        gear_ratio = _map_driveline(vehicle, powertrain, gear, gear_ratio)
+    engine = powertrain.source
+    if isinstance(engine, ConstantTorque):
+        raise ParameterError(
+            "simulated_launch_map needs an Engine (full-throttle curve); use "
+            "launch_quality_map for a constant engine torque", "source", engine)
     tr, th_, sl, ng = np.broadcast_arrays(
         np.asarray(release_time, float), np.asarray(throttle, float),
         np.asarray(slope, float), np.asarray(gear_ratio, float))
@@ -801,33 +834,43 @@ def simulated_launch_map(
     check_positive(ng, "gear_ratio")
     if np.any(np.abs(sl) >= math.pi / 2):
         raise ParameterError("slope must be in (-pi/2, pi/2) rad")
-    if not hasattr(engine, "torque"):
+    allowed = BATCH_OPTIONS if method == "batch" else LOOP_OPTIONS
+    unknown = sorted(set(study_options) - set(allowed))
+    if unknown:
+        hint = "; use method='loop'" if method == "batch" else ""
         raise ParameterError(
-            "simulated_launch_map needs an Engine (full-throttle curve); use "
-            "launch_quality_map for a constant engine torque")
+            f"option(s) {unknown} are not supported by method {method!r} "
+            f"(supported: {list(allowed)}){hint}")
     if method == "batch":
-        unknown = sorted(set(study_options) - set(BATCH_OPTIONS))
-        if unknown:
-            raise ParameterError(
-                f"option(s) {unknown} are not supported by method 'batch' "
-                f"(supported: {list(BATCH_OPTIONS)}); use method='loop'")
-        return _batch_throttle_map(vehicle, final_drive_ratio, engine,
+        return _batch_throttle_map(vehicle, final_drive_ratio, engine, engine_inertia,
                                    initial_engine_speed, max_torque, tr, th_, sl, ng,
-                                   throttle_scenario, **study_options)
+                                   throttle_scenario, clutch_inertia=clutch_inertia,
+                                   gearbox_output_inertia=gearbox_output_inertia,
+                                   **study_options)
     out = {k: np.full(tr.shape, np.nan) for k in
            ("lockup_time", "friction_loss", "efficiency", "temperature_rise",
             "peak_jerk", "lockup_shock", "energy_balance_error")}
     feasible = np.zeros(tr.shape, dtype=bool)
     reason = np.full(tr.shape, "", dtype=object)
+    rel_kw = {k: study_options.pop(k) for k in _RELEASE_OPTIONS if k in study_options}
+    sc_kw = {k: study_options.pop(k) for k in _SCENARIO_OPTIONS if k in study_options}
     opts = dict(stop_at_lockup=True, sample_step=5e-3)
     opts.update(study_options)
+    box = powertrain.gearbox
     for i in np.ndindex(tr.shape):
+        # one-gear box with the swept ratio and the inertias of `gear`
+        pt = powertrain.with_gearbox(Gearbox(
+            (float(ng[i]),), final_drive_ratio, input_inertia=clutch_inertia,
+            output_inertia=box.output_inertia))
+        row_opts = dict(t_end=float(tr[i]) + 5.0)
+        row_opts.update(opts)
         try:
             r = ClutchEngagementStudy(
-                vehicle, float(ng[i]), final_drive_ratio, engine, initial_engine_speed,
-                release="uniform", release_time=float(tr[i]), max_torque=max_torque,
-                slope=float(sl[i]), throttle_scenario=throttle_scenario,
-                throttle=float(th_[i]), t_end=float(tr[i]) + 5.0, **opts).run().results
+                vehicle, pt, UniformRelease(float(tr[i]), max_torque, **rel_kw),
+                LaunchScenario(initial_engine_speed=initial_engine_speed,
+                               throttle_scenario=throttle_scenario,
+                               throttle=float(th_[i]), **sc_kw),
+                road=Road(slope=float(sl[i])), **row_opts).run().results
         except InfeasibleDesignError as exc:
             reason[i] = str(exc)
             continue
@@ -979,9 +1022,9 @@ def _simulate_rows(vehicle, final_drive_ratio, engine_inertia, initial_engine_sp
     }
 
 
-def _batch_throttle_map(vehicle, final_drive_ratio, engine, initial_engine_speed,
-                        max_torque, tr, th_, sl, ng, throttle_scenario,
-                        engine_inertia=None, part_throttle_model="progressive",
+def _batch_throttle_map(vehicle, final_drive_ratio, engine, engine_inertia,
+                        initial_engine_speed, max_torque, tr, th_, sl, ng,
+                        throttle_scenario, part_throttle_model="progressive",
                         progression_speed=thr.DEFAULT_PROGRESSION_SPEED,
                         initial_throttle=0.0, throttle_rate=3.0, throttle_lead_time=0.5,
                         **rows_options):
@@ -991,9 +1034,6 @@ def _batch_throttle_map(vehicle, final_drive_ratio, engine, initial_engine_speed
     check_positive(progression_speed, "progression_speed")
     check_positive(throttle_lead_time, "throttle_lead_time", allow_zero=True)
     check_positive(initial_engine_speed, "initial_engine_speed")
-    if engine_inertia is None:
-        engine_inertia = getattr(engine, "inertia", 0.0)
-    check_positive(engine_inertia, "engine_inertia")
     shape = tr.shape
     flat = [np.ravel(a).astype(float) for a in (tr, th_, sl, ng)]
     theta = _throttle_law(throttle_scenario, flat[1], initial_throttle,

@@ -360,17 +360,18 @@ class PerformanceStudy:
 
     def engagement_study(self):
         """The clutch-engagement study of an 'engaging_clutch' launch (not run)."""
-        from drivetrain.workflows.engagement import ClutchEngagementStudy
+        from drivetrain.workflows.engagement import (
+            ClutchEngagementStudy,
+            LaunchScenario,
+            UniformRelease,
+        )
 
         pt = self.powertrain
-        gb = pt.gearbox
+        t_r = pt.coupling.release_time
         return ClutchEngagementStudy(
-            self.vehicle, gb.gear_ratios[0], gb.final_drive_ratio, pt.source,
-            initial_engine_speed=pt.launch_speed,
-            clutch_inertia=float(pt.gearbox_inertias()[0]), release="uniform",
-            release_time=pt.coupling.release_time, max_torque=pt.clutch_capacity(),
-            slope=self.road.slope, stop_at_lockup=True,
-            t_end=pt.coupling.release_time + 30.0)
+            self.vehicle, pt, UniformRelease(t_r, pt.clutch_capacity()),
+            LaunchScenario(initial_engine_speed=pt.launch_speed), road=self.road,
+            gear=1, stop_at_lockup=True, t_end=t_r + 30.0)
 
     def _engagement_launch(self):
         res = self.engagement_study().run().results
