@@ -147,10 +147,20 @@ def test_callable_part_throttle_model_in_the_launch_study():
     def linear(t_wot, theta, speed, w_p):
         return theta * t_wot
 
-    kw = dict(engine_inertia=0.25, release_time=1.0, max_torque=110.0,
-              throttle_scenario="sudden", throttle=0.5)
-    args = (table_4_11_vehicle(), 3.5, 4.0, ENG, 1500 * 2 * np.pi / 60)
-    named = ClutchEngagementStudy(*args, part_throttle_model="linear", **kw).run()
-    custom = ClutchEngagementStudy(*args, part_throttle_model=linear, **kw).run()
+    from dataclasses import replace
+
+    from drivetrain.components.launch import LaunchScenario, UniformRelease
+    from drivetrain.workflows.engagement import table_4_11_powertrain
+
+    pt = table_4_11_powertrain(replace(ENG, inertia=0.25))
+    release = UniformRelease(release_time=1.0, max_torque=110.0)
+
+    def run(model):
+        scenario = LaunchScenario(initial_engine_speed=1500 * 2 * np.pi / 60,
+                                  throttle_scenario="sudden", throttle=0.5,
+                                  part_throttle_model=model)
+        return ClutchEngagementStudy(table_4_11_vehicle(), pt, release, scenario).run()
+
+    named, custom = run("linear"), run(linear)
     assert custom.results.lockup_time == pytest.approx(named.results.lockup_time,
                                                        rel=1e-12)

@@ -13,7 +13,8 @@ import drivetrain.dynamics
 import drivetrain.workflows
 from drivetrain import performance as perf
 from drivetrain._results import PANDAS_MISSING, Result, jsonable
-from drivetrain.components import Gearbox
+from drivetrain.components import ConstantTorque, Gearbox
+from drivetrain.components.launch import LaunchScenario, UniformRelease
 from drivetrain.components.powertrain import Powertrain
 from drivetrain.dynamics.batch import simulate_engagement_batch
 from drivetrain.dynamics.clutch_engagement import LoadModel, simulate_engagement
@@ -46,10 +47,13 @@ LAUNCH_VEH = table_4_11_vehicle()
 LOAD = LoadModel.from_vehicle(1000, 0.30, 14.0, 0.02)
 
 
+LAUNCH_PT = Powertrain(ConstantTorque(60.0, inertia=0.25), Gearbox((3.5,), 4.0))
+
+
 def _launch():
-    return ClutchEngagementStudy(LAUNCH_VEH, 3.5, 4.0, 60.0, 1000 * RPM,
-                                 engine_inertia=0.25, release="uniform",
-                                 release_time=1.0, max_torque=110.0).run().results
+    return ClutchEngagementStudy(
+        LAUNCH_VEH, LAUNCH_PT, UniformRelease(release_time=1.0, max_torque=110.0),
+        LaunchScenario(initial_engine_speed=1000 * RPM)).run().results
 
 
 def _batch_engagement():
@@ -75,7 +79,7 @@ BUILDERS = {
                      .run().results, 21),
     "engagement": (_launch, "time"),
     "launch_map": (lambda: launch_quality_map(
-        LAUNCH_VEH, 4.0, 0.25, 1000 * RPM, 110.0, np.array([[0.8], [1.2]]),
+        LAUNCH_VEH, LAUNCH_PT, 1000 * RPM, 110.0, np.array([[0.8], [1.2]]),
         np.array([50.0, 60.0, 70.0]), 0.0, 3.5), 6),
     "performance": (lambda: PerformanceStudy(VEH, Powertrain(ENG, GEARBOX),
                                              default_road()).run().results, "time"),
@@ -230,8 +234,8 @@ WORKFLOWS = {
     "ClutchSizing": lambda: ClutchSizing(150.0),
     "ClutchStudy": lambda: ClutchStudy(example_4_5_8_system(), points=11),
     "ClutchEngagementStudy": lambda: ClutchEngagementStudy(
-        LAUNCH_VEH, 3.5, 4.0, 60.0, 1000 * RPM, engine_inertia=0.25,
-        release_time=1.0, max_torque=110.0),
+        LAUNCH_VEH, LAUNCH_PT, UniformRelease(release_time=1.0, max_torque=110.0),
+        LaunchScenario(initial_engine_speed=1000 * RPM)),
     "DesignProject": lambda: DesignProject(VEH, ENG, full=False),
 }
 

@@ -54,12 +54,12 @@ from dataclasses import dataclass
 
 import tomli_w
 
-from drivetrain.components.clutch import ClutchActuation, ClutchSystem
-from drivetrain.io._base import build, load_file, validate
+from drivetrain.components.clutch import ClutchSystem
+from drivetrain.io._base import load_file, validate
 
 # the table schemas live in drivetrain.schemas.clutch (shared with drivetrain.library)
 from drivetrain.schemas.clutch import ActuationSchema as ActuationSchema
-from drivetrain.schemas.clutch import ClutchFileSchema, _plate, _spring
+from drivetrain.schemas.clutch import ClutchFileSchema, clutch_system_from_tables
 from drivetrain.schemas.clutch import CushionSchema as CushionSchema
 from drivetrain.schemas.clutch import PlateSchema as PlateSchema
 from drivetrain.schemas.clutch import SpringSchema as SpringSchema
@@ -85,21 +85,7 @@ class ClutchInputs:
 def clutch_from_dict(data: dict, source: str = "<input>") -> ClutchInputs:
     """Validate a clutch dict (file layout above) and build the system (SI)."""
     s = validate(ClutchFileSchema, data, source)
-    plate = _plate(s.plate, source)
-    spring = _spring(s.spring, source)
-    a = s.actuation
-    actuation = build(
-        ClutchActuation, source, "actuation",
-        pedal_lever_ratio=a.pedal_lever_ratio, release_lever_ratio=a.release_lever_ratio,
-        hydraulic_ratio=a.hydraulic_ratio, max_pedal_travel=a.max_pedal_travel_mm * MM,
-        dead_zone=a.dead_zone_mm * MM, efficiency=a.efficiency,
-    )
-    system = build(
-        ClutchSystem, source, "cushion",
-        plate=plate, spring=spring, actuation=actuation,
-        cushion_deflection=s.cushion.deflection_mm * MM,
-        cushion_exponent=s.cushion.exponent, plate_gain=s.study.plate_gain,
-    )
+    system = clutch_system_from_tables(s, source, plate_gain=s.study.plate_gain)
     return ClutchInputs(system=system, release_time=s.study.release_time_s,
                         points=s.study.points, source=source)
 

@@ -206,6 +206,7 @@ def gearbox_to_dict(g: Gearbox) -> dict:
             else list(g.gear_inertias),
             "input_inertia_kg_m2": g.input_inertia or None,
             "efficiencies": None if g.efficiencies is None else list(g.efficiencies),
+            "output_inertia_kg_m2": g.output_inertia or None,
         }
     )
 

@@ -11,7 +11,12 @@ from __future__ import annotations
 
 from pydantic import Field, model_validator
 
-from drivetrain.components.clutch import DiaphragmSpring, DryClutch
+from drivetrain.components.clutch import (
+    ClutchActuation,
+    ClutchSystem,
+    DiaphragmSpring,
+    DryClutch,
+)
 from drivetrain.exceptions import InputFileError
 from drivetrain.schemas._base import Schema, build, validate
 from drivetrain.units import DEG, KGF, MM
@@ -120,6 +125,32 @@ def _spring(s: SpringSchema, src: str) -> DiaphragmSpring:
         kw["force_factor"] = s.set_load_kgf * KGF / spring.set_load
         spring = build(DiaphragmSpring, src, "spring", **kw)
     return spring
+
+
+def clutch_system_from_tables(s, source: str = "<input>",
+                              plate_gain: float | None = None) -> ClutchSystem:
+    """ClutchSystem of validated ``[plate]``/``[spring]``/``[actuation]``/``[cushion]``.
+
+    `s` is any validated schema with those four tables as attributes
+    (:class:`ClutchFileSchema`, or the launch file's schema, which reuses
+    them); errors name the file and the key. The one builder of a clutch
+    system from file tables.
+    """
+    plate = _plate(s.plate, source)
+    spring = _spring(s.spring, source)
+    a = s.actuation
+    actuation = build(
+        ClutchActuation, source, "actuation",
+        pedal_lever_ratio=a.pedal_lever_ratio, release_lever_ratio=a.release_lever_ratio,
+        hydraulic_ratio=a.hydraulic_ratio, max_pedal_travel=a.max_pedal_travel_mm * MM,
+        dead_zone=a.dead_zone_mm * MM, efficiency=a.efficiency,
+    )
+    return build(
+        ClutchSystem, source, "cushion",
+        plate=plate, spring=spring, actuation=actuation,
+        cushion_deflection=s.cushion.deflection_mm * MM,
+        cushion_exponent=s.cushion.exponent, plate_gain=plate_gain,
+    )
 
 
 class PlateFileSchema(Schema):

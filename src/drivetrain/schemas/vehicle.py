@@ -139,6 +139,7 @@ class GearboxSchema(Schema):
     gear_inertias_kg_m2: list[Number] | None = None
     input_inertia_kg_m2: Number = 0.0
     efficiencies: list[Number] | None = None
+    output_inertia_kg_m2: Number = 0.0
 
 
 class VehicleFileSchema(Schema):
@@ -330,6 +331,7 @@ def _gearbox(s: GearboxSchema, src: str) -> Gearbox:
         "gear_inertias": ("gear_inertias_kg_m2", s.gear_inertias_kg_m2),
         "input_inertia": ("input_inertia_kg_m2", s.input_inertia_kg_m2),
         "efficiencies": ("efficiencies", s.efficiencies),
+        "output_inertia": ("output_inertia_kg_m2", s.output_inertia_kg_m2),
     }
     return build(
         Gearbox,
@@ -343,6 +345,7 @@ def _gearbox(s: GearboxSchema, src: str) -> Gearbox:
         else tuple(s.gear_inertias_kg_m2),
         input_inertia=s.input_inertia_kg_m2,
         efficiencies=None if s.efficiencies is None else tuple(s.efficiencies),
+        output_inertia=s.output_inertia_kg_m2,
     )
 
 
