@@ -21,3 +21,22 @@ def test_ci_runs_the_readme_test_command_verbatim():
     _, test = _commands()
     ci = (ROOT / ".ci" / "run").read_text().splitlines()
     assert test in ci
+
+
+def test_readme_python_study_runs_and_gives_a_dataframe():
+    """The README's notebook-sized study (under 10 lines): library vehicle →
+    DataFrame of 0–100 km/h times for three spacing methods."""
+    import pandas as pd
+
+    text = (ROOT / "README.md").read_text()
+    code = text.split("## A study in Python")[1].split("```python\n")[1].split("\n```")[0]
+    assert len([line for line in code.splitlines() if line.strip()]) < 10
+    scope: dict = {}
+    exec(compile(code, "README.md", "exec"), scope)
+    df = scope["df"]
+    assert isinstance(df, pd.DataFrame)
+    assert list(df["spacing"]) == ["geometric", "progressive", "equal_dv"]
+    t = df["time_0_100_s"].to_numpy()
+    assert ((t > 5) & (t < 30)).all()
+    # the spacing changes the intermediate gears and so the time
+    assert len(set(t.round(6))) == 3

@@ -2,6 +2,8 @@
 
 from drivetrain.components.engine import ConstantTorque, ElectricMotor, Engine
 from drivetrain.components.gearbox import Gearbox
+from drivetrain.components.powertrain import Powertrain, ShiftLogic
 from drivetrain.components.vehicle import Road, Vehicle
 
-__all__ = ["ConstantTorque", "ElectricMotor", "Engine", "Gearbox", "Road", "Vehicle"]
+__all__ = ["ConstantTorque", "ElectricMotor", "Engine", "Gearbox", "Powertrain", "Road",
+           "ShiftLogic", "Vehicle"]
