@@ -34,7 +34,7 @@ def ninety_percent(ctx):
 def _agree(study):
     """Measures of the batch engine against the time-domain model's run."""
     res = study.run().results
-    run = study.time_history(end_time=600.0)
+    run = study.reference_run(end_time=600.0)
     assert (res.time_0_100 is None) == np.isinf(run.time_to_speed)
     if res.time_0_100 is not None:
         assert res.time_0_100 == pytest.approx(run.time_to_speed, rel=TOL)
@@ -184,7 +184,7 @@ def test_time_domain_model_balances_energy():
     veh, e = default_vehicle(), default_engine()
     pt = Powertrain(e, GEARBOX, shift=ShiftLogic("max_speed", 0.0))
     study = PerformanceStudy(veh, pt, default_road())
-    run = study.time_history(samples=400)
+    run = study.reference_run(samples=400)
     t, v, a = run.time, run.speed, run.acceleration
     sel = run.gear >= 1
     # in gear: m_eff a = F_engine - F_R (or m a = F_grip - F_R on the limit)
@@ -199,3 +199,52 @@ def test_time_domain_model_balances_energy():
     assert run.time_to_speed == pytest.approx(
         PerformanceStudy(veh, pt).run().results.time_0_100, rel=TOL)
     assert v.max() < 250 * KPH
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_speed_domain_history_matches_the_time_domain_reference(seed):
+    """The study's history comes from the batch engine's segments (speed
+    domain); within each gear t(v) and x(v) agree with the solve_ivp run of
+    the time-domain model, and the events (lock-up, upshifts, end) match."""
+    rng = np.random.default_rng(100 + seed)
+    kind = ("table", "poly", "motor")[seed % 3]
+    from dataclasses import replace
+
+    if kind == "motor":
+        source, gb = _motor(), Gearbox((2.5, 1.0), 3.5)
+    else:
+        source = _table_engine() if kind == "table" else default_engine()
+        ng = int(rng.integers(3, 7))
+        gb = Gearbox(tuple(np.geomspace(rng.uniform(3.3, 4.5), rng.uniform(0.7, 0.9),
+                                        ng)), rng.uniform(2.8, 4.2))
+    veh = replace(default_vehicle(), mass=float(rng.uniform(900, 2000)),
+                  wheel_inertia=float(rng.uniform(0, 4)))
+    road = Road(slope=float(rng.uniform(0, 0.05)),
+                adhesion_coefficient=float(rng.uniform(0.5, 1.0)))
+    pt = Powertrain(source, gb, shift=ShiftLogic(("max_speed", "optimal")[seed % 2],
+                                                 float(rng.uniform(0.1, 0.8))))
+    study = PerformanceStudy(veh, pt, road)
+    hist = study.history()
+    ref = study.reference_run(samples=600)
+    assert np.all(np.diff(hist.time) >= 0) and np.all(np.diff(hist.distance) >= -1e-9)
+    for g in np.unique(hist.gear[hist.gear >= 1]):
+        h, r = hist.gear == g, ref.gear == g
+        v = hist.speed[h]
+        inside = (v > ref.speed[r].min()) & (v < ref.speed[r].max())
+        t_ref = np.interp(v[inside], ref.speed[r], ref.time[r])
+        x_ref = np.interp(v[inside], ref.speed[r], ref.distance[r])
+        scale_t, scale_x = max(hist.time.max(), 1.0), max(hist.distance.max(), 1.0)
+        assert np.max(np.abs(t_ref - hist.time[h][inside]), initial=0) < TOL * scale_t
+        assert np.max(np.abs(x_ref - hist.distance[h][inside]), initial=0) < TOL * scale_x
+    names = [n for _, n in hist.events if n.startswith(("upshift", "clutch"))]
+    ref_names = [n for _, n in ref.events if n.startswith(("upshift", "clutch"))]
+    assert names == ref_names[:len(names)]
+    res = study.run().results
+    assert res.time.size == hist.time.size
+    # the history passes the measured 0-100 km/h time at 100 km/h
+    if res.time_0_100 is not None:
+        fine = study.history(samples=600)
+        g = fine.gear[np.argmax(fine.speed >= 100 / 3.6)]
+        sel = fine.gear == g
+        t_100 = np.interp(100 / 3.6, fine.speed[sel], fine.time[sel])
+        assert t_100 == pytest.approx(res.time_0_100, rel=TOL)

@@ -104,6 +104,7 @@ from drivetrain.performance.api import (
     optimal_upshift_speeds,
     passing_times_per_gear,
     slipping_clutch_launch,
+    time_history,
     top_speeds_per_gear,
     upshift_speeds,
 )
@@ -128,6 +129,7 @@ __all__ = [
     "optimal_upshift_speeds",
     "passing_times_per_gear",
     "slipping_clutch_launch",
+    "time_history",
     "top_speeds_per_gear",
     "upshift_speeds",
 ]

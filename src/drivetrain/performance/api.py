@@ -13,6 +13,7 @@ import numpy as np
 
 from drivetrain import ratios
 from drivetrain._validation import as_float_array
+from drivetrain.exceptions import ParameterError
 from drivetrain.performance.car import (
     _COMMON_DOC,
     _gear_factors,
@@ -20,7 +21,13 @@ from drivetrain.performance.car import (
     _per_gear,
     build_car,
 )
-from drivetrain.performance.driver import _passing_possible, _passing_speeds, _run
+from drivetrain.performance.driver import (
+    _passing_possible,
+    _passing_speeds,
+    _run,
+    _segments,
+)
+from drivetrain.performance.history import _sampled_history
 from drivetrain.performance.launch import _default_launch_speed, _launch
 from drivetrain.performance.quadrature import _integrals, _nodes
 from drivetrain.performance.shifting import (
@@ -575,3 +582,73 @@ def upshift_speeds(overall_ratios, torque_curve, idle_speed, max_speed, vehicle_
 
 
 upshift_speeds.__doc__ = upshift_speeds.__doc__.replace("{common}", _COMMON_DOC)
+
+
+def time_history(overall_ratios, torque_curve, idle_speed, max_speed, vehicle_mass,
+                 wheel_radius, rolling_resistance_coefficient, aerodynamic_coefficient,
+                 adhesion_coefficient, front_weight_fraction, cg_height_ratio,
+                 drive="fwd", front_torque_share=0.5, aero_height_ratio=None, slope=0.0,
+                 driveline_efficiency=1.0, engine_inertia=0.0, gearbox_inertia=0.0,
+                 wheel_inertia=0.0, torque_breakpoints=(), shift_speed="max_speed",
+                 shift_time=0.0, launch_speed=None, target_speed=100 * KPH,
+                 target_distance=400.0, samples=60, quadrature_order=6):
+    """Time history of one design's full-throttle run, from the speed domain.
+
+    The segments of :func:`acceleration_performance` (launch, gears, shifts,
+    the same shift rule and integrals) sampled at `samples` speeds per gear
+    and times per shift: :math:`t(v)` and :math:`x(v)` in each gear by the
+    closed form or the quadrature, the coasts in closed form
+    (:mod:`drivetrain.performance.history`). No time integration.
+
+    Parameters
+    ----------{common}
+    shift_speed : str, array_like or callable, default 'max_speed'
+        Upshift rule (as :func:`acceleration_performance`). [rad/s]
+    shift_time : float, default 0
+        Duration of each upshift with the torque interrupted. [s]
+    launch_speed : float, optional
+        Engine speed held while the clutch slips; default the maximum-torque
+        speed. [rad/s]
+    target_speed : float, default 100 km/h
+        The run is kept until both targets are passed (or its end). [m/s]
+    target_distance : float, default 400
+        Distance target. [m]
+    samples : int, default 60
+        Samples per gear and per shift. [-]
+    quadrature_order : int, default 6
+        Gauss–Legendre points per smooth piece (quadrature path). [-]
+
+    Returns
+    -------
+    history : drivetrain.performance.history.FullThrottleHistory
+
+    Examples
+    --------
+    >>> from drivetrain.engine import polynomial_torque, polynomial_coefficients_from_rpm
+    >>> c = polynomial_coefficients_from_rpm([-4.45e-6, 0.0317, 55.24])
+    >>> h = time_history(np.geomspace(14.4, 3.13, 5), lambda w: polynomial_torque(w, c),
+    ...     104.72, 628.32, 1000.0, 0.3, 0.02, 0.35, 0.9, 0.58, 0.3, shift_time=0.5)
+    >>> round(float(np.interp(100 / 3.6, h.speed[h.gear == 3], h.time[h.gear == 3])), 1)
+    11.2
+    """
+    car = build_car(overall_ratios, torque_curve, idle_speed, max_speed, vehicle_mass,
+                    wheel_radius, rolling_resistance_coefficient,
+                    aerodynamic_coefficient, adhesion_coefficient,
+                    front_weight_fraction, cg_height_ratio, drive,
+                    front_torque_share, aero_height_ratio, slope,
+                    driveline_efficiency, engine_inertia, gearbox_inertia,
+                    wheel_inertia, torque_breakpoints, closed_form_rows=True)
+    if car.n.shape[0] != 1:
+        raise ParameterError(
+            f"time_history takes one design, got {car.n.shape[0]} rows of ratios")
+    if launch_speed is None:
+        launch_speed = _default_launch_speed(car)
+    nodes, weights = _nodes(quadrature_order)
+    if car.cf_bad is not None and bool(car.cf_bad[0, 0]):
+        car = car._replace(poly=None, cf_bad=None)
+    sg = _segments(car, shift_speed, shift_time, launch_speed, None, nodes, weights)
+    return _sampled_history(car, sg, float(target_speed), float(target_distance),
+                                 nodes, weights, samples)
+
+
+time_history.__doc__ = time_history.__doc__.replace("{common}", _COMMON_DOC)

@@ -232,8 +232,9 @@ def _cf_piecewise(ae, be, ce, aa, ca, va, vb):
     vk = vb.copy()
     eng = pick(dm, rest) <= 0
     i0[:, rest], i1[:, rest] = net_force_integrals(
-        np.where(eng, pick(ae, rest), aa), np.where(eng, pick(be, rest), 0.0),
-        np.where(eng, pick(ce, rest), ca), va[:, rest], vb[:, rest])
+        np.where(eng, pick(ae, rest), pick(aa, rest)),
+        np.where(eng, pick(be, rest), 0.0),
+        np.where(eng, pick(ce, rest), pick(ca, rest)), va[:, rest], vb[:, rest])
     i0[:, cols], i1[:, cols], vk[:, cols] = _cf_split(
         *(pick(x, cols) for x in (ae, be, ce, aa, ca, d2, d1, d0, va, vb, dm, cross)))
     return i0, i1, vk

@@ -17,6 +17,8 @@ cannot be entered, a target inside the launch). :func:`_run` chooses.
 
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numpy as np
 
 from drivetrain.exceptions import ParameterError
@@ -271,10 +273,59 @@ def _run_split(car, shift_speed, shift_time, launch_speed, launch, target_speed,
     return PerformanceMeasures(**fields)
 
 
-def _run_general(car, shift_speed, shift_time, launch_speed, launch, target_speed,
-                 target_distance, passing_speeds, nodes, weights):
-    """The batch engine by Gauss–Legendre quadrature: any torque curve, the
-    own launch or one of another model (`launch`)."""
+class _Segments(NamedTuple):
+    """The segments of the run of every design (launch, gears, shifts).
+
+    Computed once by :func:`_segments` and used by the general driver's
+    events and by the time history (:mod:`drivetrain.performance.history`):
+    start and end speeds ``va``, ``vb`` (N, G) of the gears, the launch
+    (``lau``, ``slip``, ``level``, ``v_level``), the coasts of the shifts
+    (``ts``, ``x_shift``), the last segment driven (``last``; segment 0 is the
+    launch, s the gear s), whether it ends at a balance speed (``stall``,
+    ``stalls``), the reason code, the segment integrals and their cumulative
+    start times and distances (``t_start``, ``x_start``)."""
+
+    nd: object
+    ng: object
+    ns: object
+    rows: object
+    seg: object
+    ts: object
+    lau: object
+    w_l: object
+    slip: object
+    gears: object
+    v_lock: object
+    level: object
+    v_level: object
+    v_up: object
+    va: object
+    vb: object
+    x_shift: object
+    d_a: object
+    stall: object
+    last: object
+    stalls: object
+    reason: object
+    driven: object
+    t_g: object
+    x_g: object
+    vk_g: object
+    t_seg: object
+    x_seg: object
+    later: object
+    t_sh: object
+    x_sh: object
+    t_start: object
+    x_start: object
+    vb_s: object
+    va_s: object
+    v_run_max: object
+    engine_limited_end: object
+
+
+def _segments(car, shift_speed, shift_time, launch_speed, launch, nodes, weights):
+    """Segment speeds, feasibility and integrals of the run (quadrature path)."""
     nd, ng = car.n.shape
     ns = ng + 1                     # segments: slip, gear 1 .. gear G
     rows = np.arange(nd)
@@ -367,6 +418,25 @@ def _run_general(car, shift_speed, shift_time, launch_speed, launch, target_spee
     v_run_max = np.where(level, v_level[:, 0], v_run_max)
     engine_limited_end = ~stalls & (last == ns - 1) & (reason == 0)
 
+    return _Segments(
+        nd, ng, ns, rows, seg, ts, lau, w_l, slip, gears, v_lock, level, v_level, v_up,
+        va, vb, x_shift, d_a, stall, last, stalls, reason, driven, t_g, x_g, vk_g, t_seg,
+        x_seg, later, t_sh, x_sh, t_start, x_start, vb_s, va_s, v_run_max,
+        engine_limited_end)
+
+
+def _run_general(car, shift_speed, shift_time, launch_speed, launch, target_speed,
+                 target_distance, passing_speeds, nodes, weights):
+    """The batch engine by Gauss–Legendre quadrature: any torque curve, the
+    own launch or one of another model (`launch`)."""
+    sg = _segments(car, shift_speed, shift_time, launch_speed, launch, nodes, weights)
+    nd, rows, seg, lau = sg.nd, sg.rows, sg.seg, sg.lau
+    slip, gears, v_lock, level = sg.slip, sg.gears, sg.v_lock, sg.level
+    v_level, v_up, va, vb = sg.v_level, sg.v_up, sg.va, sg.vb
+    d_a, stall, last, reason = sg.d_a, sg.stall, sg.last, sg.reason
+    x_g, vk_g, t_seg, x_seg = sg.x_g, sg.vk_g, sg.t_seg, sg.x_seg
+    later, x_sh, t_start, x_start = sg.later, sg.x_sh, sg.t_start, sg.x_start
+    vb_s, v_run_max, engine_limited_end = sg.vb_s, sg.v_run_max, sg.engine_limited_end
     # --- 0 to target speed: first segment whose end speed reaches it
     v_t = _per_design(target_speed, "target_speed", nd)
     reached_v, k = _speed_event(vb_s, v_t, seg <= last[:, None])

@@ -9,11 +9,12 @@ evaluates many ratio sets at once with the speed-domain batch engine of
 The study takes components: a :class:`~drivetrain.components.vehicle.Vehicle`,
 a :class:`~drivetrain.components.powertrain.Powertrain` (source, coupling,
 gearbox with its shift logic) and a :class:`~drivetrain.components.vehicle.Road`.
-The measures (0–100 km/h, 80–120 km/h, 400 m) come from the batch engine;
-the time history comes from the time-domain model
+The measures (0–100 km/h, 80–120 km/h, 400 m) come from the batch engine,
+and so does the time history: its segments sampled in the speed domain
+(:func:`drivetrain.performance.time_history`). The time-domain model
 :mod:`drivetrain.dynamics.longitudinal` (the same powertrain, integrated in
-time on the hybrid driver) run with the batch engine's upshift speeds, so
-both take their shift decisions from the one shift rule.
+time on the hybrid driver, with the batch engine's upshift speeds) is the
+reference: :meth:`PerformanceStudy.reference_run`.
 """
 
 from __future__ import annotations
@@ -472,7 +473,7 @@ class PerformanceStudy:
             n, e.max_torque, v.mass, v.wheel_radius, v.rolling_resistance_coefficient,
             self.road.adhesion_coefficient, v.front_weight_fraction, v.cg_height_ratio,
             v.drive, v.front_torque_share, eta)[0]
-        run = self.time_history(m.upshift_speeds[0], rtol=1e-8, atol=1e-8)
+        run = self.history()
         diag_v, diag_f, road_v, road_f, f_path = self._traction(run)
         reached_v = bool(m.speed_reached[0])
         reached_x = bool(m.distance_reached[0])
@@ -494,11 +495,34 @@ class PerformanceStudy:
             lockup_speed=float(m.lockup_speed[0]), overall_ratios=np.asarray(n),
             target_speed=self.target_speed, target_distance=self.target_distance,
             passing_speeds=self.passing_speeds, feasible=bool(m.feasible[0]),
-            reason=perf.REASONS[int(m.reason[0])], events=run.events)
+            reason=perf.REASONS[int(m.reason[0])],
+            events=tuple(sorted([*run.events, *(
+                (float(t), name) for t, ok, name in (
+                    (m.time_to_speed[0], reached_v, "speed target"),
+                    (m.time_to_distance[0], reached_x, "distance target")) if ok)],
+                key=lambda e: e[0])))
         return self
 
-    def time_history(self, upshift_speeds=None, **options):
-        """The standing start integrated in time (the reference model).
+    def history(self, samples: int = 60):
+        """Time history of the standing start from the speed-domain solution.
+
+        The batch engine's segments sampled at `samples` speeds per gear and
+        times per shift (:func:`drivetrain.performance.time_history`): the same
+        launch, shift rule and integrals as the measures, no time stepping.
+
+        Returns
+        -------
+        drivetrain.performance.history.FullThrottleHistory
+        """
+        pt = self.powertrain
+        opts = self.run_options()
+        opts.pop("passing_speeds")
+        return perf.time_history(pt.overall_ratios, **self.model_parameters(), **opts,
+                                 launch_speed=pt.launch_speed, samples=samples,
+                                 quadrature_order=self.quadrature_order)
+
+    def reference_run(self, upshift_speeds=None, **options):
+        """The standing start integrated in time: the time-domain reference.
 
         Parameters
         ----------

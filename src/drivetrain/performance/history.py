@@ -1,0 +1,195 @@
+r"""Time history of the full-throttle run from its speed-domain solution.
+
+The batch engine already knows, per gear, the time and distance as
+functions of the speed, :math:`t(v) = t_a + \int_{v_a}^{v} m_{\mathrm{eff}}\,
+du/D(u)` and :math:`x(v)`, and the coasts of the shifts in closed form.
+Sampling those at a few speeds per segment gives the whole history (time,
+speed, distance, gear, engine speed, acceleration, grip limit) of one design
+without integrating in time: the same segments, launch, shift rule and
+integrals the measures come from (:func:`~drivetrain.performance.driver._segments`),
+so history and measures cannot disagree. The time-domain model of
+:mod:`drivetrain.dynamics.longitudinal` stays as the reference in tests.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import ClassVar
+
+import numpy as np
+
+from drivetrain._results import Result
+from drivetrain.performance.car import _engine_force, _Gear, _grip, _net_force
+from drivetrain.performance.equations import _coast
+from drivetrain.performance.quadrature import _graded_log, _integrals
+
+__all__ = ["FullThrottleHistory"]
+
+#: acceleration at which a gear's approach to its balance speed is cut off in
+#: the history (the time-domain reference stops at the same value) [m/s²]
+BALANCE_ACCELERATION = 1e-7
+
+
+@dataclass(frozen=True, repr=False)
+class FullThrottleHistory(Result):
+    """Time history of one full-throttle run (SI units).
+
+    ``gear`` is 0 while the clutch slips at launch, -1 during a shift, else
+    the engaged gear (1-based); ``engine_speed`` is NaN during a shift;
+    ``grip_limited`` marks samples on the adhesion limit; ``events`` lists
+    ``(time, name)``. ``to_dataframe()`` gives one row per sample.
+    """
+
+    time: np.ndarray
+    distance: np.ndarray
+    speed: np.ndarray
+    acceleration: np.ndarray
+    gear: np.ndarray
+    engine_speed: np.ndarray
+    grip_limited: np.ndarray
+    events: tuple = ()
+
+    TABLE_FIELDS: ClassVar[tuple] = ("time", "distance", "speed", "acceleration",
+                                     "gear", "engine_speed", "grip_limited")
+    REPR_FIELDS: ClassVar[tuple] = ("time", "events")
+
+
+def _wide(gear, k, shape=None):
+    """The factors of a one-design gear broadcast to (1, k) columns (or `shape`)."""
+    shape = (1, k) if shape is None else shape
+    return _Gear(*(None if a is None else np.broadcast_to(a, shape) for a in gear))
+
+
+def _drive_samples(car, gear, va, vb, stall, k, nodes, weights):
+    """Speeds, times and distances from va along a gear segment (1-design).
+
+    A segment that ends at its balance speed is sampled in the log of the
+    gap to it (the speed approaches it exponentially in time), up to where
+    the acceleration falls to :data:`BALANCE_ACCELERATION`."""
+    lo = np.full((1, k), va)
+    g = _wide(gear, k)
+    if stall:
+        # the graded quadrature works on (M, 1) columns: one row per sample
+        gap = vb - va
+        d0 = float(_net_force(car, np.array([[va]]), gear)[0, 0])
+        slope = d0 / gap if gap > 0 else 0.0
+        mass = float(np.ravel(gear.mass)[0])
+        u_end = BALANCE_ACCELERATION * mass / slope if slope > 0 else gap
+        s_end = float(np.clip(np.log(gap / u_end), 1.0, 40.0)) if gap > 0 else 0.0
+        s = np.linspace(0.0, s_end, k)[:, None]
+        col = (k, 1)
+        t, x, v, _ = _graded_log(car, np.full(col, va), s, np.full(col, vb),
+                                 _wide(gear, k, col), np.full(col, vb), nodes, weights)
+        return v[:, 0], t[:, 0], x[:, 0]
+    v = np.linspace(va, vb, k)[None, :]
+    t, x, _ = _integrals(car, lo, v, g, nodes, weights)
+    return v[0], t[0], x[0]
+
+
+def _drive_state(car, gear, v):
+    """Acceleration and grip flag along speeds `v` in a gear (1-design)."""
+    vv = v[None, :]
+    g = _wide(gear, v.size)
+    acc = _net_force(car, vv, g)[0] / np.broadcast_to(g.mass, (1, v.size))[0]
+    grip = _engine_force(car, vv, g)[0] > _grip(car, vv, g)[0]
+    return acc, grip
+
+
+def _sampled_history(car, sg, target_speed, target_distance, nodes, weights,
+                          samples=60):
+    """The history of design 0 of `car` from its segments `sg`.
+
+    The run is kept up to the end of the segment in which both targets are
+    passed (as the time-domain reference does), or to its own end: a balance
+    speed, the top gear's engine-speed limit, or a gear that cannot be
+    entered after a shift (the shift is kept).
+    """
+    k = max(int(samples), 2)
+    r = float(car.r[0, 0])
+    n = car.n[0]
+    last = int(sg.last[0])
+    ng = n.size
+    parts = []          # (t, x, v, a, gear, w, grip)
+    events = []
+    if not bool(sg.lau.feasible[0]):
+        return _assemble(parts, [(0.0, "cannot launch")])
+    t_start, x_start = sg.t_start[0], sg.x_start[0]
+    x_seg = sg.x_seg[0]
+    vb_s = sg.vb_s[0]
+    # the segment after which both targets are passed
+    x_end = x_start + x_seg
+    v_so_far = np.maximum.accumulate(np.where(np.isfinite(vb_s), vb_s, 0.0))
+    done = (x_end >= target_distance) & (v_so_far >= target_speed)
+    done &= np.arange(ng + 1) <= last
+    end = int(np.argmax(done)) if done.any() else last
+    # --- launch (segment 0)
+    v_lock = float(sg.v_lock[0, 0])
+    if v_lock > 0:
+        w_l = float(sg.slip.w_fixed[0, 0])
+        level = bool(sg.level[0])
+        v_end = float(sg.v_level[0, 0]) if level else v_lock
+        v, t, x = _drive_samples(car, _row(sg.slip), 0.0, v_end, level, k, nodes,
+                                 weights)
+        a, grip = _drive_state(car, _row(sg.slip), v)
+        parts.append((t, x, v, a, np.zeros(v.size, int), np.full(v.size, w_l), grip))
+        if level:
+            events.append((float(t[-1]),
+                           "balance speed with the clutch slipping (no lock-up)"))
+            return _assemble(parts, events)
+        events.append((float(t[-1]), "clutch lock-up"))
+    # --- gears and the shifts between them
+    for i in range(ng):
+        s = i + 1
+        if s > end:
+            break
+        gear = sg.gears.take(np.array([i]))
+        va, vb = float(sg.va[0, i]), float(sg.vb[0, i])
+        stall = bool(sg.stall[0, s])
+        v, t, x = _drive_samples(car, gear, va, vb, stall, k, nodes, weights)
+        a, grip = _drive_state(car, gear, v)
+        t, x = t + t_start[s], x + x_start[s]
+        parts.append((t, x, v, a, np.full(v.size, s), n[i] * v / r, grip))
+        if stall:
+            events.append((float(t[-1]), f"balance speed in gear {s}"))
+            break
+        if s == ng:
+            events.append((float(t[-1]), "engine speed limit in top gear"))
+            break
+        if s == end and done.any():
+            events.append((float(t[-1]), "targets reached"))
+            break
+        # the shift to the next gear: the torque is interrupted, the vehicle coasts
+        events.append((float(t[-1]), f"upshift {s}-{s + 1}"))
+        ts = float(sg.ts[0, 0])
+        if ts > 0:
+            tt = np.linspace(0.0, ts, k)
+            vc, xc = _coast(vb, tt, car.m_coast[0, 0], car.a0[0, 0], car.c[0, 0])
+            ac = -(car.a0[0, 0] + car.c[0, 0] * vc * vc) / car.m_coast[0, 0]
+            parts.append((t[-1] + tt, x[-1] + xc, vc, ac, np.full(k, -1),
+                          np.full(k, np.nan), np.zeros(k, bool)))
+            events.append((float(t[-1] + ts), f"shift {s}-{s + 1} done"))
+        if s == last:
+            # the run could not go on in the next gear
+            why = {2: "engine below idle after shift",
+                   3: "vehicle at rest during shift"}.get(int(sg.reason[0]),
+                                                          f"no acceleration in gear {s + 1}")
+            events.append((float(t[-1] + ts), why))
+            break
+    return _assemble(parts, events)
+
+
+def _row(gear):
+    """A one-design gear's factors (1, 1)."""
+    return _Gear(*(None if a is None else np.asarray(a)[:1, :1] for a in gear))
+
+
+def _assemble(parts, events):
+    if not parts:
+        z = np.zeros(0)
+        return FullThrottleHistory(z, z, z, z, z.astype(int), z, z.astype(bool),
+                                   tuple(events))
+    cols = [np.concatenate([p[j] for p in parts]) for j in range(7)]
+    return FullThrottleHistory(
+        time=cols[0], distance=cols[1], speed=cols[2], acceleration=cols[3],
+        gear=cols[4].astype(int), engine_speed=cols[5], grip_limited=cols[6].astype(bool),
+        events=tuple(sorted(events, key=lambda e: e[0])))
