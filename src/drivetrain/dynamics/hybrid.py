@@ -19,7 +19,6 @@ from dataclasses import dataclass, field
 from typing import ClassVar
 
 import numpy as np
-from scipy.integrate import solve_ivp
 
 from drivetrain._results import Result
 from drivetrain.exceptions import ParameterError, SimulationError
@@ -264,6 +263,8 @@ def simulate_hybrid(
     >>> round(sol.events[0][0], 4), sol.stopped_by
     (0.4515, 'floor')
     """
+    from scipy.integrate import solve_ivp   # imported on first use (~0.3 s)
+
     opts = {"method": "RK45", "rtol": 1e-8, "atol": 1e-8}
     if solver_options:
         unknown = set(solver_options) - _SOLVER_KEYS

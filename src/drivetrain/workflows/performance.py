@@ -32,7 +32,6 @@ from drivetrain.components.powertrain import (  # noqa: F401  (re-exported)
     CLUTCH_CAPACITY_FACTOR,
     Powertrain,
 )
-from drivetrain.dynamics import longitudinal
 from drivetrain.exceptions import ParameterError
 from drivetrain.units import KPH
 
@@ -537,6 +536,8 @@ class PerformanceStudy:
         -------
         drivetrain.dynamics.longitudinal.LongitudinalRun
         """
+        from drivetrain.dynamics import longitudinal   # scipy: only for the reference
+
         pt = self.powertrain
         if upshift_speeds is None:
             upshift_speeds = perf.upshift_speeds(
