@@ -12,7 +12,8 @@ import drivetrain
 
 UNIT = re.compile(r"\[[^\]]+\]\s*$")
 
-# Layer-1 (physics) modules: flat modules of the package, not subpackages.
+# Layer-1 (physics) modules: flat modules of the package, then the modules of
+# the layer-1 subpackages.
 LAYER1 = [
     m.name
     for m in pkgutil.iter_modules(drivetrain.__path__)
@@ -22,7 +23,7 @@ LAYER1 = [
 ]
 LAYER1 += [
     f"{pkg}.{m.name}"
-    for pkg in ("dynamics", "performance")
+    for pkg in ("clutch", "dynamics", "engagement", "performance")
     for m in pkgutil.iter_modules(importlib.import_module(f"drivetrain.{pkg}").__path__)
     if not m.name.startswith("_")
 ]

@@ -38,7 +38,13 @@ def test_import_of_core_is_light():
 
 
 #: layer-1 subpackages: their modules are pure as well
-LAYER1_PACKAGES = ("drivetrain.dynamics", "drivetrain.performance", "drivetrain.shifting")
+LAYER1_PACKAGES = (
+    "drivetrain.clutch",
+    "drivetrain.dynamics",
+    "drivetrain.engagement",
+    "drivetrain.performance",
+    "drivetrain.shifting",
+)
 
 
 def test_layer1_subpackages_are_in_the_forbidden_contract():
@@ -58,10 +64,7 @@ def test_layer1_subpackages_are_in_the_forbidden_contract():
 #: longest module, in lines, before it should become a package
 MAX_MODULE_LINES = 1100
 #: modules still over the limit -- to split
-MODULE_SIZE_EXCEPTIONS = {
-    "clutch.py",      # 1,346 lines, to split
-    "engagement.py",  # 1,495 lines, to split
-}
+MODULE_SIZE_EXCEPTIONS: set[str] = set()
 
 
 def test_no_module_over_the_size_limit():
