@@ -33,8 +33,8 @@ def test_default_design_writes_report_and_summary(tmp_path, capsys):
     assert code == 0, err
     assert "Gear ratios" in out and "top speed" in out
     html = report.read_text()
-    assert html.startswith("<!DOCTYPE html>") and "data:image/png;base64," in html
-    text = re.sub(r"data:image/png;base64,[A-Za-z0-9+/=]+", "", html)
+    assert html.startswith("<!DOCTYPE html>") and "data:image/svg+xml;base64," in html
+    text = re.sub(r"data:image/svg\+xml;base64,[A-Za-z0-9+/=]+", "", html)
     assert not re.search(r"\bnan\b|\binf\b", text, re.IGNORECASE)
     assert "mass_kg" in html  # inputs echoed with units
 

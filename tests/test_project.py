@@ -62,7 +62,7 @@ def test_report_only_formats_the_bundle(project, monkeypatch, mplcleanup):
                   "performance", "Tooth numbers (transaxle box)", "Clutch sizing"):
         assert title in html
     assert f"{project.performance.results.top_speed * 3.6:.1f}" in html
-    assert html.count("data:image/png;base64,") == 8
+    assert html.count("data:image/svg+xml;base64,") == 8
 
 
 def test_layout_follows_the_drive_and_tooth_range_the_first_gear():
