@@ -263,7 +263,7 @@ def simulate_hybrid(
     >>> round(sol.events[0][0], 4), sol.stopped_by
     (0.4515, 'floor')
     """
-    from scipy.integrate import solve_ivp   # imported on first use (~0.3 s)
+    from scipy.integrate import solve_ivp  # imported on first use (~0.3 s)
 
     opts = {"method": "RK45", "rtol": 1e-8, "atol": 1e-8}
     if solver_options:

@@ -30,6 +30,7 @@ from drivetrain.performance.driver import (
 from drivetrain.performance.history import _sampled_history
 from drivetrain.performance.launch import _default_launch_speed, _launch
 from drivetrain.performance.quadrature import _integrals, _nodes
+from drivetrain.performance.results import LaunchResult, PerformanceMeasures
 from drivetrain.performance.shifting import (
     _early_upshifts,
     _shift_context,
@@ -207,7 +208,7 @@ def acceleration_performance(overall_ratios, torque_curve, idle_speed, max_speed
                              aero_height_ratio=None, slope=0.0,
                              driveline_efficiency=1.0, engine_inertia=0.0,
                              gearbox_inertia=0.0, wheel_inertia=0.0,
-                             torque_breakpoints=(),
+                             torque_breakpoints=(), torque_scale=1.0,
                              shift_speed="max_speed", shift_time=0.0,
                              launch_speed=None, launch=None,
                              target_speed=100 * KPH, target_distance=400.0,
@@ -314,13 +315,70 @@ def acceleration_performance(overall_ratios, torque_curve, idle_speed, max_speed
     >>> round(float(res.time_to_speed[0]), 1), bool(res.speed_reached[0])
     (11.2, True)
     """
+    args = dict(
+        torque_curve=torque_curve, idle_speed=idle_speed, max_speed=max_speed,
+        vehicle_mass=vehicle_mass, wheel_radius=wheel_radius,
+        rolling_resistance_coefficient=rolling_resistance_coefficient,
+        aerodynamic_coefficient=aerodynamic_coefficient,
+        adhesion_coefficient=adhesion_coefficient,
+        front_weight_fraction=front_weight_fraction, cg_height_ratio=cg_height_ratio,
+        drive=drive, front_torque_share=front_torque_share,
+        aero_height_ratio=aero_height_ratio, slope=slope,
+        driveline_efficiency=driveline_efficiency, engine_inertia=engine_inertia,
+        gearbox_inertia=gearbox_inertia, wheel_inertia=wheel_inertia,
+        torque_breakpoints=torque_breakpoints, torque_scale=torque_scale,
+        shift_speed=shift_speed,
+        shift_time=shift_time, launch_speed=launch_speed, launch=launch,
+        target_speed=target_speed, target_distance=target_distance,
+        passing_speeds=passing_speeds, quadrature_order=quadrature_order)
+    n = np.asarray(overall_ratios, dtype=float) if not callable(overall_ratios) else None
+    if n is not None and n.ndim == 2 and n.shape[0] > CHUNK_SIZE:
+        # bounded memory at any size: the work arrays are per chunk
+        parts = [_measures(n[i:i + CHUNK_SIZE],
+                           **{k: _chunk(v, i, n.shape[0]) for k, v in args.items()})
+                 for i in range(0, n.shape[0], CHUNK_SIZE)]
+        return PerformanceMeasures(*(np.concatenate([getattr(p, f) for p in parts])
+                                     for f in PerformanceMeasures._fields))
+    return _measures(overall_ratios, **args)
+
+
+#: designs per vectorized call of :func:`acceleration_performance`: larger
+#: inputs are evaluated chunk by chunk, which bounds the memory per call
+#: (about 0.2 kB of work arrays per design and gear) and keeps them in cache
+CHUNK_SIZE = 8192
+
+
+def _chunk(value, start, total):
+    """Rows start:start+CHUNK_SIZE of a per-design argument (others unchanged)."""
+    if isinstance(value, LaunchResult):
+        return LaunchResult(*(_chunk(v, start, total) for v in value))
+    if isinstance(value, tuple):             # passing_speeds
+        return tuple(_chunk(v, start, total) for v in value)
+    if callable(value) or isinstance(value, str) or value is None:
+        return value
+    a = np.asarray(value)
+    if a.ndim >= 1 and a.shape[0] == total and total > 1:
+        return a[start:start + CHUNK_SIZE]
+    return value
+
+
+def _measures(overall_ratios, torque_curve, idle_speed, max_speed, vehicle_mass,
+              wheel_radius, rolling_resistance_coefficient, aerodynamic_coefficient,
+              adhesion_coefficient, front_weight_fraction, cg_height_ratio, drive,
+              front_torque_share, aero_height_ratio, slope, driveline_efficiency,
+              engine_inertia, gearbox_inertia, wheel_inertia, torque_breakpoints,
+              torque_scale,
+              shift_speed, shift_time, launch_speed, launch, target_speed,
+              target_distance, passing_speeds, quadrature_order):
+    """:func:`acceleration_performance` on one chunk of designs."""
     car = build_car(overall_ratios, torque_curve, idle_speed, max_speed, vehicle_mass,
                     wheel_radius, rolling_resistance_coefficient,
                     aerodynamic_coefficient, adhesion_coefficient,
                     front_weight_fraction, cg_height_ratio, drive,
                     front_torque_share, aero_height_ratio, slope,
                     driveline_efficiency, engine_inertia, gearbox_inertia,
-                    wheel_inertia, torque_breakpoints, closed_form_rows=True)
+                    wheel_inertia, torque_breakpoints, torque_scale=torque_scale,
+                    closed_form_rows=True)
     if launch_speed is None and launch is None:
         launch_speed = _default_launch_speed(car)
     nodes, weights = _nodes(quadrature_order)
@@ -339,7 +397,7 @@ def passing_times_per_gear(overall_ratios, torque_curve, idle_speed, max_speed,
                            front_torque_share=0.5, aero_height_ratio=None, slope=0.0,
                            driveline_efficiency=1.0, engine_inertia=0.0,
                            gearbox_inertia=0.0, wheel_inertia=0.0,
-                           torque_breakpoints=(),
+                           torque_breakpoints=(), torque_scale=1.0,
                            passing_speeds=(80 * KPH, 120 * KPH), quadrature_order=6):
     r"""
     Passing (overtaking) time in each gear at full throttle, Example 4.3.9.
@@ -384,7 +442,7 @@ def passing_times_per_gear(overall_ratios, torque_curve, idle_speed, max_speed,
                     front_weight_fraction, cg_height_ratio, drive,
                     front_torque_share, aero_height_ratio, slope,
                     driveline_efficiency, engine_inertia, gearbox_inertia,
-                    wheel_inertia, torque_breakpoints)
+                    wheel_inertia, torque_breakpoints, torque_scale=torque_scale)
     nd, ng = car.n.shape
     v1, v2 = _passing_speeds(car, passing_speeds)
     nodes, weights = _nodes(quadrature_order)
@@ -549,6 +607,7 @@ def upshift_speeds(overall_ratios, torque_curve, idle_speed, max_speed, vehicle_
                    drive="fwd", front_torque_share=0.5, aero_height_ratio=None,
                    slope=0.0, driveline_efficiency=1.0, engine_inertia=0.0,
                    gearbox_inertia=0.0, wheel_inertia=0.0, torque_breakpoints=(),
+                   torque_scale=1.0,
                    shift_speed="max_speed"):
     """Vehicle speeds at which each gear is left in the full-throttle run.
 
@@ -575,7 +634,7 @@ def upshift_speeds(overall_ratios, torque_curve, idle_speed, max_speed, vehicle_
                     front_weight_fraction, cg_height_ratio, drive,
                     front_torque_share, aero_height_ratio, slope,
                     driveline_efficiency, engine_inertia, gearbox_inertia,
-                    wheel_inertia, torque_breakpoints)
+                    wheel_inertia, torque_breakpoints, torque_scale=torque_scale)
     gears = _gear_factors(car, car.n, car.eta, car.m_lock)
     w_up = _upshift_engine_speeds(car, shift_speed)
     return _early_upshifts(car, gears, w_up * car.r / car.n[:, :-1])
@@ -589,7 +648,8 @@ def time_history(overall_ratios, torque_curve, idle_speed, max_speed, vehicle_ma
                  adhesion_coefficient, front_weight_fraction, cg_height_ratio,
                  drive="fwd", front_torque_share=0.5, aero_height_ratio=None, slope=0.0,
                  driveline_efficiency=1.0, engine_inertia=0.0, gearbox_inertia=0.0,
-                 wheel_inertia=0.0, torque_breakpoints=(), shift_speed="max_speed",
+                 wheel_inertia=0.0, torque_breakpoints=(), torque_scale=1.0,
+                 shift_speed="max_speed",
                  shift_time=0.0, launch_speed=None, target_speed=100 * KPH,
                  target_distance=400.0, samples=60, quadrature_order=6):
     """Time history of one design's full-throttle run, from the speed domain.
@@ -637,7 +697,8 @@ def time_history(overall_ratios, torque_curve, idle_speed, max_speed, vehicle_ma
                     front_weight_fraction, cg_height_ratio, drive,
                     front_torque_share, aero_height_ratio, slope,
                     driveline_efficiency, engine_inertia, gearbox_inertia,
-                    wheel_inertia, torque_breakpoints, closed_form_rows=True)
+                    wheel_inertia, torque_breakpoints, torque_scale=torque_scale,
+                    closed_form_rows=True)
     if car.n.shape[0] != 1:
         raise ParameterError(
             f"time_history takes one design, got {car.n.shape[0]} rows of ratios")

@@ -115,7 +115,10 @@ _COMMON_DOC = """
         Sum of the wheels' inertias. [kg·m²]
     torque_breakpoints : array_like, default ()
         Engine speeds where the torque curve has corners (table knots, a
-        motor's base speed); each gear's integral is split there. [rad/s]"""
+        motor's base speed); each gear's integral is split there. [rad/s]
+    torque_scale : array_like, default 1
+        Factor on the full-load torque, scalar or one per design: engine
+        variants (a tuned or derated version of the same curve) in one sweep. [-]"""
 
 
 def build_car(overall_ratios, torque_curve, idle_speed, max_speed, vehicle_mass,
@@ -123,7 +126,8 @@ def build_car(overall_ratios, torque_curve, idle_speed, max_speed, vehicle_mass,
               adhesion_coefficient, front_weight_fraction, cg_height_ratio,
               drive="fwd", front_torque_share=0.5, aero_height_ratio=None, slope=0.0,
               driveline_efficiency=1.0, engine_inertia=0.0, gearbox_inertia=0.0,
-              wheel_inertia=0.0, torque_breakpoints=(), closed_form_rows=False):
+              wheel_inertia=0.0, torque_breakpoints=(), torque_scale=1.0,
+              closed_form_rows=False):
     r"""
     Validated batch arrays of many designs: the batch engine's input.
 
@@ -202,6 +206,12 @@ def build_car(overall_ratios, torque_curve, idle_speed, max_speed, vehicle_mass,
     eta = _per_gear(driveline_efficiency, "driveline_efficiency", n.shape)
     if np.any((eta <= 0) | (eta > 1)):
         raise ParameterError("driveline_efficiency must be in (0, 1]")
+    scale = _per_design(torque_scale, "torque_scale", nd)
+    if np.any(scale <= 0):
+        raise ParameterError("torque_scale must be > 0")
+    # the tractive force is eta n T(w) / r everywhere in the engine: a torque
+    # factor per design is carried with the efficiency
+    eta = eta * scale
     i_e = _per_design(engine_inertia, "engine_inertia", nd)
     i_g = _per_gear(gearbox_inertia, "gearbox_inertia", n.shape)
     i_w = _per_design(wheel_inertia, "wheel_inertia", nd)

@@ -536,7 +536,7 @@ class PerformanceStudy:
         -------
         drivetrain.dynamics.longitudinal.LongitudinalRun
         """
-        from drivetrain.dynamics import longitudinal   # scipy: only for the reference
+        from drivetrain.dynamics import longitudinal  # scipy: only for the reference
 
         pt = self.powertrain
         if upshift_speeds is None:
@@ -582,7 +582,8 @@ class PerformanceStudy:
     def batch(cls, vehicle: Vehicle, powertrain: Powertrain, overall_ratios,
               road: Road | None = None, target_speed: float = 100 * KPH,
               target_distance: float = 400.0, passing_speeds=(80 * KPH, 120 * KPH),
-              chunk_size: int = 8192, quadrature_order: int = 4, progress=None):
+              chunk_size: int = 8192, quadrature_order: int = 4, progress=None,
+              variants: dict | None = None):
         """Measures of many ratio sets of one vehicle and powertrain.
 
         Parameters
@@ -601,6 +602,14 @@ class PerformanceStudy:
             below 1e-5 of the times).
         progress : callable, optional
             ``progress(done, total)`` called after each chunk.
+        variants : dict, optional
+            Vehicle and engine variants, one value per design (a sweep over
+            vehicles in one call): any of ``mass`` [kg], ``wheel_radius`` [m],
+            ``rolling_resistance_coefficient`` [-], ``aerodynamic_coefficient``
+            (c of F_A = c v², [kg/m]), ``slope`` [rad],
+            ``adhesion_coefficient`` [-] and ``torque_scale`` (a factor on the
+            full-load torque, [-]). `overall_ratios` may then be one ratio set
+            for all of them.
 
         Other parameters are those of :class:`PerformanceStudy`.
 
@@ -609,9 +618,16 @@ class PerformanceStudy:
         BatchPerformanceResult
         """
         n = np.asarray(overall_ratios, dtype=float)
+        extra = _variant_arrays(variants, n)
+        if extra and n.ndim == 1:
+            n = np.broadcast_to(n, (len(next(iter(extra.values()))), n.size))
         if n.ndim != 2:
             raise ParameterError(
                 f"overall_ratios must have shape (n_designs, n_gears), got {n.shape}")
+        if extra and any(a.shape[0] != n.shape[0] for a in extra.values()):
+            raise ParameterError(
+                f"variants need one value per design ({n.shape[0]})", "variants",
+                {k: a.shape for k, a in extra.items()}, "one value per design")
         if not isinstance(powertrain, Powertrain):
             raise ParameterError(
                 f"powertrain must be a Powertrain, got {type(powertrain).__name__}")
@@ -620,13 +636,16 @@ class PerformanceStudy:
         kw = probe.model_parameters()
         kw["driveline_efficiency"] = vehicle.driveline_efficiency
         kw["gearbox_inertia"] = 0.0
+        kw.update(extra)
         if not isinstance(chunk_size, (int, np.integer)) or chunk_size < 1:
             raise ParameterError(f"chunk_size must be an integer >= 1, got {chunk_size!r}")
         parts = []
         total = n.shape[0]
         for start in range(0, total, chunk_size):
+            rows = slice(start, start + chunk_size)
+            part = {k: (v[rows] if k in extra else v) for k, v in kw.items()}
             m = perf.acceleration_performance(
-                n[start:start + chunk_size], **kw, **probe.run_options(),
+                n[rows], **part, **probe.run_options(),
                 launch_speed=probe.powertrain.launch_speed,
                 quadrature_order=quadrature_order)
             parts.append(m)
@@ -644,3 +663,33 @@ class PerformanceStudy:
             reached_400m=cat("distance_reached"),
             max_speed_attained=cat("max_speed_attained"), feasible=cat("feasible"),
             reason=cat("reason"))
+
+
+#: ``variants`` keys of :meth:`PerformanceStudy.batch` → layer-1 parameter
+_VARIANTS = {"mass": "vehicle_mass", "wheel_radius": "wheel_radius",
+             "rolling_resistance_coefficient": "rolling_resistance_coefficient",
+             "aerodynamic_coefficient": "aerodynamic_coefficient", "slope": "slope",
+             "adhesion_coefficient": "adhesion_coefficient",
+             "torque_scale": "torque_scale"}
+
+
+def _variant_arrays(variants, n) -> dict:
+    """Per-design arrays of the batch's vehicle/engine variants (layer-1 names)."""
+    if not variants:
+        return {}
+    out = {}
+    for key, value in variants.items():
+        if key not in _VARIANTS:
+            raise ParameterError(
+                f"variants: unknown key {key!r}; choose from {list(_VARIANTS)}",
+                "variants", key, f"one of {list(_VARIANTS)}")
+        a = np.asarray(value, dtype=float).reshape(-1)
+        if not np.all(np.isfinite(a)):
+            raise ParameterError(f"variants[{key!r}] must be finite", key, value,
+                                 "must be finite")
+        out[_VARIANTS[key]] = a
+    sizes = {a.size for a in out.values()}
+    if len(sizes) != 1:
+        raise ParameterError(f"variants must all have the same length, got {sorted(sizes)}",
+                             "variants", sorted(sizes), "equal lengths")
+    return out
