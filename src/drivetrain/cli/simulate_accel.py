@@ -34,17 +34,19 @@ def load_inputs(path=None):
 
 
 def _shift(text):
+    """A registered shift rule's name, or an upshift engine speed given in rpm."""
     from drivetrain.exceptions import ParameterError
+    from drivetrain.shifting.rules import SHIFT_RULES
     from drivetrain.units import RPM
 
-    if text in ("max_speed", "optimal"):
+    if text in SHIFT_RULES:
         return text
     try:
         return float(text) * RPM
     except ValueError:
         raise ParameterError(
-            f"--shift must be 'max_speed', 'optimal' or an engine speed in rpm, got "
-            f"{text!r}") from None
+            f"--shift must be one of {', '.join(SHIFT_RULES.names())} or an engine "
+            f"speed in rpm, got {text!r}") from None
 
 
 def _sweep(inputs, powertrain, n, seed, as_json):
@@ -81,7 +83,8 @@ def _sweep(inputs, powertrain, n, seed, as_json):
 @click.argument("vehicle_file", required=False, type=click.Path(dir_okay=False))
 @click.option("--json", "as_json", is_flag=True, help="Print the results as JSON.")
 @click.option("--shift", default="max_speed", show_default=True,
-              help="Upshift rule: max_speed, optimal, or an engine speed in rpm.")
+              help="Upshift rule (a name of drivetrain.shifting.rules.SHIFT_RULES: "
+                   "max_speed, optimal) or an engine speed in rpm.")
 @click.option("--shift-time", default=0.5, show_default=True, type=float,
               help="Torque interruption per upshift [s].")
 @click.option("--launch-rpm", default=None, type=float,
