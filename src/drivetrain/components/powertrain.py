@@ -23,8 +23,14 @@ Every study that moves the vehicle takes a :class:`Powertrain` beside the
   torque interruption of each shift). A continuously variable transmission
   (section 4.7) takes the same slot with a ratio range and a ratio control.
 
-The component holds no physics: the batch engine and the time-domain model
-read its numbers through :meth:`Powertrain.design_arrays`.
+The component holds no physics: the studies read its numbers
+(:attr:`Powertrain.overall_ratios`, :meth:`Powertrain.efficiencies`,
+:meth:`Powertrain.gearbox_inertias`, :attr:`Powertrain.launch_speed`, the
+shift logic) and hand them to the batch engine and the time-domain model.
+In the time-domain model (:mod:`drivetrain.dynamics.longitudinal`) the
+couplings 'none' and 'slipping_clutch' are modes of their own; an
+'engaging_clutch' launch runs in the clutch-engagement modes of
+:mod:`drivetrain.dynamics.clutch_engagement` and hands over at lock-up.
 """
 
 from __future__ import annotations
