@@ -248,3 +248,26 @@ def test_speed_domain_history_matches_the_time_domain_reference(seed):
         sel = fine.gear == g
         t_100 = np.interp(100 / 3.6, fine.speed[sel], fine.time[sel])
         assert t_100 == pytest.approx(res.time_0_100, rel=TOL)
+
+
+def test_engaging_clutch_history_and_measures_tell_one_story():
+    """With the two-inertia engagement launch, the history shows that launch
+    up to lock-up and the gears after it: 100 km/h is crossed at the measured
+    0-100 time, the lock-up event at the engagement's lock-up."""
+    pt = Powertrain(default_engine(), GEARBOX, coupling="engaging_clutch")
+    study = PerformanceStudy(default_vehicle(), pt, default_road())
+    r = study.run().results
+    lock = [t for t, name in r.events if name == "clutch lock-up"]
+    e = study.engagement_study().run().results
+    assert lock == [pytest.approx(e.lockup_time, rel=1e-9)]
+    g = r.gear[np.argmax(r.speed >= 100 / 3.6)]
+    t_100 = np.interp(100 / 3.6, r.speed[r.gear == g], r.time[r.gear == g])
+    assert t_100 == pytest.approx(r.time_0_100, rel=1e-3)
+    assert r.lockup_speed == pytest.approx(r.speed[r.gear == 0][-1], rel=1e-9)
+
+
+def test_a_rigid_coupling_needs_a_source_that_starts_from_standstill():
+    with pytest.raises(ParameterError, match="standstill"):
+        Powertrain(default_engine(), GEARBOX, coupling="none")
+    ev = Powertrain(_motor(), Gearbox((9.0,)), coupling="none")
+    assert ev.launch_speed == 0.0

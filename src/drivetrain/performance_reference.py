@@ -151,6 +151,9 @@ def simulate_acceleration(overall_ratios, torque_curve, idle_speed, max_speed,
         gearbox_inertia, wheel_inertia), strict=True))
     n = np.asarray(overall_ratios, dtype=float)
     v_up = performance.upshift_speeds(n, **params, shift_speed=shift_speed)[0]
+    if launch_speed is None:       # the batch engine's default, from the same rule
+        launch_speed = float(performance.default_launch_speed(
+            torque_curve, idle_speed, max_speed)[0])
     return simulate_full_throttle(
         DrivelineModel.from_parameters(n, **params), v_up, shift_time=shift_time,
         launch_speed=launch_speed, target_speed=target_speed,

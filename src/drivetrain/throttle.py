@@ -1,10 +1,10 @@
 r"""Part-throttle engine torque and the throttle inputs of section 4.5.4.1.
 
 The chapter computes part-throttle torque with the "MT" formula of its
-Chapter 3 (Tables 3.1–3.2), which is not available to us (see
-``spec/NOTES.md``). This module provides two documented stand-ins of the same
-kind — a throttle- and speed-dependent scaling of the full-load curve
-:math:`T_{WOT}(\omega)`:
+Chapter 3 (Tables 3.1–3.2), which is not available to us (the project's
+notes on the chapter list it as not recoverable). This module provides two
+documented stand-ins of the same kind — a throttle- and speed-dependent
+scaling of the full-load curve :math:`T_{WOT}(\omega)`:
 
 ``'linear'``
     :math:`T = \theta\,T_{WOT}(\omega)`: linear interpolation between a zero

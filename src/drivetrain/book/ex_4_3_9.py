@@ -41,7 +41,10 @@ _COEFFS = _ENGINE.polynomial
 
 
 def torque_curve(speed):
-    """Example 4.3.3 full-throttle torque [N·m] at `speed` [rad/s] (NOTES.md)."""
+    """Example 4.3.3 full-throttle torque [N·m] at `speed` [rad/s].
+
+    The curve is recovered from the surviving numbers of Examples 4.3.3–4.3.5.
+    """
     return polynomial_torque(speed, _COEFFS)
 
 

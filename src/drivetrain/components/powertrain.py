@@ -209,6 +209,11 @@ class Powertrain:
             raise ParameterError(
                 f"coupling must be one of {list(COUPLINGS)} or a coupling component, "
                 f"got {coupling!r}", "coupling", coupling)
+        if coupling.kind == "none" and self.source.idle_speed > 0:
+            raise ParameterError(
+                f"coupling 'none' needs a source that runs from standstill (a motor, "
+                f"idle speed 0); this one idles at {self.source.idle_speed:.1f} rad/s "
+                f"and needs a clutch to launch", "coupling", coupling.kind)
         if coupling.kind == "engaging_clutch" and not self.source.idle_speed > 0:
             raise ParameterError(
                 "coupling 'engaging_clutch' needs an engine with a clutch (idle speed "
@@ -244,7 +249,12 @@ class Powertrain:
 
     @property
     def launch_speed(self) -> float:
-        """Engine speed held at launch (coupling's, else maximum-torque speed). [rad/s]"""
+        """Engine speed held at launch (coupling's, else maximum-torque speed). [rad/s]
+
+        0 for a rigid coupling: the source starts in gear from standstill.
+        """
+        if self.coupling.kind == "none":
+            return 0.0
         w = getattr(self.coupling, "launch_speed", None)
         if w is not None:
             return w

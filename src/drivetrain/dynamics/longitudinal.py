@@ -238,8 +238,8 @@ def simulate_full_throttle(model: DrivelineModel, upshift_speeds, shift_time=0.0
     r"""
     Full-throttle standing start of one design, integrated in time.
 
-    Launch with the clutch slipping at `launch_speed` (none where
-    ``launch_speed * r / n_1`` is 0: a motor starts in gear), lock-up, then
+    Launch with the clutch slipping at `launch_speed` (none where it is 0 or
+    None: a motor starts in gear), lock-up, then
     upshifts at `upshift_speeds` with the torque interrupted for
     `shift_time`, until both targets are passed at the end of a gear (or
     `end_time`), the acceleration vanishes, the engine reaches its limit in
@@ -255,8 +255,9 @@ def simulate_full_throttle(model: DrivelineModel, upshift_speeds, shift_time=0.0
     shift_time : float, default 0
         Torque interruption of each upshift. [s]
     launch_speed : float, optional
-        Engine speed held while the clutch slips; default the maximum-torque
-        speed on a 2001-point grid. [rad/s]
+        Engine speed held while the clutch slips (the powertrain's, from its
+        coupling); None or 0: no slipping clutch, the source starts in gear
+        (a motor). [rad/s]
     target_speed : float, default 100 km/h
         Speed marker. [m/s]
     target_distance : float, default 400
@@ -297,9 +298,7 @@ def simulate_full_throttle(model: DrivelineModel, upshift_speeds, shift_time=0.0
     if v_up.size != g_n - 1:
         raise ParameterError(
             f"upshift_speeds needs {g_n - 1} values (one per upshift), got {v_up.size}")
-    if launch_speed is None:
-        w = np.linspace(md.idle_speed, md.max_speed, 2001)
-        launch_speed = float(w[np.argmax(md.torque(w))])
+    launch_speed = 0.0 if launch_speed is None else float(launch_speed)
     v_lock = launch_speed * r / n[0]
     v_lim = md.max_speed * r / n[-1]
     log = []

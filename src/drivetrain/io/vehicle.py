@@ -70,23 +70,6 @@ def _design_keys(d: dict) -> dict:
     return keys
 
 
-def design_from_inputs(inputs: DesignInputs, source: str = "<input>"):
-    """Build the :class:`GearRatioDesign` of a design file; errors name the file key."""
-    from drivetrain.workflows.ratio_design import GearRatioDesign
-
-    d = inputs.design
-    return build(
-        GearRatioDesign,
-        source,
-        "design",
-        _design_keys(d),
-        vehicle=inputs.vehicle,
-        engine=inputs.engine,
-        road=inputs.road,
-        **d,
-    )
-
-
 def project_from_inputs(inputs: DesignInputs, source: str = "<input>",
                         full: bool = True):
     """Build the :class:`~drivetrain.workflows.project.DesignProject` of a design file.

@@ -114,6 +114,7 @@ from drivetrain.performance.equations import (
     coasting_speed,
     equivalent_mass,
 )
+from drivetrain.performance.launch import default_launch_speed
 from drivetrain.performance.results import REASONS, LaunchResult, PerformanceMeasures
 
 __all__ = [
@@ -124,6 +125,7 @@ __all__ = [
     "available_tractive_force",
     "coasting_distance",
     "coasting_speed",
+    "default_launch_speed",
     "equivalent_mass",
     "gradeability_per_gear",
     "optimal_upshift_speeds",

@@ -651,7 +651,8 @@ def time_history(overall_ratios, torque_curve, idle_speed, max_speed, vehicle_ma
                  wheel_inertia=0.0, torque_breakpoints=(), torque_scale=1.0,
                  shift_speed="max_speed",
                  shift_time=0.0, launch_speed=None, target_speed=100 * KPH,
-                 target_distance=400.0, samples=60, quadrature_order=6):
+                 target_distance=400.0, samples=60, quadrature_order=6, launch=None,
+                 launch_history=None):
     """Time history of one design's full-throttle run, from the speed domain.
 
     The segments of :func:`acceleration_performance` (launch, gears, shifts,
@@ -677,6 +678,11 @@ def time_history(overall_ratios, torque_curve, idle_speed, max_speed, vehicle_ma
         Samples per gear and per shift. [-]
     quadrature_order : int, default 6
         Gauss–Legendre points per smooth piece (quadrature path). [-]
+    launch : LaunchResult or None, default None
+        A launch computed by another model (as :func:`acceleration_performance`). [-]
+    launch_history : tuple of array_like, optional
+        That launch's (time, distance, speed, acceleration, engine speed)
+        samples up to lock-up, shown in its place. [s, m, m/s, m/s², rad/s]
 
     Returns
     -------
@@ -702,14 +708,15 @@ def time_history(overall_ratios, torque_curve, idle_speed, max_speed, vehicle_ma
     if car.n.shape[0] != 1:
         raise ParameterError(
             f"time_history takes one design, got {car.n.shape[0]} rows of ratios")
-    if launch_speed is None:
+    if launch_speed is None and launch is None:
         launch_speed = _default_launch_speed(car)
     nodes, weights = _nodes(quadrature_order)
     if car.cf_bad is not None and bool(car.cf_bad[0, 0]):
         car = car._replace(poly=None, cf_bad=None)
-    sg = _segments(car, shift_speed, shift_time, launch_speed, None, nodes, weights)
+    sg = _segments(car, shift_speed, shift_time, launch_speed, launch, nodes, weights)
     return _sampled_history(car, sg, float(target_speed), float(target_distance),
-                                 nodes, weights, samples)
+                            nodes, weights, samples,
+                            launch_history if launch is not None else None)
 
 
 time_history.__doc__ = time_history.__doc__.replace("{common}", _COMMON_DOC)

@@ -96,13 +96,16 @@ def _drive_state(car, gear, v):
 
 
 def _sampled_history(car, sg, target_speed, target_distance, nodes, weights,
-                          samples=60):
+                     samples=60, launch_history=None):
     """The history of design 0 of `car` from its segments `sg`.
 
     The run is kept up to the end of the segment in which both targets are
     passed (as the time-domain reference does), or to its own end: a balance
     speed, the top gear's engine-speed limit, or a gear that cannot be
-    entered after a shift (the shift is kept).
+    entered after a shift (the shift is kept). `launch_history`, the
+    (time, distance, speed, acceleration, engine speed) arrays of a launch
+    computed by another model (the clutch engagement of section 4.5.4), takes
+    the place of the slipping-clutch launch.
     """
     k = max(int(samples), 2)
     r = float(car.r[0, 0])
@@ -124,7 +127,11 @@ def _sampled_history(car, sg, target_speed, target_distance, nodes, weights,
     end = int(np.argmax(done)) if done.any() else last
     # --- launch (segment 0)
     v_lock = float(sg.v_lock[0, 0])
-    if v_lock > 0:
+    if launch_history is not None:
+        t, x, v, a, w = (np.asarray(z, dtype=float) for z in launch_history)
+        parts.append((t, x, v, a, np.zeros(t.size, int), w, np.zeros(t.size, bool)))
+        events.append((float(t[-1]), "clutch lock-up"))
+    elif v_lock > 0:
         w_l = float(sg.slip.w_fixed[0, 0])
         level = bool(sg.level[0])
         v_end = float(sg.v_level[0, 0]) if level else v_lock

@@ -37,8 +37,40 @@ def _default_launch_speed(car):
     lo, hi = car.w_idle, car.w_max
     if np.all(lo == lo[0]) and np.all(hi == hi[0]):
         lo, hi = lo[:1], hi[:1]
+    return default_launch_speed(car.torque, lo, hi)
+
+
+def default_launch_speed(torque_curve, idle_speed, max_speed):
+    """Default launch speed: where the full-throttle torque is highest. [rad/s]
+
+    The speed of the largest torque on a 2001-point grid from idle to the
+    maximum engine speed (at least idle); the one default of the batch
+    engine and its time-domain reference.
+
+    Parameters
+    ----------
+    torque_curve : callable
+        ``torque_curve(speed)`` full-throttle torque [N·m], broadcasting.
+    idle_speed : array_like
+        Idle speed, scalar or (n_designs, 1). [rad/s]
+    max_speed : array_like
+        Maximum engine speed, scalar or (n_designs, 1). [rad/s]
+
+    Returns
+    -------
+    speed : ndarray, shape (n_designs,)
+        [rad/s]
+
+    Examples
+    --------
+    >>> float(default_launch_speed(lambda w: 300.0 - (w - 250.0) ** 2 / 100, 100.0,
+    ...                            600.0)[0])
+    250.0
+    """
+    lo = np.reshape(np.asarray(idle_speed, dtype=float), (-1, 1))
+    hi = np.reshape(np.asarray(max_speed, dtype=float), (-1, 1))
     w = lo + (hi - lo) * np.linspace(0.0, 1.0, 2001)[None, :]
-    t = np.asarray(car.torque(w), dtype=float)
+    t = np.asarray(torque_curve(w), dtype=float)
     return w[np.arange(w.shape[0]), np.argmax(t, axis=1)]
 
 

@@ -83,8 +83,9 @@ def performance_section(run) -> Section:
         f"the adhesion limit of the driven axle with load transfer (Eqs. 4.19–4.20) "
         f"and rotating inertias reflected to the wheels. The passing test follows "
         f"Example 4.3.9 (lowest gear that reaches the upper speed within the "
-        f"engine's speed range). Measures by speed-domain quadrature, history by "
-        f"the time-domain model of the same powertrain (hybrid solve_ivp run).")
+        f"engine's speed range). Measures and history by the speed-domain "
+        f"solution (closed form or quadrature of t(v) and x(v) in each gear); the "
+        f"time-domain model of the same powertrain checks it in the tests.")
     if r.reason != "ok":
         sec.text(f"Note: {r.reason}.")
     sec.table(["quantity", "value", "unit"], measures_rows(r),

@@ -430,7 +430,7 @@ class PerformanceStudy:
             gear=1, stop_at_lockup=True, t_end=t_r + 30.0)
 
     def _engagement_launch(self):
-        res = self.engagement_study().run().results
+        res = self._engagement_results()
         ok = res.locked and not res.stalled
         if not ok:
             return perf.LaunchResult(np.array([np.inf]), np.array([np.inf]),
@@ -438,6 +438,12 @@ class PerformanceStudy:
         return perf.LaunchResult(np.array([res.lockup_time]),
                                  np.array([res.vehicle_distance[-1]]),
                                  np.array([res.vehicle_speed[-1]]), np.array([True]))
+
+    def _engagement_results(self):
+        """The engagement study's result (run once per study)."""
+        if getattr(self, "_engagement", None) is None:
+            self._engagement = self.engagement_study().run().results
+        return self._engagement
 
     def _launch(self):
         """LaunchResult handed to the batch engine, or None for its own."""
@@ -455,6 +461,7 @@ class PerformanceStudy:
         n = pt.overall_ratios
         kw = self.model_parameters()
         opts = self.run_options()
+        self._engagement = None
         launch = self._launch()
         m = perf.acceleration_performance(
             n, **kw, **opts, launch_speed=None if launch else pt.launch_speed,
@@ -473,6 +480,7 @@ class PerformanceStudy:
             self.road.adhesion_coefficient, v.front_weight_fraction, v.cg_height_ratio,
             v.drive, v.front_torque_share, eta)[0]
         run = self.history()
+        self._engagement = None
         diag_v, diag_f, road_v, road_f, f_path = self._traction(run)
         reached_v = bool(m.speed_reached[0])
         reached_x = bool(m.distance_reached[0])
@@ -516,9 +524,19 @@ class PerformanceStudy:
         pt = self.powertrain
         opts = self.run_options()
         opts.pop("passing_speeds")
-        return perf.time_history(pt.overall_ratios, **self.model_parameters(), **opts,
-                                 launch_speed=pt.launch_speed, samples=samples,
-                                 quadrature_order=self.quadrature_order)
+        launch = self._launch()
+        shown = None
+        if launch is not None and pt.coupling.kind == "engaging_clutch" and \
+                self.launch is None and bool(launch.feasible[0]):
+            # the engagement's own history up to lock-up, then the gears
+            e = self._engagement_results()
+            shown = (e.time, e.vehicle_distance, e.vehicle_speed,
+                     e.vehicle_acceleration, e.engine_speed)
+        return perf.time_history(
+            pt.overall_ratios, **self.model_parameters(), **opts,
+            launch_speed=None if launch is not None else pt.launch_speed,
+            launch=launch, launch_history=shown, samples=samples,
+            quadrature_order=self.quadrature_order)
 
     def reference_run(self, upshift_speeds=None, **options):
         """The standing start integrated in time: the time-domain reference.
