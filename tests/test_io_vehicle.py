@@ -48,12 +48,12 @@ def test_default_is_example_4_3_1_car():
     [
         (
             GOOD.replace("mass_kg = 1200", "mass_kg = -5"),
-            r"vehicle\.mass_kg = -5.*must be > 0",
+            r"vehicle\.mass_kg = -5.*must be in \[50, 100000\] kg",
         ),
         (GOOD.replace("mass_kg = 1200\n", ""), r"vehicle\.mass_kg is missing"),
         (
             GOOD.replace("wheel_radius_m = 0.3", "wheel_radius_m = 0"),
-            r"vehicle\.wheel_radius_m = 0.*must be > 0",
+            r"vehicle\.wheel_radius_m = 0.*must be in \[0.1, 1.5\] m",
         ),
         (
             GOOD.replace("mass_kg = 1200", 'mass_kg = "heavy"'),

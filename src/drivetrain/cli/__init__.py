@@ -9,12 +9,13 @@ traceback, and writes no file.
 from __future__ import annotations
 
 import sys
+import warnings
 
 import click
 
 from drivetrain import __version__
 from drivetrain.cli._common import LazyGroup
-from drivetrain.exceptions import DrivetrainError
+from drivetrain.exceptions import DrivetrainError, RangeWarning
 
 #: ``(module name, command name)`` pairs; add a line per new command module.
 COMMANDS = [
@@ -29,12 +30,43 @@ COMMANDS = [
 
 @click.group(cls=LazyGroup, commands=COMMANDS)
 @click.version_option(__version__, prog_name="drivetrain")
-def cli():
+@click.option(
+    "--resource-factor",
+    type=click.FloatRange(min=0, min_open=True, max=1e6),
+    default=1.0,
+    show_default=True,
+    help="Multiply every resource limit (tooth-search size, launch steps, sweep "
+    "size) by this factor.",
+)
+@click.pass_context
+def cli(ctx, resource_factor):
     """Design and simulate vehicle transmissions (Mashadi & Crolla, ch. 4)."""
+    from drivetrain.io._limits import resource_factor as scaled
+
+    ctx.with_resource(scaled(resource_factor))
+
+
+def _show_warning(message, category, filename, lineno, file=None, line=None):
+    """Range and design warnings as one line on stderr; others as Python shows them."""
+    if issubclass(category, RangeWarning):
+        text = " ".join(str(message).split())
+        click.echo(f"warning: {text}", err=True)
+    else:
+        _python_showwarning(message, category, filename, lineno, file, line)
+
+
+_python_showwarning = warnings.showwarning
 
 
 def main(argv=None):
     """Entry point of the ``drivetrain`` console script."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("always", RangeWarning)
+        warnings.showwarning = _show_warning
+        _main(argv)
+
+
+def _main(argv):
     try:
         cli.main(args=argv, prog_name="drivetrain", standalone_mode=False)
     except click.exceptions.Abort:

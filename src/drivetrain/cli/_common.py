@@ -7,6 +7,7 @@ import json
 import math
 import os
 import tempfile
+from contextlib import contextmanager
 from pathlib import Path
 
 import click
@@ -32,6 +33,24 @@ class LazyGroup(click.Group):
             if name == cmd_name:
                 return importlib.import_module(f"drivetrain.cli.{module_name}").command
         return None
+
+
+@contextmanager
+def naming(source):
+    """Prefix any drivetrain error raised inside the block with `source` (a file).
+
+    Errors found while a study runs (an infeasible design, a search limit)
+    then name the file like the reader's errors do.
+    """
+    from drivetrain.exceptions import DrivetrainError
+
+    try:
+        yield
+    except DrivetrainError as exc:
+        msg = str(exc)
+        if source and not msg.startswith(f"{source}:"):
+            raise type(exc)(f"{source}: {msg}") from None
+        raise
 
 
 def to_jsonable(obj):
@@ -100,13 +119,39 @@ def write_atomic(path, text: str) -> Path:
 
 
 def print_table(title, columns, rows):
-    """Print a table to standard output with rich."""
+    """Print a table to standard output with rich.
+
+    Every text is shown literally: brackets in a name or a unit (``[km/h]``)
+    are not read as rich markup, and ``:name:`` is not an emoji code.
+    """
     from rich.console import Console
     from rich.table import Table
+    from rich.text import Text
 
-    table = Table(title=title, title_justify="left")
+    table = Table(title=Text(str(title)), title_justify="left")
     for col in columns:
-        table.add_column(col, justify="right" if col not in ("quantity",) else "left")
+        table.add_column(Text(str(col)),
+                         justify="right" if col not in ("quantity",) else "left")
     for row in rows:
-        table.add_row(*[str(c) for c in row])
+        table.add_row(*[Text(str(c)) for c in row])
     Console(width=max(100, Console().width)).print(table)
+
+
+def check_output_path(path, option="-o/--output"):
+    """Fail before any work when a report cannot be written to `path`.
+
+    Raises OSError (the CLI's exit 2) when `path` is a directory or its
+    directory does not exist or is not writable.
+    """
+    if not path:
+        return
+    p = Path(os.path.realpath(path))
+    if p.is_dir():
+        raise OSError(f"{option} {str(path)!r} is a directory")
+    if p.exists() and not p.is_file():
+        return  # a device or a pipe, written directly
+    if not p.parent.is_dir():
+        raise OSError(f"{option} {str(path)!r}: directory {str(p.parent)!r} does "
+                      "not exist")
+    if not os.access(p.parent, os.W_OK) or (p.exists() and not os.access(p, os.W_OK)):
+        raise OSError(f"{option} {str(path)!r}: not writable")

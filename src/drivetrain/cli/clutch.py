@@ -10,7 +10,13 @@ from __future__ import annotations
 
 import click
 
-from drivetrain.cli._common import dumps, print_table, write_atomic
+from drivetrain.cli._common import (
+    check_output_path,
+    dumps,
+    naming,
+    print_table,
+    write_atomic,
+)
 from drivetrain.io.clutch import clutch_to_dict, default_clutch, load_clutch
 
 
@@ -21,8 +27,10 @@ from drivetrain.io.clutch import clutch_to_dict, default_clutch, load_clutch
 @click.option("--json", "as_json", is_flag=True, help="Print the results as JSON.")
 def command(clutch_file, output, as_json):
     """Study a dry clutch (built-in Example 4.5.8 clutch if no file is given)."""
+    check_output_path(output)
     inputs = load_clutch(clutch_file) if clutch_file else default_clutch()
-    result = inputs.study().run().result
+    with naming(inputs.source):
+        result = inputs.study().run().result
     html = None
     if output:
         from drivetrain.report.clutch import clutch_system_section

@@ -6,8 +6,13 @@ import math
 
 import click
 
-from drivetrain.cli._common import dumps, print_table, write_atomic
-from drivetrain.exceptions import InfeasibleDesignError
+from drivetrain.cli._common import (
+    check_output_path,
+    dumps,
+    naming,
+    print_table,
+    write_atomic,
+)
 
 DEFAULT_REPORT = "drivetrain-report.html"
 
@@ -32,16 +37,14 @@ def run_design(path=None):
     source = (
         "built-in default vehicle (Example 4.3.1/4.3.3)" if path is None else str(path)
     )
-    try:
+    with naming(source):
         design = design_from_inputs(inputs, source).run()
-    except InfeasibleDesignError as exc:
-        raise InfeasibleDesignError(f"{source}: {exc}") from None
-    study = adhesion_study(inputs.vehicle, inputs.engine.max_torque)
-    need = gearbox_need(
-        inputs.vehicle,
-        inputs.engine,
-        final_drive_ratio=design.results.final_drive_ratio,
-    )
+        study = adhesion_study(inputs.vehicle, inputs.engine.max_torque)
+        need = gearbox_need(
+            inputs.vehicle,
+            inputs.engine,
+            final_drive_ratio=design.results.final_drive_ratio,
+        )
     return inputs, inputs_to_dict(inputs), source, design.results, study, need
 
 
@@ -140,12 +143,15 @@ def _summary(result):
 )
 def command(vehicle_file, output, as_json, no_report, save_inputs):
     """Design the gear ratios of VEHICLE_FILE (default: the chapter's car)."""
+    check_output_path(None if no_report else output)
+    check_output_path(save_inputs, "--save-inputs")
     inputs, file_dict, source, result, study, need = run_design(vehicle_file)
-    html = (
-        None
-        if no_report
-        else build_report(inputs, file_dict, source, result, study, need)
-    )
+    with naming(source):
+        html = (
+            None
+            if no_report
+            else build_report(inputs, file_dict, source, result, study, need)
+        )
     # everything is computed before anything is written
     if save_inputs:
         from drivetrain.io.vehicle import dumps_toml

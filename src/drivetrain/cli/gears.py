@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import click
 
-from drivetrain.cli._common import dumps, print_table
+from drivetrain.cli._common import dumps, naming, print_table
 from drivetrain.io.gears import box_from_dict, load_box
 
 #: Box used when no file is given: a 5-speed layshaft box, helical 25°/20°.
@@ -61,8 +61,10 @@ def command(box_file, as_json, tables):
     if tables:
         _tables(as_json)
         return
-    design = load_box(box_file) if box_file else box_from_dict(DEFAULT_BOX, "default")
-    result = design.run().result
+    source = box_file or "built-in default box"
+    design = load_box(box_file) if box_file else box_from_dict(DEFAULT_BOX, source)
+    with naming(source):
+        result = design.run().result
     if as_json:
         click.echo(dumps(result))
         return

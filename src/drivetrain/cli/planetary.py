@@ -6,7 +6,7 @@ import math
 
 import click
 
-from drivetrain.cli._common import dumps, print_table
+from drivetrain.cli._common import dumps, naming, print_table
 from drivetrain.components.gear_train import BUILTIN_TRAINS
 from drivetrain.exceptions import InfeasibleDesignError
 from drivetrain.io.gears import load_train
@@ -54,7 +54,8 @@ def command(train, as_json, all_pairs, design_ratio, alternative, planets, max_e
         return
     t = load_train(train)
     published = dict(t.published_ratios)
-    states = t.shift_states()
+    with naming(train):
+        states = t.shift_states()
     if as_json:
         data = {
             "train": t.name,

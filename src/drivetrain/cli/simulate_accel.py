@@ -13,7 +13,13 @@ from __future__ import annotations
 
 import click
 
-from drivetrain.cli._common import dumps, print_table, write_atomic
+from drivetrain.cli._common import (
+    check_output_path,
+    dumps,
+    naming,
+    print_table,
+    write_atomic,
+)
 
 DEFAULT_SOURCE = "built-in default vehicle (Example 4.3.1/4.3.3)"
 
@@ -24,11 +30,13 @@ def load_inputs(path=None):
     from drivetrain.workflows.ratio_design import GearRatioDesign
 
     inputs = default_inputs() if path is None else load_design(path)
+    source = DEFAULT_SOURCE if path is None else str(path)
     gearbox = inputs.gearbox
     if gearbox is None:
-        gearbox = GearRatioDesign(inputs.vehicle, inputs.engine, inputs.road,
-                                  **inputs.design).run().results.gearbox()
-    return inputs, gearbox, DEFAULT_SOURCE if path is None else str(path)
+        with naming(source):
+            gearbox = GearRatioDesign(inputs.vehicle, inputs.engine, inputs.road,
+                                      **inputs.design).run().results.gearbox()
+    return inputs, gearbox, source
 
 
 def _shift(text):
@@ -112,24 +120,28 @@ def command(vehicle_file, as_json, shift, shift_time, launch_rpm, report_path, s
     from drivetrain.units import RPM
     from drivetrain.workflows.performance import PerformanceStudy
 
+    check_output_path(report_path, "--report")
     inputs, gearbox, source = load_inputs(vehicle_file)
     options = dict(shift=_shift(shift), shift_time=shift_time,
                    launch_speed=None if launch_rpm is None else launch_rpm * RPM)
     if sweep is not None:
-        _sweep(inputs, gearbox, sweep, seed, options, as_json)
+        with naming(source):
+            _sweep(inputs, gearbox, sweep, seed, options, as_json)
         return
-    study = PerformanceStudy(inputs.vehicle, inputs.engine, gearbox, inputs.road,
-                             **options).run()
+    with naming(source):
+        study = PerformanceStudy(inputs.vehicle, inputs.engine, gearbox, inputs.road,
+                                 **options).run()
     result = study.results
     html = None
     if report_path:
         from drivetrain.report.html import render
         from drivetrain.report.performance import performance_section
 
-        html = render("drivetrain simulate accel",
-                      [performance_section(inputs.vehicle, inputs.engine, gearbox,
-                                           inputs.road, **options)],
-                      subtitle=f"{inputs.vehicle.name or 'vehicle'} — {source}")
+        with naming(source):
+            html = render("drivetrain simulate accel",
+                          [performance_section(inputs.vehicle, inputs.engine, gearbox,
+                                               inputs.road, **options)],
+                          subtitle=f"{inputs.vehicle.name or 'vehicle'} — {source}")
     if as_json:
         click.echo(dumps({"source": source, **result.to_dict()}))
     else:

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import click
 
-from drivetrain.cli._common import dumps, print_table, write_atomic
+from drivetrain.cli._common import check_output_path, dumps, print_table, write_atomic
 from drivetrain.exceptions import DrivetrainError
 
 DEFAULT_SOURCE = "built-in default scenario (Example 4.5.3, Table 4.11)"
@@ -54,6 +54,7 @@ def command(launch_file, as_json, output, no_history):
     """Simulate a clutch launch from LAUNCH_FILE (default: Example 4.5.3)."""
     from drivetrain.report.engagement import summary_rows
 
+    check_output_path(output)
     inputs, result = run_launch(launch_file)
     html = build_report(inputs, result) if output else None
     if html is not None:

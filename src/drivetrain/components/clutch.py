@@ -345,12 +345,13 @@ class ClutchSystem:
         if self.plate_gain is not None:
             _positive(self, "plate_gain")
         if self.lift_off_bearing_travel > self.actuation.max_bearing_travel:
+            rule = (f"needs {self.lift_off_bearing_travel * 1e3:.3f} mm of bearing "
+                    f"travel to lift the plate off, more than the full-pedal "
+                    f"{self.actuation.max_bearing_travel * 1e3:.3f} mm: the clutch "
+                    "would not release")
             raise ParameterError(
-                f"cushion_deflection={self.cushion_deflection!r} needs "
-                f"{self.lift_off_bearing_travel * 1e3:.3f} mm of bearing travel to lift "
-                f"the plate off, more than the full-pedal "
-                f"{self.actuation.max_bearing_travel * 1e3:.3f} mm: the clutch would "
-                "not release")
+                f"cushion_deflection={self.cushion_deflection!r} {rule}",
+                "cushion_deflection", self.cushion_deflection, rule)
 
     @property
     def gain(self) -> float:

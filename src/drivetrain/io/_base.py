@@ -14,6 +14,7 @@ from pathlib import Path
 from pydantic import BaseModel, ConfigDict, ValidationError
 
 from drivetrain.exceptions import InputFileError, ParameterError
+from drivetrain.io._limits import check_model
 
 
 class Schema(BaseModel):
@@ -27,12 +28,36 @@ def load_file(path) -> dict:
     """Parse a TOML (or ``.json``) file into a dict; syntax errors give the line."""
     path = Path(path)
     try:
-        text = path.read_text(encoding="utf-8")
+        raw = path.read_bytes()
     except FileNotFoundError:
         raise InputFileError(f"{path}: file not found") from None
     except OSError as exc:
         raise InputFileError(f"{path}: cannot read ({exc.strerror})") from None
+    text = decode_utf8(raw, str(path))
     return loads(text, source=str(path), json_format=path.suffix.lower() == ".json")
+
+
+def decode_utf8(raw: bytes, source: str = "<input>") -> str:
+    """Decode a file's bytes as UTF-8 (a leading byte-order mark is dropped).
+
+    A byte that is not UTF-8 gives an InputFileError naming its offset and line.
+
+    >>> decode_utf8(b"a = 1")
+    'a = 1'
+    >>> decode_utf8(b"a = 1\\n\\xff", "f.toml")  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    drivetrain.exceptions.InputFileError: f.toml: not UTF-8 text: byte 0xff at offset 6 ...
+    """
+    try:
+        return raw.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        start = exc.start + (3 if raw.startswith(b"\xef\xbb\xbf") else 0)
+        line = raw.count(b"\n", 0, start) + 1
+        raise InputFileError(
+            f"{source}: not UTF-8 text: byte 0x{raw[start]:02x} at offset {start} "
+            f"(line {line}); save the file as UTF-8"
+        ) from None
 
 
 def loads(text: str, source: str = "<input>", json_format: bool = False) -> dict:
@@ -50,20 +75,30 @@ def loads(text: str, source: str = "<input>", json_format: bool = False) -> dict
 
 
 def _loc(loc) -> str:
-    return ".".join(str(p) for p in loc)
+    out = ""
+    for p in loc:
+        if isinstance(p, int):
+            out += f"[{p}]"
+        elif p not in ("function-after",):  # pydantic's validator step names
+            out += f".{p}" if out else str(p)
+    return out
 
 
 def validate(schema: type[Schema], data: dict, source: str = "<input>"):
-    """Validate `data` against `schema`; the first error becomes an InputFileError."""
+    """Validate `data` against `schema`; the first error becomes an InputFileError.
+
+    A valid file is then checked against the per-key ranges of
+    :data:`drivetrain.io._limits.LIMITS` (in the file's own units).
+    """
     try:
-        return schema.model_validate(data)
+        model = schema.model_validate(data)
     except ValidationError as exc:
         errors = exc.errors()
         # a misspelled key explains the "missing" error it causes: report it first
         errors.sort(key=lambda e: e["type"] != "extra_forbidden")
         err = errors[0]
         field = _loc(err["loc"]) or "<root>"
-        msg = err["msg"]
+        msg = err["msg"].removeprefix("Value error, ")
         if err["type"] == "missing":
             raise InputFileError(f"{source}: {field} is missing (required)") from None
         if err["type"] == "extra_forbidden":
@@ -71,7 +106,15 @@ def validate(schema: type[Schema], data: dict, source: str = "<input>"):
                 f"{source}: {field} is not a known key (check spelling and units)"
             ) from None
         value = err.get("input")
-        raise InputFileError(f"{source}: {field} = {value!r}: {msg}") from None
+        if isinstance(value, dict) or err["type"] == "value_error":
+            # a rule across keys: name the table, not its whole content
+            raise InputFileError(f"{source}: {field}: {msg}") from None
+        shown = repr(value)
+        if len(shown) > 80:
+            shown = shown[:60] + "…"
+        raise InputFileError(f"{source}: {field} = {shown}: {msg}") from None
+    check_model(model, source)
+    return model
 
 
 def build(factory, source: str, section: str = "", keys: dict | None = None, **kwargs):
@@ -79,17 +122,19 @@ def build(factory, source: str, section: str = "", keys: dict | None = None, **k
 
     `keys` maps a component field to ``(file_key, file_value)``, so that a
     failed check on, say, ``idle_speed`` is reported as
-    ``engine.idle_speed_rpm = -5: must be > 0`` in the file's own terms.
+    ``engine.idle_speed_rpm = -5: must be > 0`` in the file's own terms; the
+    entry for ``None`` names the key of a failed check that has no field.
     """
     try:
         return factory(**kwargs)
     except ParameterError as exc:
         keys = keys or {}
         prefix = f"{section}." if section else ""
-        if exc.field in keys and exc.rule:
+        if exc.field in keys and (exc.rule or exc.field is None):
+            # a ``None`` entry names the key behind a rule without a field
             key, raw = keys[exc.field]
             raise InputFileError(
-                f"{source}: {prefix}{key} = {raw!r}: {exc.rule}"
+                f"{source}: {prefix}{key} = {raw!r}: {exc.rule or exc}"
             ) from None
         where = f"{source}: {section}: " if section else f"{source}: "
         raise InputFileError(f"{where}{exc}") from None

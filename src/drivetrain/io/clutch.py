@@ -59,6 +59,7 @@ from drivetrain.components.clutch import (
 )
 from drivetrain.exceptions import InputFileError
 from drivetrain.io._base import Schema, build, load_file, validate
+from drivetrain.io._checks import check_clutch_file, check_clutch_system
 from drivetrain.units import DEG, KGF, MM
 from drivetrain.workflows.clutch_design import ClutchStudy, example_4_5_8_system
 
@@ -160,22 +161,46 @@ def _spring(s: SpringSchema, src: str) -> DiaphragmSpring:
         wear_in_travel=s.wear_in_travel_mm * MM,
         force_factor=1.0 if s.force_factor is None else s.force_factor,
     )
-    spring = build(DiaphragmSpring, src, "spring", **kw)
+    keys = _file_keys(s, {"inner_diameter": "inner_diameter_mm",
+                          "outer_diameter": "outer_diameter_mm",
+                          "belleville_inner_diameter": "belleville_inner_diameter_mm",
+                          "thickness": "thickness_mm", "height": "height_mm",
+                          "set_deflection": "set_deflection_mm",
+                          "youngs_modulus": "youngs_modulus_GPa",
+                          "poisson_ratio": "poisson_ratio",
+                          "force_factor": "force_factor", "height_factor": "height_factor",
+                          "thickness_factor": "thickness_factor",
+                          "wear_in_travel": "wear_in_travel_mm"})
+    spring = build(DiaphragmSpring, src, "spring", keys, **kw)
     if s.set_load_kgf is not None:
         if not s.set_load_kgf > 0:
             raise InputFileError(
                 f"{src}: spring.set_load_kgf = {s.set_load_kgf!r}: must be > 0")
         kw["force_factor"] = s.set_load_kgf * KGF / spring.set_load
-        spring = build(DiaphragmSpring, src, "spring", **kw)
+        keys["force_factor"] = ("set_load_kgf", s.set_load_kgf)
+        spring = build(DiaphragmSpring, src, "spring", keys, **kw)
     return spring
+
+
+def _file_keys(table, names: dict) -> dict:
+    """Component field → (file key, value as read), for error messages."""
+    return {field: (key, getattr(table, key)) for field, key in names.items()}
 
 
 def clutch_from_dict(data: dict, source: str = "<input>") -> ClutchInputs:
     """Validate a clutch dict (file layout above) and build the system (SI)."""
     s = validate(ClutchFileSchema, data, source)
+    check_clutch_file(s, source)
     p = s.plate
     plate = build(
         DryClutch, source, "plate",
+        _file_keys(p, {"outer_radius": "outer_radius_mm",
+                       "inner_radius": "inner_radius_mm",
+                       "friction_coefficient": "friction_coefficient",
+                       "static_friction_coefficient": "static_friction_coefficient",
+                       "friction_faces": "friction_faces",
+                       "max_pressure": "max_pressure_kPa",
+                       "groove_angle": "groove_angle_deg"}),
         outer_radius=p.outer_radius_mm * MM, inner_radius=p.inner_radius_mm * MM,
         friction_coefficient=p.friction_coefficient,
         static_friction_coefficient=p.static_friction_coefficient,
@@ -187,16 +212,23 @@ def clutch_from_dict(data: dict, source: str = "<input>") -> ClutchInputs:
     a = s.actuation
     actuation = build(
         ClutchActuation, source, "actuation",
+        _file_keys(a, {"pedal_lever_ratio": "pedal_lever_ratio",
+                       "release_lever_ratio": "release_lever_ratio",
+                       "hydraulic_ratio": "hydraulic_ratio",
+                       "max_pedal_travel": "max_pedal_travel_mm",
+                       "dead_zone": "dead_zone_mm", "efficiency": "efficiency"}),
         pedal_lever_ratio=a.pedal_lever_ratio, release_lever_ratio=a.release_lever_ratio,
         hydraulic_ratio=a.hydraulic_ratio, max_pedal_travel=a.max_pedal_travel_mm * MM,
         dead_zone=a.dead_zone_mm * MM, efficiency=a.efficiency,
     )
     system = build(
         ClutchSystem, source, "cushion",
+        {"cushion_deflection": ("deflection_mm", s.cushion.deflection_mm)},
         plate=plate, spring=spring, actuation=actuation,
         cushion_deflection=s.cushion.deflection_mm * MM,
         cushion_exponent=s.cushion.exponent, plate_gain=s.study.plate_gain,
     )
+    check_clutch_system(system, s, source)
     return ClutchInputs(system=system, release_time=s.study.release_time_s,
                         points=s.study.points, source=source)
 

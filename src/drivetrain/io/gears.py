@@ -39,6 +39,8 @@ from drivetrain.components.gear_train import (
     builtin_train,
 )
 from drivetrain.io._base import Schema, build, load_file, validate
+from drivetrain.io._checks import check_box, check_train
+from drivetrain.io._limits import resource_limit
 from drivetrain.units import DEG, MM
 from drivetrain.workflows.tooth_design import MODULE_SERIES, ToothNumberDesign
 
@@ -109,6 +111,7 @@ class TrainFile(Schema):
 def box_from_dict(data: dict, source: str = "<input>") -> ToothNumberDesign:
     """Build a :class:`ToothNumberDesign` from a parsed box file."""
     b = validate(BoxFile, data, source).box
+    check_box(b, source)
     modules = (tuple(m * MM for m in b.modules_mm) if b.modules_mm
                else MODULE_SERIES)
     return build(
@@ -123,6 +126,7 @@ def box_from_dict(data: dict, source: str = "<input>") -> ToothNumberDesign:
         max_ratio_error=b.max_ratio_error,
         addendum_coefficient=b.addendum_coefficient,
         prefer_hunting=b.prefer_hunting, max_candidates=b.max_candidates,
+        max_search_size=resource_limit("tooth_search_elements"),
     )
 
 
@@ -161,6 +165,7 @@ def train_from_dict(data: dict, source: str = "<input>") -> GearTrain:
         build(ShiftElement, source, f"train.elements[{i}]", name=e.name,
               kind=e.kind, members=tuple(e.members))
         for i, e in enumerate(t.elements))
+    check_train(t, source)
     return build(
         GearTrain, source, "train", name=t.name, sets=sets, elements=elements,
         input_member=t.input_member, output_member=t.output_member,

@@ -52,6 +52,11 @@ from pydantic import Field, model_validator
 
 from drivetrain.exceptions import InputFileError, ParameterError
 from drivetrain.io._base import Schema, load_file, loads, validate
+from drivetrain.io._checks import (
+    LAUNCH_UNUSED_VEHICLE_KEYS,
+    check_engine_curve,
+    check_launch_file,
+)
 from drivetrain.io.vehicle import EngineSchema, VehicleSchema, _engine, _vehicle
 from drivetrain.units import DEG, KPH, RPM
 
@@ -194,8 +199,11 @@ def launch_from_dict(data: dict, source: str = "<input>") -> LaunchInputs:
     from drivetrain.workflows.engagement import ClutchEngagementStudy
 
     s = validate(LaunchFileSchema, data, source)
+    check_launch_file(s, source)
     veh = _vehicle(s.vehicle, source)
     eng = _engine(s.engine, source) if s.engine is not None else s.launch.engine_torque_Nm
+    if s.engine is not None:
+        check_engine_curve(eng, s.engine, source)
     d, c, la = s.driveline, s.clutch, s.launch
     kw = dict(
         engine_inertia=d.engine_inertia_kg_m2,
@@ -222,12 +230,31 @@ def launch_from_dict(data: dict, source: str = "<input>") -> LaunchInputs:
                   breakpoints=bps)
         if la.end_time_s is None:
             kw["t_end"] = c.pedal_release_time_s + 1.0
+    keys = {  # study argument → file key, for errors in the file's terms
+        "gear_ratio": ("driveline.gear_ratio", d.gear_ratio),
+        "final_drive_ratio": ("driveline.final_drive_ratio", d.final_drive_ratio),
+        "engine_inertia": ("driveline.engine_inertia_kg_m2", d.engine_inertia_kg_m2),
+        "initial_engine_speed": ("launch.initial_engine_speed_rpm",
+                                 la.initial_engine_speed_rpm),
+        "release_time": ("clutch.release_time_s", c.release_time_s),
+        "max_torque": ("clutch.max_torque_Nm", c.max_torque_Nm),
+        "slope": ("launch.slope_deg", la.slope_deg),
+        "t_end": ("launch.end_time_s", la.end_time_s),
+        "thermal_mass": ("launch.thermal_mass_J_per_K", la.thermal_mass_J_per_K),
+        "stall_speed": ("launch.stall_speed_rpm", la.stall_speed_rpm),
+    }
     try:
         study = ClutchEngagementStudy(veh, d.gear_ratio, d.final_drive_ratio, eng,
                                       la.initial_engine_speed_rpm * RPM, **kw)
     except ParameterError as exc:
+        if exc.field in keys and exc.rule:
+            key, raw = keys[exc.field]
+            raise InputFileError(f"{source}: {key} = {raw!r}: {exc.rule}") from None
         raise InputFileError(f"{source}: {exc}") from None
-    return LaunchInputs(study=study, data=s.model_dump(exclude_none=True), source=source)
+    data = s.model_dump(exclude_none=True)
+    for key in LAUNCH_UNUSED_VEHICLE_KEYS:  # echo only what the launch uses
+        data["vehicle"].pop(key, None)
+    return LaunchInputs(study=study, data=data, source=source)
 
 
 def load_launch(path) -> LaunchInputs:

@@ -44,6 +44,12 @@ from pydantic import Field, model_validator
 from drivetrain.components import ElectricMotor, Engine, Gearbox, Road, Vehicle
 from drivetrain.exceptions import InputFileError
 from drivetrain.io._base import Schema, build, load_file, loads, validate
+from drivetrain.io._checks import (
+    check_design_file,
+    check_engine_curve,
+    check_traction,
+    relevant_design_options,
+)
 from drivetrain.units import DEG, KPH, RPM
 
 Number = float
@@ -259,6 +265,10 @@ def _engine(s: EngineSchema, src: str) -> Engine:
     idle = None if s.idle_speed_rpm is None else s.idle_speed_rpm * RPM
     top = None if s.max_speed_rpm is None else s.max_speed_rpm * RPM
     if s.torque_polynomial_rpm is not None:
+        keys[None] = ("torque_polynomial_rpm", s.torque_polynomial_rpm)
+    else:
+        keys[None] = ("torque_table_Nm", s.torque_table_Nm)
+    if s.torque_polynomial_rpm is not None:
         return build(
             Engine.from_polynomial_rpm,
             src,
@@ -364,9 +374,14 @@ def inputs_from_dict(data: dict, source: str = "<input>") -> DesignInputs:
         raise InputFileError(f"{source}: the top level must be a table")
     s = validate(DesignFileSchema, data, source)
     src = source
+    check_design_file(s, src)
     power = _engine(s.engine, src) if s.engine is not None else _motor(s.motor, src)
+    if s.engine is not None:
+        check_engine_curve(power, s.engine, src)
+    vehicle = _vehicle(s.vehicle, src)
+    check_traction(vehicle, s.road, src)
     return DesignInputs(
-        vehicle=_vehicle(s.vehicle, src),
+        vehicle=vehicle,
         engine=power,
         road=_road(s.road, src),
         design=_design_options(s.design),
@@ -495,7 +510,7 @@ def gearbox_to_dict(g: Gearbox) -> dict:
 def inputs_to_dict(inputs: DesignInputs) -> dict:
     """The whole design file as a dict (same keys as read)."""
     name, src = source_to_dict(inputs.engine)
-    design = dict(inputs.design)
+    design = relevant_design_options(inputs.design)
     ts = design.pop("target_top_speed", None)
     design["target_top_speed_kph"] = None if ts is None else _clean(ts / KPH)
     out = {

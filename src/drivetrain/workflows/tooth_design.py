@@ -25,6 +25,37 @@ MODULE_SERIES = tuple(round((1.0 + 0.25 * i) * MM, 6) for i in range(21))
 
 _LAYOUTS = ("layshaft", "transaxle")
 _DIRECT_TOL = 1e-9
+#: Default bound on the array elements one tooth search may examine (time and
+#: memory grow with it: about 1 s and 0.3 GB per 2e7 on a laptop core).
+MAX_SEARCH_SIZE = 2e7
+
+
+def tooth_search_size(layout, min_teeth, max_teeth, number_of_pairs):
+    """Array elements a tooth search examines, before it starts.
+
+    Parameters
+    ----------
+    layout : {'layshaft', 'transaxle'}
+        Box layout.
+    min_teeth, max_teeth : int
+        Tooth-count range.
+    number_of_pairs : int
+        Geared ratios searched (direct drive excluded).
+
+    Returns
+    -------
+    size : float
+        Tooth sums × pinions (× input pinions for a layshaft box) × gears. [-]
+
+    Examples
+    --------
+    >>> tooth_search_size("transaxle", 12, 60, 5)
+    23765.0
+    """
+    n_t = max(int(max_teeth) - int(min_teeth) + 1, 0)
+    n_s = max(2 * (int(max_teeth) - int(min_teeth)) + 1, 0)
+    per_sum = n_t * n_t if layout == "layshaft" else n_t
+    return float(n_s) * float(per_sum) * float(max(int(number_of_pairs), 1))
 
 
 @dataclass(frozen=True)
@@ -151,6 +182,9 @@ class ToothNumberDesign:
         Prefer hunting-tooth pairs within the ratio tolerance.
     max_candidates : int
         Number of ranked candidates kept.
+    max_search_size : float
+        Refuse (InfeasibleDesignError) a search larger than this many array
+        elements, see :func:`tooth_search_size`.
     """
 
     gear_ratios: tuple = (3.5, 2.1, 1.4, 1.0, 0.8)
@@ -166,6 +200,7 @@ class ToothNumberDesign:
     addendum_coefficient: float = 1.0
     prefer_hunting: bool = False
     max_candidates: int = 20
+    max_search_size: float = MAX_SEARCH_SIZE
     result: ToothDesignResult | None = field(default=None, init=False)
 
     def _validate(self):
@@ -212,6 +247,14 @@ class ToothNumberDesign:
                 f"tooth-count limit: ratio(s) {too_far.tolist()} lie outside "
                 f"[{1 / reach:.4g}, {reach:.4g}], what a {self.layout} box with "
                 f"{lo}..{hi} teeth per gear can give"
+            )
+        size = tooth_search_size(self.layout, lo, hi, geared.size)
+        if not size <= self.max_search_size:
+            raise InfeasibleDesignError(
+                f"the tooth search would examine {size:.3g} combinations (teeth "
+                f"{lo}..{hi}, {geared.size} geared ratios, {self.layout}), above the "
+                f"limit {self.max_search_size:.3g}: narrow the tooth range (or raise "
+                "the limit with drivetrain --resource-factor)"
             )
         search = (layshaft_tooth_search if self.layout == "layshaft"
                   else transaxle_tooth_search)

@@ -1,0 +1,409 @@
+"""Rules across the keys of an input file, checked where the file is read.
+
+The per-key ranges live in :mod:`drivetrain.io._limits`; the rules here tie
+keys together (a dead zone shorter than the stroke, a slope the tyres can
+hold), reject keys that conflict or that the chosen option would silently
+ignore, and estimate the size of a run before it starts. Every failure is an
+:class:`~drivetrain.exceptions.InputFileError` of one line naming the file,
+the key, the value as read and the rule, in the key's own units.
+"""
+
+from __future__ import annotations
+
+import math
+
+from drivetrain.exceptions import InputFileError
+from drivetrain.io._limits import LIMITS, resource_limit
+
+
+def _bad(src, path, value, rule):
+    return InputFileError(f"{src}: {path} = {value!r}: {rule}")
+
+
+def _given(model, name) -> bool:
+    """Whether the file sets `name` to something else than its default.
+
+    A key written with its default value changes nothing, so files written
+    back by the package (which echo defaults) read again without complaint.
+    """
+    if name not in model.model_fields_set:
+        return False
+    return getattr(model, name) != type(model).model_fields[name].default
+
+
+def _unused(src, table, model, names, why):
+    """Raise for the first of `names` the file gives although `why` ignores it."""
+    for name in names:
+        if _given(model, name):
+            raise _bad(src, f"{table}.{name}", getattr(model, name),
+                       f"not used {why} (remove it)")
+
+
+# -- vehicle files --------------------------------------------------------------------
+#: [vehicle] keys of the design file that a launch simulation does not use.
+LAUNCH_UNUSED_VEHICLE_KEYS = (
+    "front_weight_fraction", "cg_height_ratio", "cg_height_m", "wheelbase_m",
+    "aero_height_ratio", "drive", "front_torque_share", "driveline_efficiency",
+)
+
+def check_vehicle(s, src, table="vehicle", launch=False):
+    """[vehicle]: aerodynamic keys, CG height, AWD split (and launch use)."""
+    aero = ("drag_coefficient", "frontal_area_m2", "air_density_kg_per_m3")
+    if s.aerodynamic_coefficient_kg_per_m is not None:
+        _unused(src, table, s, aero,
+                "beside aerodynamic_coefficient_kg_per_m (give c, or C_d and A)")
+    else:
+        have = [k for k in ("drag_coefficient", "frontal_area_m2")
+                if getattr(s, k) is not None]
+        if len(have) == 1:
+            other = ({"drag_coefficient", "frontal_area_m2"} - set(have)).pop()
+            raise InputFileError(
+                f"{src}: {table}.{other} is missing: {have[0]} needs it (or give "
+                "aerodynamic_coefficient_kg_per_m)")
+        if not have:
+            raise InputFileError(
+                f"{src}: {table}.aerodynamic_coefficient_kg_per_m is missing: give it, "
+                "or drag_coefficient and frontal_area_m2")
+    if not launch and s.aerodynamic_coefficient_kg_per_m == 0:
+        raise _bad(src, f"{table}.aerodynamic_coefficient_kg_per_m", 0.0,
+                   "must be > 0 for a ratio design (without drag the top speed has "
+                   "no bound)")
+    if launch:
+        _unused(src, table, s, LAUNCH_UNUSED_VEHICLE_KEYS, "by a launch simulation")
+        return
+    if s.drive != "awd":
+        _unused(src, table, s, ("front_torque_share",), f"with drive = {s.drive!r}")
+    if s.cg_height_m is not None and s.wheelbase_m:
+        h_l = s.cg_height_m / s.wheelbase_m
+        lim = LIMITS["vehicle.cg_height_ratio"]
+        if not lim.contains(h_l):
+            raise _bad(src, f"{table}.cg_height_m", s.cg_height_m,
+                       f"with wheelbase_m = {s.wheelbase_m!r} it gives h/l = "
+                       f"{h_l:.3g}, which {lim.rule()}")
+
+
+def check_engine(s, src, table="engine"):
+    """[engine]: the torque table and the speed range."""
+    speeds, torques = s.torque_table_speed_rpm, s.torque_table_Nm
+    if speeds is not None and torques is not None:
+        if len(speeds) < 2:
+            raise _bad(src, f"{table}.torque_table_speed_rpm", speeds,
+                       "needs at least 2 points")
+        if len(speeds) != len(torques):
+            raise _bad(src, f"{table}.torque_table_Nm", torques,
+                       f"needs one torque per speed ({len(speeds)}), got {len(torques)}")
+        for i in range(1, len(speeds)):
+            if not speeds[i] > speeds[i - 1]:
+                raise _bad(src, f"{table}.torque_table_speed_rpm[{i}]", speeds[i],
+                           f"must strictly increase (it follows {speeds[i - 1]!r} rpm)")
+        for key in ("idle_speed_rpm", "max_speed_rpm"):
+            x = getattr(s, key)
+            if x is not None and not speeds[0] <= x <= speeds[-1]:
+                raise _bad(src, f"{table}.{key}", x,
+                           f"must lie within the torque table, {speeds[0]!r}–"
+                           f"{speeds[-1]!r} rpm")
+    lo = s.idle_speed_rpm if s.idle_speed_rpm is not None else (speeds or [None])[0]
+    hi = s.max_speed_rpm if s.max_speed_rpm is not None else (speeds or [None])[-1]
+    if lo is not None and hi is not None and not hi > lo:
+        key = "max_speed_rpm" if s.max_speed_rpm is not None else "idle_speed_rpm"
+        raise _bad(src, f"{table}.{key}", getattr(s, key),
+                   f"max_speed_rpm ({hi!r}) must exceed idle_speed_rpm ({lo!r})")
+
+
+def check_engine_curve(engine, s, src, table="engine"):
+    """The built full-throttle curve: finite and at most the torque limit."""
+    lim = LIMITS["engine.torque_table_Nm"]
+    t_max = engine.max_torque
+    if not (math.isfinite(t_max) and t_max <= lim.high):
+        key = ("torque_polynomial_rpm" if s.torque_polynomial_rpm is not None
+               else "torque_table_Nm")
+        raise _bad(src, f"{table}.{key}", getattr(s, key),
+                   f"the full-throttle torque reaches {t_max:.4g} N·m: must be <= "
+                   f"{lim.high:g} N·m")
+
+
+def check_motor(s, src, table="motor"):
+    """[motor]: base speed within the speed range."""
+    if s.base_speed_rpm > s.max_speed_rpm:
+        raise _bad(src, f"{table}.base_speed_rpm", s.base_speed_rpm,
+                   f"must not exceed max_speed_rpm ({s.max_speed_rpm!r})")
+
+
+def check_road(s, src):
+    """[road]: a slope the tyres can hold with the road's adhesion."""
+    mu = s.adhesion_coefficient
+    if s.grade_percent is not None:
+        if abs(s.grade_percent) >= 100 * mu:
+            raise _bad(src, "road.grade_percent", s.grade_percent,
+                       f"|grade| must be below 100 × adhesion_coefficient = "
+                       f"{100 * mu:g} %: no tyre holds the vehicle on a steeper road")
+    elif s.slope_deg is not None:
+        limit = math.degrees(math.atan(mu))
+        if abs(s.slope_deg) >= limit:
+            raise _bad(src, "road.slope_deg", s.slope_deg,
+                       f"|slope| must be below atan(adhesion_coefficient) = "
+                       f"{limit:.1f}°: no tyre holds the vehicle on a steeper road")
+
+
+def check_traction(vehicle, road, src):
+    """μ·h/l < 1 for a driven rear axle (Eq. (4.25) has no solution beyond)."""
+    mu, h_l = road.adhesion_coefficient, vehicle.cg_height_ratio
+    if vehicle.drive in ("rwd", "awd") and h_l is not None and mu * h_l >= 1.0:
+        raise _bad(src, "road.adhesion_coefficient", mu,
+                   f"with h/l = {h_l:.3g} the product μ·h/l = {mu * h_l:.3g} must be "
+                   "below 1 (the front wheels would lift before the rear tyres slip, "
+                   "Eq. 4.25)")
+
+
+_SPACING_KEYS = {
+    "progression_factor": "progressive",
+    "two_level_speed_ratio": "two_level",
+    "locus_slope": "linear_locus",
+    "relative_low_speeds": "shift_speeds",
+}
+_TOP_GEAR_KEYS = {
+    "target_top_speed_kph": "target_speed",
+    "top_engine_speed_factor": "engine_speed",
+    "top_gear_method": "target_speed",
+}
+
+
+def check_design(s, src):
+    """[design]: options that the chosen spacing or top-gear rule would ignore."""
+    for key, spacing in _SPACING_KEYS.items():
+        if _given(s, key) and s.spacing != spacing:
+            raise _bad(src, f"design.{key}", getattr(s, key),
+                       f"only used with spacing = {spacing!r}, not {s.spacing!r} "
+                       "(remove it)")
+    for key, rule in _TOP_GEAR_KEYS.items():
+        if _given(s, key) and s.top_gear != rule:
+            raise _bad(src, f"design.{key}", getattr(s, key),
+                       f"only used with top_gear = {rule!r}, not {s.top_gear!r} "
+                       "(remove it)")
+    if _given(s, "top_gearbox_ratio") and s.final_drive_ratio is not None:
+        raise _bad(src, "design.top_gearbox_ratio", s.top_gearbox_ratio,
+                   "only used when final_drive_ratio is omitted (remove one)")
+    if s.relative_low_speeds is not None and s.spacing == "shift_speeds" \
+            and len(s.relative_low_speeds) != s.number_of_gears - 1:
+        raise _bad(src, "design.relative_low_speeds", s.relative_low_speeds,
+                   f"needs number_of_gears - 1 = {s.number_of_gears - 1} values")
+
+
+def relevant_design_options(options: dict) -> dict:
+    """The design options without those the chosen rules ignore (for writing)."""
+    d = dict(options)
+    for key, spacing in _SPACING_KEYS.items():
+        if d.get("spacing") != spacing:
+            d.pop(key, None)
+    for key, rule in _TOP_GEAR_KEYS.items():
+        if d.get("top_gear") != rule:
+            d.pop(key, None)
+            if key == "target_top_speed_kph":
+                d.pop("target_top_speed", None)
+    if d.get("final_drive_ratio") is not None:
+        d.pop("top_gearbox_ratio", None)
+    return d
+
+
+def check_gearbox(s, src):
+    """[gearbox]: one inertia and efficiency per gear, decreasing ratios."""
+    n = len(s.gear_ratios)
+    for key in ("gear_inertias_kg_m2", "efficiencies"):
+        v = getattr(s, key)
+        if v is not None and len(v) != n:
+            raise _bad(src, f"gearbox.{key}", v, f"needs one value per gear ({n})")
+    for i in range(1, n):
+        if not s.gear_ratios[i] < s.gear_ratios[i - 1]:
+            raise _bad(src, f"gearbox.gear_ratios[{i}]", s.gear_ratios[i],
+                       f"must be below the gear before it ({s.gear_ratios[i - 1]!r})")
+
+
+def check_design_file(s, src):
+    """Every cross-key rule of a vehicle design file (schema `s`)."""
+    check_vehicle(s.vehicle, src)
+    if s.engine is not None:
+        check_engine(s.engine, src)
+    if s.motor is not None:
+        check_motor(s.motor, src)
+    check_road(s.road, src)
+    check_design(s.design, src)
+    if s.gearbox is not None:
+        check_gearbox(s.gearbox, src)
+
+
+# -- launch files ---------------------------------------------------------------------
+#: Output step of the launch simulation (ClutchEngagementStudy.sample_step). [s]
+LAUNCH_SAMPLE_STEP = 2e-3
+
+_PEDAL_KEYS = ("pedal_travel_m", "pedal_release_time_s", "linkage_ratio",
+               "seesaw_gain", "set_load_N", "cushion_deflection_m", "cushion_exponent",
+               "dead_zone_m", "friction_coefficient", "outer_radius_m",
+               "inner_radius_m", "friction_faces")
+_THROTTLE_KEYS = {  # key → scenarios that use it
+    "throttle_percent": ("sudden", "constant", "exponential"),
+    "initial_throttle_percent": ("exponential",),
+    "throttle_rate_per_s": ("exponential",),
+    "throttle_lead_time_s": ("constant",),
+    "part_throttle_model": ("sudden", "constant", "exponential"),
+    "progression_speed_rad_per_s": ("sudden", "constant", "exponential"),
+}
+
+
+def check_launch_file(s, src):
+    """Every cross-key rule of a launch file, and its simulation size."""
+    check_vehicle(s.vehicle, src, launch=True)
+    if s.engine is not None:
+        check_engine(s.engine, src)
+    c, la, d = s.clutch, s.launch, s.driveline
+    if c.release == "uniform":
+        _unused(src, "clutch", c, _PEDAL_KEYS, "with release = 'uniform'")
+    else:
+        _unused(src, "clutch", c, ("release_time_s",), "with release = 'pedal'")
+        if not c.inner_radius_m < c.outer_radius_m:
+            raise _bad(src, "clutch.inner_radius_m", c.inner_radius_m,
+                       f"must be below outer_radius_m ({c.outer_radius_m!r} m)")
+        stroke = c.pedal_travel_m / c.linkage_ratio
+        if not c.dead_zone_m < stroke:
+            raise _bad(src, "clutch.dead_zone_m", c.dead_zone_m,
+                       f"must be below the bearing travel at full pedal, "
+                       f"pedal_travel_m / linkage_ratio = {stroke:.4g} m")
+    for key, scenarios in _THROTTLE_KEYS.items():
+        if _given(la, key) and la.throttle_scenario not in scenarios:
+            raise _bad(src, f"launch.{key}", getattr(la, key),
+                       f"not used with throttle_scenario = {la.throttle_scenario!r} "
+                       "(remove it)")
+    if _given(la, "progression_speed_rad_per_s") and la.part_throttle_model != \
+            "progressive":
+        raise _bad(src, "launch.progression_speed_rad_per_s",
+                   la.progression_speed_rad_per_s,
+                   "only used with part_throttle_model = 'progressive' (remove it)")
+    if s.engine is not None and _given(s.engine, "inertia_kg_m2") and \
+            d.engine_inertia_kg_m2 is not None:
+        raise _bad(src, "driveline.engine_inertia_kg_m2", d.engine_inertia_kg_m2,
+                   "conflicts with engine.inertia_kg_m2 (give one)")
+    if la.stall_speed_rpm >= la.initial_engine_speed_rpm:
+        raise _bad(src, "launch.stall_speed_rpm", la.stall_speed_rpm,
+                   f"must be below initial_engine_speed_rpm "
+                   f"({la.initial_engine_speed_rpm!r})")
+    if la.end_time_s is not None:
+        t_end, key = la.end_time_s, "launch.end_time_s"
+    elif c.release == "uniform":
+        t_end, key = c.release_time_s + 1.0, "clutch.release_time_s"
+    else:
+        t_end, key = c.pedal_release_time_s + 1.0, "clutch.pedal_release_time_s"
+    steps = t_end / LAUNCH_SAMPLE_STEP
+    limit = resource_limit("launch_steps")
+    if steps > limit:
+        value = la.end_time_s if la.end_time_s is not None else t_end - 1.0
+        raise _bad(src, key, value,
+                   f"a {t_end:g} s run takes {steps:.3g} steps of "
+                   f"{LAUNCH_SAMPLE_STEP * 1e3:g} ms, above the limit {limit:.3g} "
+                   f"({limit * LAUNCH_SAMPLE_STEP:g} s; raise it with drivetrain "
+                   "--resource-factor)")
+
+
+# -- clutch files ---------------------------------------------------------------------
+def check_clutch_file(s, src):
+    """Every cross-key rule of a clutch file (before the components are built)."""
+    p, sp, a = s.plate, s.spring, s.actuation
+    if not p.inner_radius_mm < p.outer_radius_mm:
+        raise _bad(src, "plate.inner_radius_mm", p.inner_radius_mm,
+                   f"must be below outer_radius_mm ({p.outer_radius_mm!r} mm)")
+    if p.static_friction_coefficient is not None and \
+            p.static_friction_coefficient < p.friction_coefficient:
+        raise _bad(src, "plate.static_friction_coefficient",
+                   p.static_friction_coefficient,
+                   f"must not be below friction_coefficient ({p.friction_coefficient!r})")
+    if not sp.inner_diameter_mm < sp.belleville_inner_diameter_mm < \
+            sp.outer_diameter_mm:
+        raise _bad(src, "spring.belleville_inner_diameter_mm",
+                   sp.belleville_inner_diameter_mm,
+                   f"must lie between inner_diameter_mm ({sp.inner_diameter_mm!r}) and "
+                   f"outer_diameter_mm ({sp.outer_diameter_mm!r})")
+    if not sp.wear_in_travel_mm < sp.set_deflection_mm:
+        raise _bad(src, "spring.wear_in_travel_mm", sp.wear_in_travel_mm,
+                   f"must be below set_deflection_mm ({sp.set_deflection_mm!r} mm)")
+    if not a.dead_zone_mm < a.max_pedal_travel_mm:
+        raise _bad(src, "actuation.dead_zone_mm", a.dead_zone_mm,
+                   f"must be below max_pedal_travel_mm ({a.max_pedal_travel_mm!r} mm)")
+    from drivetrain.clutch_linkage import linkage_ratio
+
+    stroke_mm = a.max_pedal_travel_mm / float(linkage_ratio(
+        a.pedal_lever_ratio, a.release_lever_ratio, a.hydraulic_ratio))
+    if not a.dead_zone_mm < stroke_mm:
+        raise _bad(src, "actuation.dead_zone_mm", a.dead_zone_mm,
+                   f"must be below the bearing travel at full pedal, {stroke_mm:.4g} mm "
+                   "(max_pedal_travel_mm over the linkage ratio)")
+
+
+def check_clutch_system(system, s, src):
+    """Rules on the built clutch in the file's units (the lining pressure)."""
+    p_max = s.plate.max_pressure_kPa
+    if p_max is not None:
+        peak = float(system.plate.peak_pressure(system.spring.set_load)) / 1e3
+        if peak > p_max * (1 + 1e-9):
+            raise _bad(src, "plate.max_pressure_kPa", p_max,
+                       f"the spring's set load gives a peak lining pressure of "
+                       f"{peak:.0f} kPa (uniform wear), above this limit")
+
+
+# -- box and train files --------------------------------------------------------------
+def check_box(b, src):
+    """[box]: tooth range, centre-distance window, modules and search size."""
+    if b.modules_mm is not None and len(b.modules_mm) == 0:
+        raise _bad(src, "box.modules_mm", b.modules_mm,
+                   "must hold at least one module (omit the key for the default "
+                   "1–6 mm series)")
+    if b.max_teeth < b.min_teeth:
+        raise _bad(src, "box.max_teeth", b.max_teeth,
+                   f"must not be below min_teeth ({b.min_teeth!r})")
+    if b.max_centre_distance_mm is not None and \
+            b.max_centre_distance_mm < b.min_centre_distance_mm:
+        raise _bad(src, "box.max_centre_distance_mm", b.max_centre_distance_mm,
+                   f"must not be below min_centre_distance_mm "
+                   f"({b.min_centre_distance_mm!r})")
+
+
+def check_train(t, src):
+    """[train]: unique names, and every reference names a member or element."""
+    for table, items, attr in (("sets", t.sets, "name"), ("elements", t.elements, "name"),
+                               ("gears", t.gears, "gear")):
+        seen = set()
+        for i, item in enumerate(items):
+            name = getattr(item, attr)
+            if name in seen:
+                raise _bad(src, f"train.{table}[{i}].{attr}", name,
+                           f"is used twice; {table} need distinct names")
+            seen.add(name)
+    members = set()
+    for st in t.sets:
+        members |= {st.sun, st.ring, st.carrier}
+    for grp in t.shafts:
+        members |= set(grp)
+    connected = set(members)
+    for e in t.elements:
+        connected |= set(e.members)
+    for key in ("input_member", "output_member"):
+        name = getattr(t, key)
+        if name not in connected:
+            raise _bad(src, f"train.{key}", name,
+                       f"is not joined to the train; members: {sorted(members)}")
+    members |= {t.input_member, t.output_member}
+    for i, name in enumerate(t.fixed):
+        if name not in members:
+            raise _bad(src, f"train.fixed[{i}]", name,
+                       f"is not a member; members: {sorted(members)}")
+    for i, e in enumerate(t.elements):
+        for j, name in enumerate(e.members):
+            if name not in members:
+                raise _bad(src, f"train.elements[{i}].members[{j}]", name,
+                           f"is not a member; members: {sorted(members)}")
+    labels = [e.name for e in t.elements]
+    for i, g in enumerate(t.gears):
+        for j, name in enumerate(g.engaged):
+            if name not in labels:
+                raise _bad(src, f"train.gears[{i}].engaged[{j}]", name,
+                           f"is not a shift element; elements: {labels}")
+        if len(set(g.engaged)) != len(g.engaged):
+            raise _bad(src, f"train.gears[{i}].engaged", g.engaged,
+                       "names an element twice")

@@ -1,0 +1,598 @@
+"""Seeded mutations of the example files, with what each mutation must give.
+
+Each :class:`Case` is one command run on one mutated copy of one example
+file. A mutation is labelled ``invalid`` when the file it makes breaks a
+documented rule (wrong type, NaN/inf, unknown key or enum value, a value
+outside the per-key range of ``drivetrain/io/_limits.py``, conflicting keys,
+bytes that are not UTF-8, …): the run must then exit 2. Every other mutation
+is ``any``: exit 0 with plausible output, or exit 2 with a one-line error.
+
+Case ``i`` of seed ``s`` depends on ``(s, i)`` only, so the CI sample (the
+first few hundred) is a prefix of the full campaign.
+"""
+
+from __future__ import annotations
+
+import copy
+import importlib.util
+import math
+import random
+import sys
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import tomli_w
+
+ROOT = Path(__file__).resolve().parents[2]
+EXAMPLES = ROOT / "examples"
+
+
+def _load_limits():
+    """The per-key limit table, loaded from this worktree's source by path.
+
+    Loading by path lets a campaign label cases with the same table when it
+    runs against an older checkout of the package that has no table yet.
+    """
+    path = ROOT / "src" / "drivetrain" / "io" / "_limits.py"
+    spec = importlib.util.spec_from_file_location("_fuzz_limits", path)
+    mod = importlib.util.module_from_spec(spec)
+    sys.modules.setdefault("_fuzz_limits", mod)
+    spec.loader.exec_module(mod)
+    return mod.LIMITS
+
+
+LIMITS = _load_limits()
+
+#: kind → (example glob, command templates); ``{f}`` is the file, ``{o}`` a report.
+KINDS = {
+    "vehicle": ("vehicle_*.toml", [
+        ["design", "{f}", "-o", "{o}"],
+        ["design", "{f}", "--json", "--no-report"],
+        ["design", "{f}", "--no-report"],
+        ["simulate", "accel", "{f}"],
+        ["simulate", "accel", "{f}", "--json"],
+    ]),
+    "box": ("box_*.toml", [["gears", "{f}"], ["gears", "{f}", "--json"]]),
+    "train": ("train_*.toml", [
+        ["planetary", "{f}"], ["planetary", "{f}", "--json"],
+        ["planetary", "{f}", "--all-pairs"],
+    ]),
+    "clutch": ("clutch_*.toml", [
+        ["clutch", "{f}", "-o", "{o}"], ["clutch", "{f}", "--json"], ["clutch", "{f}"],
+    ]),
+    "launch": ("launch_*.toml", [
+        ["simulate", "launch", "{f}", "-o", "{o}"],
+        ["simulate", "launch", "{f}", "--json", "--no-history"],
+        ["simulate", "launch", "{f}"],
+    ]),
+}
+
+#: Commands that build an HTML report (slow): only every few cases use them.
+REPORT_FLAG = "-o"
+
+#: String keys that are free text (any value is valid).
+FREE_TEXT = {"name", "description", "gear"}
+#: String keys naming planetary members: a new name makes a new member.
+MEMBER_DEFS = {"sun", "ring", "carrier"}
+#: Lists that must not be empty.
+NON_EMPTY = {
+    "gear_ratios", "modules_mm", "torque_polynomial_rpm", "torque_table_speed_rpm",
+    "torque_table_Nm", "relative_low_speeds", "sets", "engaged", "members",
+    "efficiencies", "gear_inertias_kg_m2",
+}
+#: Keys whose values are names of other things in the file (a typo is an error).
+REFERENCES = {"members", "engaged", "input_member", "output_member", "fixed"}
+
+#: kind → (table, key, value) additions that conflict with, or are ignored by,
+#: what the example files already say.
+CONFLICTS = {
+    "vehicle": [
+        ("vehicle", "drag_coefficient", 0.3),
+        ("vehicle", "frontal_area_m2", 2.2),
+        ("vehicle", "aerodynamic_coefficient_kg_per_m", 0.4),
+        ("vehicle", "cg_height_m", 0.5),
+        ("vehicle", "cg_height_ratio", 0.25),
+        ("road", "grade_percent", 5.0),
+        ("road", "slope_deg", 2.0),
+        ("design", "target_top_speed_kph", 150.0),
+        ("engine", "torque_polynomial_rpm", [-4.45e-6, 0.0317, 55.24]),
+        ("engine", "torque_table_Nm", [100.0, 120.0]),
+        ("motor", "max_torque_Nm", 200.0),
+    ],
+    "launch": [
+        ("clutch", "pedal_travel_m", 0.13),
+        ("clutch", "release_time_s", 1.0),
+        ("launch", "engine_torque_Nm", 60.0),
+        ("vehicle", "cg_height_m", 0.5),
+    ],
+    "clutch": [
+        ("spring", "set_load_kgf", 400.0),
+        ("spring", "force_factor", 1.2),
+    ],
+    "box": [("box", "max_centre_distance_mm", 10.0)],
+    "train": [],
+}
+
+ODD_NAMES = [
+    "[/x]", "[bold red]x[/]", "x" * 3000, "ü∂ 日本 ☃", "tab\there", "line\nbreak", "",
+    "[link=file:///etc]y[/link]", "\\[escaped]", "<script>alert(1)</script>",
+]
+ODD_FILENAMES = ["my car [x].toml", "ü ☃.toml", "[red]car.toml", "a b.toml", "x.TOML"]
+
+
+@dataclass
+class Case:
+    """One fuzz case: a mutated file and the command that reads it."""
+
+    index: int
+    seed: int
+    kind: str
+    example: str
+    argv: list[str]
+    filename: str
+    content: bytes
+    mutations: list[str] = field(default_factory=list)
+    expect: str = "any"  # 'invalid' or 'any'
+    keys: list[str] = field(default_factory=list)  # keys an error should name
+
+    @property
+    def id(self) -> str:
+        """A short test id: ``s0-i17-vehicle-design``."""
+        cmd = "-".join(a for a in self.argv[:2] if not a.startswith(("{", "-")))
+        return f"s{self.seed}-i{self.index}-{self.kind}-{cmd}"
+
+    def describe(self) -> str:
+        """One line: example, command and mutations."""
+        return (f"{self.id}: {self.example} | {' '.join(self.argv)} | "
+                f"{'; '.join(self.mutations)} | expect {self.expect}")
+
+
+def example_files() -> dict[str, list[Path]]:
+    """kind → its example files (the vehicle kind adds the built-in default)."""
+    out = {k: sorted(EXAMPLES.glob(g)) for k, (g, _) in KINDS.items()}
+    out["vehicle"].append(ROOT / "src" / "drivetrain" / "data" / "default_vehicle.toml")
+    return out
+
+
+# -- walking a parsed file ------------------------------------------------------------
+def _leaves(data, path=()):
+    """Every (path, value) below `data`: table keys, list elements and lists."""
+    if isinstance(data, dict):
+        for k, v in data.items():
+            yield from _leaves(v, (*path, k))
+        return
+    if isinstance(data, list):
+        if path:
+            yield path, data
+        for i, v in enumerate(data):
+            yield from _leaves(v, (*path, i))
+        return
+    yield path, data
+
+
+def _tables(data, path=()):
+    """Every (path, table) of `data` (the top level included)."""
+    if isinstance(data, dict):
+        yield path, data
+        for k, v in data.items():
+            yield from _tables(v, (*path, k))
+    elif isinstance(data, list):
+        for i, v in enumerate(data):
+            yield from _tables(v, (*path, i))
+
+
+def _get(data, path):
+    for p in path:
+        data = data[p]
+    return data
+
+
+def _set(data, path, value):
+    _get(data, path[:-1])[path[-1]] = value
+
+
+def limit_key(path) -> str:
+    """The :data:`LIMITS` key of a leaf path: names only, no list indices."""
+    names = [p for p in path if isinstance(p, str)]
+    return ".".join(names)
+
+
+def _leaf_name(path) -> str:
+    names = [p for p in path if isinstance(p, str)]
+    return names[-1] if names else ""
+
+
+def _is_num(x) -> bool:
+    return isinstance(x, (int, float)) and not isinstance(x, bool)
+
+
+def _range_label(path, value) -> str:
+    """'invalid' if `value` breaks the documented range of its key, else 'any'."""
+    if isinstance(value, float) and not math.isfinite(value):
+        return "invalid"
+    lim = LIMITS.get(limit_key(path))
+    if lim is None or not _is_num(value):
+        return "any"
+    return "any" if lim.contains(float(value)) else "invalid"
+
+
+def _in_range_value(rng, path, value):
+    """A random value inside the documented range of the key (log-uniform-ish)."""
+    lim = LIMITS.get(limit_key(path))
+    if lim is None or not (math.isfinite(lim.low) and math.isfinite(lim.high)):
+        return value * rng.choice([0.5, 0.9, 1.1, 2.0])
+    lo, hi = lim.low, lim.high
+    if rng.random() < 0.3:  # the ends themselves, or just inside
+        x = rng.choice([lo, hi])
+        if (x == lo and lim.low_open) or (x == hi and lim.high_open):
+            x = lo + (hi - lo) * 1e-6 if x == lo else hi - (hi - lo) * 1e-6
+    elif lo > 0:
+        x = math.exp(rng.uniform(math.log(lo), math.log(hi)))
+    else:
+        x = rng.uniform(lo, hi)
+    if isinstance(value, int):
+        x = round(x)
+        if not lim.contains(x):
+            x = math.ceil(lo) if lim.contains(math.ceil(lo)) else int(hi)
+    return x
+
+
+# -- mutation operators ---------------------------------------------------------------
+# Each takes (rng, data, kind) and returns (description, expectation, keys) or
+# None when it does not apply; it edits `data` in place.
+def _op_number(rng, data, kind):
+    leaves = [(p, v) for p, v in _leaves(data) if _is_num(v)]
+    if not leaves:
+        return None
+    path, v = rng.choice(leaves)
+    choice = rng.random()
+    if choice < 0.35:
+        new = _in_range_value(rng, path, v)
+    elif choice < 0.45:
+        new = rng.choice([math.nan, math.inf, -math.inf])
+    elif choice < 0.6:
+        new = -v if v else -1
+    elif choice < 0.7:
+        new = 0 if isinstance(v, int) else 0.0
+    elif choice < 0.85:
+        new = v * rng.choice([10, 100, 1e3, 1e6, 0.1, 1e-3, 1e-6])
+        if isinstance(v, int):
+            new = int(new) if abs(new) < 1e15 else float(new)
+    else:
+        new = rng.choice([1e308, -1e308, 1e-300, 1e6, 1e5, -1.0, 1e100, 5, 55, 1000,
+                          100_000, 30, 2**63 - 1])
+        if isinstance(v, float):
+            new = float(new)
+    _set(data, path, new)
+    label = _range_label(path, new)
+    if isinstance(v, int) and isinstance(new, float) and path and \
+            limit_key(path).split(".")[-1] in INT_KEYS:
+        label = "invalid"
+    return f"{_fmt_path(path)} = {new!r} (was {v!r})", label, [_leaf_name(path)], path
+
+
+#: Integer keys (a float there is a type error).
+INT_KEYS = {"number_of_gears", "friction_faces", "points", "min_teeth", "max_teeth",
+            "max_candidates", "sun_teeth", "ring_teeth", "planet_teeth"}
+
+
+def _op_type(rng, data, kind):
+    leaves = [(p, v) for p, v in _leaves(data) if not isinstance(v, (dict, list))]
+    if not leaves:
+        return None
+    path, v = rng.choice(leaves)
+    if isinstance(v, str):
+        new = rng.choice([1, 2.5, True, [1, 2], {"a": 1}])
+    elif isinstance(v, bool):
+        new = rng.choice([1, "true", "yes"])
+    elif isinstance(v, int):
+        new = rng.choice(["abc", "5", True, float(v) + 0.5, [v], {"v": v}])
+    else:
+        new = rng.choice(["abc", "1.5", True, [v, v], {"v": v}])
+    _set(data, path, new)
+    return (f"{_fmt_path(path)} = {new!r} (type, was {v!r})", "invalid",
+            [_leaf_name(path)], path)
+
+
+def _op_string(rng, data, kind):
+    leaves = [(p, v) for p, v in _leaves(data) if isinstance(v, str)]
+    if not leaves:
+        return None
+    path, v = rng.choice(leaves)
+    name = _leaf_name(path)
+    if name in FREE_TEXT:
+        new = rng.choice(ODD_NAMES)
+        label = "any"
+    elif name in MEMBER_DEFS:
+        new = rng.choice(["Zq", v + "x", "[/x]", v])
+        label = "any"
+    elif name in REFERENCES:
+        new = rng.choice(["Zq", v + "x", v.upper() + "_", ""])
+        label = "invalid" if new != v else "any"
+    else:  # an enumerated choice
+        new = rng.choice(["bogus", v.upper(), v + " ", "", v[:-1]])
+        label = "invalid" if new != v else "any"
+    _set(data, path, new)
+    return f"{_fmt_path(path)} = {new[:40]!r} (was {v[:40]!r})", label, [name], path
+
+
+def _op_list(rng, data, kind):
+    leaves = [(p, v) for p, v in _leaves(data) if isinstance(v, list) and p]
+    if not leaves:
+        return None
+    path, v = rng.choice(leaves)
+    name = _leaf_name(path)
+    choice = rng.random()
+    label = "any"
+    if choice < 0.3:
+        new = []
+        if name in NON_EMPTY:
+            label = "invalid"
+        desc = "emptied"
+    elif choice < 0.5 and v:
+        new = copy.deepcopy(v)
+        del new[rng.randrange(len(new))]
+        desc = "one element dropped"
+        if not new and name in NON_EMPTY:
+            label = "invalid"
+    elif choice < 0.7 and v:
+        new = copy.deepcopy(v)
+        i = rng.randrange(len(new))
+        new.insert(i, copy.deepcopy(new[i]))
+        desc = "one element duplicated"
+        if isinstance(new[0], dict) or name in ("members", "engaged"):
+            label = "invalid"  # duplicate sets/elements/gears, or a member twice
+    elif choice < 0.8 and v:
+        new = list(reversed(v))
+        desc = "reversed"
+    elif choice < 0.9 and v and not isinstance(v[0], (dict, list)):
+        new = (v * (10_000 // max(len(v), 1) + 1))[:10_000]
+        desc = "repeated to 10000 elements"
+    else:
+        new = [*copy.deepcopy(v), copy.deepcopy(v[-1]) if v else 1.0]
+        desc = "last element appended again"
+        if v and isinstance(v[0], dict):
+            label = "invalid"
+    _set(data, path, new)
+    return f"{_fmt_path(path)}: {desc}", label, [name], path
+
+
+def _op_delete(rng, data, kind):
+    leaves = [(p, v) for p, v in _leaves(data) if p and not isinstance(p[-1], int)]
+    tables = [(p, t) for p, t in _tables(data) if p and not isinstance(p[-1], int)]
+    if rng.random() < 0.8 and leaves:
+        path, _ = rng.choice(leaves)
+        del _get(data, path[:-1])[path[-1]]
+        return f"{_fmt_path(path)} deleted", "any", [_leaf_name(path)], path
+    if tables:
+        path, _ = rng.choice(tables)
+        del _get(data, path[:-1])[path[-1]]
+        return f"table {_fmt_path(path)} deleted", "any", [_leaf_name(path)], path
+    return None
+
+
+def _op_unknown_key(rng, data, kind):
+    tables = [(p, t) for p, t in _tables(data)]
+    path, table = rng.choice(tables)
+    keys = [k for k, v in table.items() if not isinstance(v, (dict, list))]
+    if keys and rng.random() < 0.6:
+        k = rng.choice(keys)
+        typo = rng.choice([k + "s", k.replace("_", "", 1), k.upper(), k[:-1],
+                           _swap_unit(k)])
+        if typo == k or typo in table:
+            typo = k + "_x"
+        table[typo] = table.pop(k)
+        return (f"{_fmt_path((*path, k))} renamed {typo!r}", "invalid", [typo],
+                (*path, typo))
+    if not path:
+        table["extra_table"] = {"x": 1}
+        return ("unknown table [extra_table]", "invalid", ["extra_table"],
+                ("extra_table",))
+    table["colour"] = "red"
+    return f"{_fmt_path(path)}.colour added", "invalid", ["colour"], (*path, "colour")
+
+
+def _swap_unit(key):
+    for a, b in (("_kg", "_g"), ("_mm", "_m"), ("_m", "_mm"), ("_deg", "_rad"),
+                 ("_rpm", "_rad_per_s"), ("_kph", "_mps"), ("_s", "_ms"),
+                 ("_Nm", "_kNm"), ("_kPa", "_Pa"), ("_percent", "_fraction")):
+        if key.endswith(a):
+            return key[: -len(a)] + b
+    return key + "_si"
+
+
+def _op_conflict(rng, data, kind):
+    options = [c for c in CONFLICTS.get(kind, []) if c[0] in data]
+    # only a real conflict: the table exists and the key is not already there
+    options = [c for c in options if c[1] not in data[c[0]]
+               and _conflicts(data, kind, c)]
+    if not options:
+        return None
+    table, key, value = rng.choice(options)
+    data[table][key] = copy.deepcopy(value)
+    return (f"{table}.{key} = {value!r} added (conflict)", "invalid", [key],
+            (table, key))
+
+
+def _conflicts(data, kind, c):
+    """Whether adding `c` makes a conflicting or ignored key in `data`."""
+    table, key, _ = c
+    t = data[table]
+    if kind == "vehicle" and table == "vehicle":
+        if key in ("drag_coefficient", "frontal_area_m2"):
+            return "aerodynamic_coefficient_kg_per_m" in t
+        if key == "aerodynamic_coefficient_kg_per_m":
+            return "drag_coefficient" in t or "frontal_area_m2" in t
+        if key == "cg_height_m":
+            return "cg_height_ratio" in t
+        if key == "cg_height_ratio":
+            return "cg_height_m" in t
+    if table == "road":
+        return ("slope_deg" if key == "grade_percent" else "grade_percent") in t
+    if table == "design" and key == "target_top_speed_kph":
+        return t.get("top_gear", "max_speed") != "target_speed"
+    if table == "engine" and key == "torque_polynomial_rpm":
+        return "torque_table_Nm" in t
+    if table == "engine" and key == "torque_table_Nm":
+        return "torque_polynomial_rpm" in t
+    if table == "motor":
+        return "engine" in data
+    if kind == "launch":
+        if table == "clutch" and key == "pedal_travel_m":
+            return t.get("release", "uniform") == "uniform"
+        if table == "clutch" and key == "release_time_s":
+            return t.get("release") == "pedal"
+        if table == "launch" and key == "engine_torque_Nm":
+            return "engine" in data
+        if table == "vehicle" and key == "cg_height_m":
+            return "cg_height_ratio" in t
+    if kind == "clutch" and table == "spring":
+        other = "force_factor" if key == "set_load_kgf" else "set_load_kgf"
+        return other in t
+    if kind == "box" and key == "max_centre_distance_mm":
+        return t.get("min_centre_distance_mm", 0) > 10.0
+    return False
+
+
+def _fmt_path(path) -> str:
+    out = ""
+    for p in path:
+        out += f"[{p}]" if isinstance(p, int) else (f".{p}" if out else p)
+    return out or "<root>"
+
+
+DICT_OPS = [
+    (_op_number, 34), (_op_type, 8), (_op_string, 10), (_op_list, 10),
+    (_op_delete, 10), (_op_unknown_key, 8), (_op_conflict, 6),
+]
+
+
+# -- raw (byte-level) operators ----------------------------------------------------------
+def _raw_truncate(rng, content):
+    cut = rng.randrange(0, max(len(content), 1))
+    return content[:cut], f"truncated at byte {cut}", "any"
+
+
+def _raw_bad_utf8(rng, content):
+    pos = rng.randrange(0, max(len(content), 1))
+    junk = rng.choice([b"\xff", b"\xc3\x28", b"\x80\x81", b"\xe2\x82", b"\xfe\xfe"])
+    return content[:pos] + junk + content[pos:], f"{junk!r} at byte {pos}", "invalid"
+
+
+def _raw_binary(rng, content):
+    n = rng.randrange(1, 4000)
+    blob = bytes(rng.randrange(256) for _ in range(n))
+    if b"\xff" not in blob:
+        blob += b"\xff"
+    return blob, f"{n} random bytes", "invalid"
+
+
+def _raw_empty(rng, content):
+    return b"", "empty file", "invalid"
+
+
+def _raw_nul(rng, content):
+    pos = rng.randrange(0, max(len(content), 1))
+    return content[:pos] + b"\x00" + content[pos:], f"NUL at byte {pos}", "invalid"
+
+
+def _raw_dup_table(rng, content):
+    text = content.decode("utf-8")
+    heads = [ln for ln in text.splitlines() if ln.startswith("[") and
+             not ln.startswith("[[")]
+    if not heads:
+        return None
+    h = rng.choice(heads)
+    return (text + f"\n{h}\nx = 1\n").encode(), f"table {h} repeated", "invalid"
+
+
+def _raw_crlf_bom(rng, content):
+    if rng.random() < 0.5:
+        return content.replace(b"\n", b"\r\n"), "CRLF line ends", "any"
+    return b"\xef\xbb\xbf" + content, "UTF-8 byte-order mark", "any"
+
+
+RAW_OPS = [(_raw_truncate, 4), (_raw_bad_utf8, 5), (_raw_binary, 2), (_raw_empty, 1),
+           (_raw_nul, 2), (_raw_dup_table, 3), (_raw_crlf_bom, 2)]
+
+
+def _weighted(rng, ops):
+    total = sum(w for _, w in ops)
+    x = rng.uniform(0, total)
+    for op, w in ops:
+        x -= w
+        if x <= 0:
+            return op
+    return ops[-1][0]
+
+
+def make_case(seed: int, index: int, report_every: int = 4) -> Case:
+    """Case `index` of campaign `seed` (deterministic)."""
+    rng = random.Random(f"drivetrain-fuzz-{seed}-{index}")
+    files = example_files()
+    kind = rng.choice(sorted(files))
+    path = rng.choice(files[kind])
+    commands = KINDS[kind][1]
+    with_report = [c for c in commands if REPORT_FLAG in c]
+    without = [c for c in commands if REPORT_FLAG not in c]
+    if with_report and rng.randrange(report_every) == 0:
+        argv = list(rng.choice(with_report))
+    else:
+        argv = list(rng.choice(without))
+    original = path.read_bytes()
+    import tomllib
+
+    data = tomllib.loads(original.decode("utf-8"))
+    mutations, labels, keys, paths = [], [], [], []
+    n_ops = rng.choice([1, 1, 1, 1, 2, 2, 3])
+    for _ in range(n_ops):
+        for _attempt in range(10):
+            op = _weighted(rng, DICT_OPS)
+            got = op(rng, data, kind)
+            if got is not None:
+                desc, label, k, op_path = got
+                # a later edit at or above an earlier one may undo it
+                for j, earlier in enumerate(paths):
+                    if tuple(earlier[: len(op_path)]) == tuple(op_path):
+                        labels[j] = "any"
+                mutations.append(desc)
+                labels.append(label)
+                keys += k
+                paths.append(op_path)
+                break
+    content = _dumps(data)
+    if rng.random() < 0.12:
+        got = None
+        for _attempt in range(5):
+            got = _weighted(rng, RAW_OPS)(rng, content)
+            if got is not None:
+                break
+        if got is not None:
+            content, desc, label = got
+            mutations.append(desc)
+            if label == "invalid":
+                labels.append("invalid")
+            elif desc.startswith("truncated"):
+                labels = ["any"]  # the cut may remove the invalid part
+    filename = path.name
+    if rng.random() < 0.06:
+        filename = rng.choice(ODD_FILENAMES)
+        mutations.append(f"file named {filename!r}")
+    elif rng.random() < 0.02:
+        filename = path.stem + ".json"
+        mutations.append("TOML text in a .json file")
+        labels.append("invalid")
+    expect = "invalid" if "invalid" in labels else "any"
+    return Case(index=index, seed=seed, kind=kind, example=path.name, argv=argv,
+                filename=filename, content=content, mutations=mutations,
+                expect=expect, keys=[k for k in keys if k])
+
+
+def _dumps(data) -> bytes:
+    """TOML bytes of `data` (NaN and inf written as TOML's nan/inf)."""
+    return tomli_w.dumps(data).encode("utf-8")
+
+
+def generate(n: int, seed: int = 0, start: int = 0, report_every: int = 4) -> list[Case]:
+    """Cases ``start`` … ``start + n - 1`` of campaign `seed`."""
+    return [make_case(seed, i, report_every) for i in range(start, start + n)]
