@@ -22,3 +22,15 @@ def mplcleanup():
 
     yield
     plt.close("all")
+
+
+def pytest_addoption(parser):
+    """Options of the fuzz suite (tests/fuzz)."""
+    group = parser.getgroup("fuzz", "input-file fuzzing (tests/fuzz)")
+    group.addoption("--fuzz-all", action="store_true",
+                    help="Run the full fuzz campaign (thousands of cases) instead "
+                    "of the CI sample.")
+    group.addoption("--fuzz-cases", type=int, default=None,
+                    help="Number of fuzz cases to run (overrides the default sample).")
+    group.addoption("--fuzz-seed", type=int, default=None,
+                    help="Seed of the fuzz campaign (default: the CI seed).")

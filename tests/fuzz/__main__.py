@@ -21,10 +21,11 @@ import time
 
 
 def _shard(args):
-    import drivetrain.cli  # noqa: F401  (imported once, inherited by every child)
     from fuzz.generator import make_case
     from fuzz.oracle import classify
-    from fuzz.runner import run_case
+    from fuzz.runner import preload, run_case
+
+    preload()  # imported once, inherited by every forked case
 
     k, j = (int(x) for x in args.shard.split("/"))
     with open(args.out, "w", encoding="utf-8") as fh:

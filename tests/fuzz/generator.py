@@ -285,8 +285,10 @@ def _op_type(rng, data, kind):
         new = rng.choice([1, 2.5, True, [1, 2], {"a": 1}])
     elif isinstance(v, bool):
         new = rng.choice([1, "true", "yes"])
-    elif isinstance(v, int):
+    elif isinstance(v, int) and _leaf_name(path) in INT_KEYS:
         new = rng.choice(["abc", "5", True, float(v) + 0.5, [v], {"v": v}])
+    elif isinstance(v, int):  # an int written for a float key: floats are fine
+        new = rng.choice(["abc", "5", True, [v], {"v": v}])
     else:
         new = rng.choice(["abc", "1.5", True, [v, v], {"v": v}])
     _set(data, path, new)
@@ -551,9 +553,13 @@ def make_case(seed: int, index: int, report_every: int = 4) -> Case:
             got = op(rng, data, kind)
             if got is not None:
                 desc, label, k, op_path = got
-                # a later edit at or above an earlier one may undo it
+                # a later edit at or above an earlier one may undo it, and a
+                # deletion in a table may remove what an added key conflicted with
                 for j, earlier in enumerate(paths):
-                    if tuple(earlier[: len(op_path)]) == tuple(op_path):
+                    if tuple(earlier[: len(op_path)]) == tuple(op_path) or (
+                        desc.endswith("deleted") and "(conflict)" in mutations[j]
+                        and tuple(earlier[:1]) == tuple(op_path[:1])
+                    ):
                         labels[j] = "any"
                 mutations.append(desc)
                 labels.append(label)

@@ -42,6 +42,40 @@ class Outcome:
     report_text: str = ""
 
 
+#: Modules every case needs, imported once in the parent so that no forked
+#: case pays for them (numpy, scipy, pydantic, matplotlib, the commands).
+PRELOAD = (
+    "numpy", "scipy.integrate", "scipy.interpolate", "scipy.optimize", "pydantic",
+    "rich.console", "rich.table", "rich.progress", "tomli_w", "jinja2", "matplotlib",
+    "drivetrain.cli", "drivetrain.cli.design", "drivetrain.cli.gears",
+    "drivetrain.cli.planetary", "drivetrain.cli.clutch", "drivetrain.cli.simulate",
+    "drivetrain.cli.simulate_accel", "drivetrain.cli.simulate_launch",
+    "drivetrain.io.vehicle", "drivetrain.io.launch", "drivetrain.io.clutch",
+    "drivetrain.io.gears", "drivetrain.workflows.ratio_design",
+    "drivetrain.workflows.performance", "drivetrain.workflows.engagement",
+    "drivetrain.workflows.tooth_design", "drivetrain.workflows.clutch_design",
+    "drivetrain.report.html", "drivetrain.report.design", "drivetrain.report.gears",
+    "drivetrain.report.clutch", "drivetrain.report.performance",
+    "drivetrain.report.engagement", "drivetrain.plotting",
+)
+
+
+def preload():
+    """Import :data:`PRELOAD` (matplotlib with the Agg backend); missing ones skip."""
+    import importlib
+
+    os.environ.setdefault("MPLBACKEND", "Agg")
+    for name in PRELOAD:
+        try:
+            importlib.import_module(name)
+        except ImportError:
+            pass
+    try:
+        import matplotlib.pyplot  # noqa: F401
+    except ImportError:
+        pass
+
+
 def _vm_size() -> int:
     with open("/proc/self/status") as fh:
         for line in fh:

@@ -36,7 +36,8 @@ def command(clutch_file, output, as_json):
         from drivetrain.report.clutch import clutch_system_section
         from drivetrain.report.html import render
 
-        section = clutch_system_section(result, source=inputs.source)
+        section = clutch_system_section(result, source=inputs.source,
+                                        plate=inputs.system.plate)
         html = render("Dry clutch study", [section], subtitle=inputs.source)
     if as_json:
         click.echo(dumps({"source": inputs.source, "inputs": clutch_to_dict(inputs),

@@ -74,8 +74,10 @@ def build_report(inputs, file_dict, source, result, study, need) -> str:
     max_teeth = 80 if layout == "transaxle" else 60
     max_teeth = max(max_teeth, math.ceil(14 * max(gear_ratios) * 1.02) + 1)
     sections.append(tooth_section(gear_ratios, layout=layout, max_teeth=max_teeth))
-    # a single-plate dry clutch sized for the engine's maximum torque (sec. 4.5.2)
-    sections.append(clutch_section(inputs.engine.max_torque, figures=False))
+    # a single-plate dry clutch sized for the engine's maximum torque (sec. 4.5.2);
+    # an electric motor starts from standstill and needs no launch clutch
+    if getattr(inputs.engine, "kind", "engine") != "motor":
+        sections.append(clutch_section(inputs.engine.max_torque, figures=False))
     name = inputs.vehicle.name or "vehicle"
     return render(
         f"drivetrain design — {name}",
@@ -127,7 +129,7 @@ def _summary(result):
     default=DEFAULT_REPORT,
     show_default=True,
     type=click.Path(dir_okay=False),
-    help="HTML report to write.",
+    help="HTML report to write (with --json: only when given).",
 )
 @click.option(
     "--json",
@@ -143,6 +145,9 @@ def _summary(result):
 )
 def command(vehicle_file, output, as_json, no_report, save_inputs):
     """Design the gear ratios of VEHICLE_FILE (default: the chapter's car)."""
+    if as_json and click.get_current_context().get_parameter_source("output") is \
+            click.core.ParameterSource.DEFAULT:
+        no_report = True  # --json writes a report only when -o asks for one
     check_output_path(None if no_report else output)
     check_output_path(save_inputs, "--save-inputs")
     inputs, file_dict, source, result, study, need = run_design(vehicle_file)

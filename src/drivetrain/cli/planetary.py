@@ -36,14 +36,15 @@ def _design(ratio, alternative, planets, max_error, as_json):
 @click.option("--json", "as_json", is_flag=True, help="Print the table as JSON.")
 @click.option("--all-pairs", is_flag=True,
               help="Also list every pair of engaged elements (lock-ups, free DOF).")
-@click.option("--design", "design_ratio", type=float, default=None,
+@click.option("--design", "design_ratio",
+              type=click.FloatRange(min=-100, max=100), default=None,
               help="Instead: tooth numbers of one simple set for this ratio.")
 @click.option("--alternative", type=click.IntRange(0, 5), default=0,
               help="Table 4.9 alternative for --design (0: ring held, sun in).")
 @click.option("--planets", type=click.IntRange(1, 12), default=3,
               help="Equally spaced planets for --design.")
-@click.option("--max-error", type=float, default=0.0,
-              help="Largest relative ratio error for --design.")
+@click.option("--max-error", type=click.FloatRange(min=0, max=0.2), default=0.0,
+              help="Largest relative ratio error for --design (0 to 0.2).")
 def command(train, as_json, all_pairs, design_ratio, alternative, planets, max_error):
     """Shift-element table of a planetary train (file or built-in name).
 

@@ -46,11 +46,31 @@ def _shift(text):
     if text in ("max_speed", "optimal"):
         return text
     try:
-        return float(text) * RPM
+        rpm = float(text)
     except ValueError:
+        rpm = None
+    if rpm is None or not 0 < rpm <= 30_000:
         raise ParameterError(
-            f"--shift must be 'max_speed', 'optimal' or an engine speed in rpm, got "
-            f"{text!r}") from None
+            f"--shift must be 'max_speed', 'optimal' or an engine speed in (0, 30000] "
+            f"rpm, got {text!r}")
+    return rpm * RPM
+
+
+def _check_options(engine, shift_time, launch_rpm):
+    """--shift-time within [0, 10] s, --launch-rpm within the engine's speeds (rpm)."""
+    import math
+
+    from drivetrain.exceptions import ParameterError
+    from drivetrain.units import RPM
+
+    if not 0 <= shift_time <= 10:
+        raise ParameterError(f"--shift-time must be in [0, 10] s, got {shift_time!r}")
+    if launch_rpm is not None:
+        lo, hi = engine.idle_speed / RPM, engine.max_speed / RPM
+        if not (math.isfinite(launch_rpm) and lo <= launch_rpm <= hi):
+            raise ParameterError(
+                f"--launch-rpm must lie between idle and the maximum engine speed, "
+                f"{lo:.0f}–{hi:.0f} rpm, got {launch_rpm!r}")
 
 
 def _sweep(inputs, gearbox, n, seed, options, as_json):
@@ -58,11 +78,17 @@ def _sweep(inputs, gearbox, n, seed, options, as_json):
     from rich.progress import Progress
 
     from drivetrain.exceptions import ParameterError
+    from drivetrain.io._limits import resource_limit
     from drivetrain.units import KPH
     from drivetrain.workflows.performance import PerformanceStudy
 
     if n < 1:
         raise ParameterError(f"--sweep must be >= 1, got {n}")
+    limit = resource_limit("sweep_designs")
+    if n > limit:
+        raise ParameterError(
+            f"--sweep {n} designs is above the limit {limit:,.0f} (raise it with "
+            "drivetrain --resource-factor)")
     rng = np.random.default_rng(seed)
     base = gearbox.overall_ratios
     g = base.size
@@ -108,8 +134,9 @@ def _sweep(inputs, gearbox, n, seed, options, as_json):
 @click.option("--launch-rpm", default=None, type=float,
               help="Engine speed held while the clutch slips [rpm] "
                    "(default: maximum-torque speed).")
-@click.option("--report", "report_path", default=None, type=click.Path(dir_okay=False),
-              help="Also write an HTML report with the plots.")
+@click.option("-o", "--output", "--report", "report_path", default=None,
+              type=click.Path(dir_okay=False),
+              help="Also write an HTML report with the plots (--report: old name).")
 @click.option("--sweep", default=None, type=int,
               help="Evaluate this many random ratio sets around the gearbox.")
 @click.option("--seed", default=0, show_default=True, type=int,
@@ -120,8 +147,9 @@ def command(vehicle_file, as_json, shift, shift_time, launch_rpm, report_path, s
     from drivetrain.units import RPM
     from drivetrain.workflows.performance import PerformanceStudy
 
-    check_output_path(report_path, "--report")
+    check_output_path(report_path)
     inputs, gearbox, source = load_inputs(vehicle_file)
+    _check_options(inputs.engine, shift_time, launch_rpm)
     options = dict(shift=_shift(shift), shift_time=shift_time,
                    launch_speed=None if launch_rpm is None else launch_rpm * RPM)
     if sweep is not None:

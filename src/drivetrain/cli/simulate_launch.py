@@ -22,10 +22,14 @@ def run_launch(path=None):
         inputs = launch_from_dict(default_launch_dict(), DEFAULT_SOURCE)
     else:
         inputs = load_launch(path)
+    from drivetrain.io._checks import check_launch_result
+
     try:
-        return inputs, inputs.study.run().results
+        result = inputs.study.run().results
     except DrivetrainError as exc:  # e.g. a slope the clutch cannot hold: name the file
         raise type(exc)(f"{inputs.source}: {exc}") from None
+    check_launch_result(result, inputs.source)
+    return inputs, result
 
 
 def build_report(inputs, result) -> str:

@@ -17,7 +17,18 @@ from drivetrain.io._limits import LIMITS, resource_limit
 
 
 def _bad(src, path, value, rule):
-    return InputFileError(f"{src}: {path} = {value!r}: {rule}")
+    shown = repr(value)
+    if len(shown) > 80:
+        shown = shown[:60] + "…"
+    return InputFileError(f"{src}: {path} = {shown}: {rule}")
+
+
+def _names(names, most=12, width=20) -> str:
+    """A short list of names for a message (sorted, each and all truncated)."""
+    items = sorted({str(n) for n in names})
+    shown = [n if len(n) <= width else n[: width - 1] + "…" for n in items[:most]]
+    more = f", … ({len(items) - most} more)" if len(items) > most else ""
+    return "[" + ", ".join(repr(n) for n in shown) + more + "]"
 
 
 def _given(model, name) -> bool:
@@ -40,6 +51,8 @@ def _unused(src, table, model, names, why):
 
 
 # -- vehicle files --------------------------------------------------------------------
+#: Smallest aerodynamic coefficient c of a design (C_d·A 0.08 m², a faired bike). [kg/m]
+MIN_DESIGN_AERO = 0.05
 #: [vehicle] keys of the design file that a launch simulation does not use.
 LAUNCH_UNUSED_VEHICLE_KEYS = (
     "front_weight_fraction", "cg_height_ratio", "cg_height_m", "wheelbase_m",
@@ -64,10 +77,19 @@ def check_vehicle(s, src, table="vehicle", launch=False):
             raise InputFileError(
                 f"{src}: {table}.aerodynamic_coefficient_kg_per_m is missing: give it, "
                 "or drag_coefficient and frontal_area_m2")
-    if not launch and s.aerodynamic_coefficient_kg_per_m == 0:
-        raise _bad(src, f"{table}.aerodynamic_coefficient_kg_per_m", 0.0,
-                   "must be > 0 for a ratio design (without drag the top speed has "
-                   "no bound)")
+    if not launch:
+        from drivetrain.road_loads import aerodynamic_coefficient
+
+        c = s.aerodynamic_coefficient_kg_per_m
+        key = "aerodynamic_coefficient_kg_per_m"
+        if c is None:
+            c = float(aerodynamic_coefficient(s.drag_coefficient, s.frontal_area_m2,
+                                              s.air_density_kg_per_m3))
+            key = "frontal_area_m2"
+        if c < MIN_DESIGN_AERO:
+            raise _bad(src, f"{table}.{key}", getattr(s, key),
+                       f"gives c = ½ρC_dA = {c:.3g} kg/m: a ratio design needs c >= "
+                       f"{MIN_DESIGN_AERO:g} kg/m (the top speed is set by the drag)")
     if launch:
         _unused(src, table, s, LAUNCH_UNUSED_VEHICLE_KEYS, "by a launch simulation")
         return
@@ -82,8 +104,24 @@ def check_vehicle(s, src, table="vehicle", launch=False):
                        f"{h_l:.3g}, which {lim.rule()}")
 
 
+#: Most coefficients of a torque polynomial (degree 7).
+MAX_POLYNOMIAL_COEFFICIENTS = 8
+#: Most points of a torque table.
+MAX_TABLE_POINTS = 1000
+
+
 def check_engine(s, src, table="engine"):
     """[engine]: the torque table and the speed range."""
+    poly = s.torque_polynomial_rpm
+    if poly is not None and not 1 <= len(poly) <= MAX_POLYNOMIAL_COEFFICIENTS:
+        raise _bad(src, f"{table}.torque_polynomial_rpm", poly,
+                   f"needs 1 to {MAX_POLYNOMIAL_COEFFICIENTS} coefficients, got "
+                   f"{len(poly)}")
+    if s.torque_table_speed_rpm is not None and \
+            len(s.torque_table_speed_rpm) > MAX_TABLE_POINTS:
+        raise _bad(src, f"{table}.torque_table_speed_rpm", s.torque_table_speed_rpm,
+                   f"holds {len(s.torque_table_speed_rpm)} points, more than "
+                   f"{MAX_TABLE_POINTS}")
     speeds, torques = s.torque_table_speed_rpm, s.torque_table_Nm
     if speeds is not None and torques is not None:
         if len(speeds) < 2:
@@ -110,16 +148,21 @@ def check_engine(s, src, table="engine"):
                    f"max_speed_rpm ({hi!r}) must exceed idle_speed_rpm ({lo!r})")
 
 
+#: Smallest peak full-throttle torque of an engine or motor (a kart). [N·m]
+MIN_PEAK_TORQUE = 1.0
+
+
 def check_engine_curve(engine, s, src, table="engine"):
-    """The built full-throttle curve: finite and at most the torque limit."""
+    """The built full-throttle curve: its peak between 1 and 50,000 N·m."""
     lim = LIMITS["engine.torque_table_Nm"]
     t_max = engine.max_torque
-    if not (math.isfinite(t_max) and t_max <= lim.high):
+    if not (math.isfinite(t_max) and MIN_PEAK_TORQUE <= t_max <= lim.high):
         key = ("torque_polynomial_rpm" if s.torque_polynomial_rpm is not None
                else "torque_table_Nm")
         raise _bad(src, f"{table}.{key}", getattr(s, key),
-                   f"the full-throttle torque reaches {t_max:.4g} N·m: must be <= "
-                   f"{lim.high:g} N·m")
+                   f"the full-throttle torque peaks at {t_max:.4g} N·m: must be in "
+                   f"[{MIN_PEAK_TORQUE:g}, {lim.high:g}] N·m (polynomial in rpm, "
+                   "highest power first)")
 
 
 def check_motor(s, src, table="motor"):
@@ -281,6 +324,12 @@ def check_launch_file(s, src):
             d.engine_inertia_kg_m2 is not None:
         raise _bad(src, "driveline.engine_inertia_kg_m2", d.engine_inertia_kg_m2,
                    "conflicts with engine.inertia_kg_m2 (give one)")
+    if la.engine_torque_Nm is not None and \
+            la.engine_torque_Nm >= c.max_torque_Nm * c.static_capacity_ratio:
+        raise _bad(src, "launch.engine_torque_Nm", la.engine_torque_Nm,
+                   f"must be below the clutch capacity, clutch.max_torque_Nm × "
+                   f"static_capacity_ratio = {c.max_torque_Nm * c.static_capacity_ratio:g}"
+                   " N·m: a constant torque above it races the engine without bound")
     if la.stall_speed_rpm >= la.initial_engine_speed_rpm:
         raise _bad(src, "launch.stall_speed_rpm", la.stall_speed_rpm,
                    f"must be below initial_engine_speed_rpm "
@@ -300,6 +349,42 @@ def check_launch_file(s, src):
                    f"{LAUNCH_SAMPLE_STEP * 1e3:g} ms, above the limit {limit:.3g} "
                    f"({limit * LAUNCH_SAMPLE_STEP:g} s; raise it with drivetrain "
                    "--resource-factor)")
+
+
+#: Plate temperature rise above which a launch result carries a warning. [K]
+LINING_TEMPERATURE_RISE = 300.0
+
+
+def check_launch_result(result, src):
+    """Plausibility of a simulated launch: no runaway engine, a hot lining warned.
+
+    Raises InfeasibleDesignError when the engine speed leaves the range any
+    engine reaches (the clutch cannot hold the engine torque, so a constant
+    or full-throttle torque with no governor races it); warns (RangeWarning)
+    when the lumped plate temperature rise exceeds what a dry lining survives.
+    """
+    import warnings
+
+    import numpy as np
+
+    from drivetrain.exceptions import InfeasibleDesignError, RangeWarning
+    from drivetrain.units import RPM
+
+    top = LIMITS["engine.max_speed_rpm"].high
+    w = np.asarray(result.engine_speed, dtype=float)
+    if w.size and not (np.all(np.isfinite(w)) and np.max(np.abs(w)) / RPM <= top):
+        peak = float(np.nanmax(np.abs(w))) / RPM
+        raise InfeasibleDesignError(
+            f"{src}: the engine speed runs away to {peak:.3g} rpm during the slip "
+            f"(above {top:g} rpm): the clutch capacity cannot hold the engine torque; "
+            "raise clutch.max_torque_Nm or lower the engine torque")
+    dt = result.temperature_rise
+    if dt is not None and not dt <= LINING_TEMPERATURE_RISE:
+        warnings.warn(
+            f"{src}: the plate temperature rises by {dt:.4g} K (lumped, Eq. 4.189 "
+            f"loss over launch.thermal_mass_J_per_K), above the "
+            f"{LINING_TEMPERATURE_RISE:g} K a dry lining survives",
+            RangeWarning, stacklevel=2)
 
 
 # -- clutch files ---------------------------------------------------------------------
@@ -387,23 +472,30 @@ def check_train(t, src):
         name = getattr(t, key)
         if name not in connected:
             raise _bad(src, f"train.{key}", name,
-                       f"is not joined to the train; members: {sorted(members)}")
+                       f"is not joined to the train; members: {_names(members)}")
     members |= {t.input_member, t.output_member}
     for i, name in enumerate(t.fixed):
         if name not in members:
             raise _bad(src, f"train.fixed[{i}]", name,
-                       f"is not a member; members: {sorted(members)}")
+                       f"is not a member; members: {_names(members)}")
     for i, e in enumerate(t.elements):
+        need = {"clutch": 2, "brake": 1}[e.kind]
+        if len(e.members) != need or len(set(e.members)) != need:
+            raise _bad(src, f"train.elements[{i}].members", e.members,
+                       f"a {e.kind} needs {need} distinct member(s)")
         for j, name in enumerate(e.members):
             if name not in members:
                 raise _bad(src, f"train.elements[{i}].members[{j}]", name,
-                           f"is not a member; members: {sorted(members)}")
+                           f"is not a member; members: {_names(members)}")
     labels = [e.name for e in t.elements]
     for i, g in enumerate(t.gears):
+        if not g.engaged:
+            raise _bad(src, f"train.gears[{i}].engaged", g.engaged,
+                       "must name at least one shift element")
         for j, name in enumerate(g.engaged):
             if name not in labels:
                 raise _bad(src, f"train.gears[{i}].engaged[{j}]", name,
-                           f"is not a shift element; elements: {labels}")
+                           f"is not a shift element; elements: {_names(labels)}")
         if len(set(g.engaged)) != len(g.engaged):
             raise _bad(src, f"train.gears[{i}].engaged", g.engaged,
                        "names an element twice")

@@ -133,7 +133,7 @@ LIMITS: dict[str, Limit] = {
     **{f"vehicle.{k}": v for k, v in _VEHICLE.items()},
     **{f"engine.{k}": v for k, v in _ENGINE.items()},
     # [motor]
-    "motor.max_torque_Nm": _r(0, 50_000, "N·m", lo_open=True),
+    "motor.max_torque_Nm": _r(1, 50_000, "N·m"),
     "motor.base_speed_rpm": _r(100, 30_000, "rpm"),
     "motor.max_speed_rpm": _r(500, 30_000, "rpm"),
     "motor.inertia_kg_m2": _r(0, 50, "kg·m²"),

@@ -27,6 +27,7 @@ and ``[[train.gears]]`` (gear, engaged, published_ratio).
 from __future__ import annotations
 
 import math
+from pathlib import Path
 from typing import Literal
 
 import tomli_w
@@ -161,11 +162,11 @@ def train_from_dict(data: dict, source: str = "<input>") -> GearTrain:
     t = validate(TrainFile, data, source).train
     sets = tuple(build(PlanetarySet, source, f"train.sets[{i}]", **s.model_dump())
                  for i, s in enumerate(t.sets))
+    check_train(t, source)
     elements = tuple(
         build(ShiftElement, source, f"train.elements[{i}]", name=e.name,
               kind=e.kind, members=tuple(e.members))
         for i, e in enumerate(t.elements))
-    check_train(t, source)
     return build(
         GearTrain, source, "train", name=t.name, sets=sets, elements=elements,
         input_member=t.input_member, output_member=t.output_member,
@@ -180,7 +181,7 @@ def train_from_dict(data: dict, source: str = "<input>") -> GearTrain:
 def load_train(path_or_name) -> GearTrain:
     """Read a train TOML file, or return a built-in train by name."""
     text = str(path_or_name)
-    if not text.endswith((".toml", ".json")):
+    if not (text.lower().endswith((".toml", ".json")) or Path(text).is_file()):
         return builtin_train(text)
     return train_from_dict(load_file(path_or_name), text)
 

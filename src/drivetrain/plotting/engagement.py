@@ -99,7 +99,13 @@ def plot_throttle_turns(result, axes=None, title=None):
     """Throttle and the turns of flywheel and clutch plate: Figs 4.70, 4.73."""
     fig, (ax1, ax2) = _axes(axes, 2)
     r = result
-    ax1.plot(r.time, 100 * np.nan_to_num(r.throttle))
+    throttle = np.asarray(r.throttle, dtype=float)
+    if throttle.size and np.all(np.isnan(throttle)):  # a constant engine torque
+        ax1.text(0.5, 0.5, "constant engine torque: no throttle", ha="center",
+                 va="center", transform=ax1.transAxes)
+        ax1.set_yticks([])
+    else:
+        ax1.plot(r.time, 100 * throttle)
     ax1.set_ylabel("Throttle [%]")
     ax2.plot(r.time, r.engine_turns, "-", label="flywheel")
     ax2.plot(r.time, r.clutch_turns, "--", label="clutch plate")

@@ -140,8 +140,13 @@ def system_tables(result: ClutchStudyResult, rows=11):
 
 
 def clutch_system_section(result: ClutchStudyResult, title="Clutch system",
-                          figures=True, source="") -> Section:
-    """Section with the tables and figures of a :class:`ClutchStudy` result."""
+                          figures=True, source="", plate=None) -> Section:
+    """Section with the tables and figures of a :class:`ClutchStudy` result.
+
+    `plate` (the study's :class:`~drivetrain.components.clutch.DryClutch`) sets
+    the coefficients of the friction-coefficient figure; without it the figure
+    is an illustration with μs = 0.4, μk = 0.25.
+    """
     sec = Section(title)
     if source:
         sec.text(f"Clutch from {source}.")
@@ -164,6 +169,16 @@ def clutch_system_section(result: ClutchStudyResult, title="Clutch system",
                    "Clamp load against pressure-plate displacement (Fig. 4.55)")
         sec.figure(pc.plot_pedal_release(result),
                    "Linear pedal release (Figs 4.76–4.77)")
-        sec.figure(pc.plot_friction_coefficient(),
-                   "Friction coefficient against slip speed (Fig. 4.33)")
+        if plate is not None:  # the plate's own coefficients
+            fig = pc.plot_friction_coefficient(
+                static_friction_coefficient=plate.static_coefficient,
+                kinetic_friction_coefficient=plate.friction_coefficient)
+            caption = (f"Friction coefficient against slip speed (Fig. 4.33), "
+                       f"μs = {plate.static_coefficient:g}, "
+                       f"μk = {plate.friction_coefficient:g}")
+        else:
+            fig = pc.plot_friction_coefficient()
+            caption = ("Friction coefficient against slip speed (Fig. 4.33), "
+                       "illustrative μs = 0.4, μk = 0.25")
+        sec.figure(fig, caption)
     return sec

@@ -25,6 +25,17 @@ def fmt(x, digits: int = 4) -> str:
     return str(x)
 
 
+def _as_written(x) -> str:
+    """An input value as in its file: ``true``, ``3981.5``, ``0.0007922``, text."""
+    if isinstance(x, bool):
+        return "true" if x else "false"
+    if isinstance(x, float):
+        return fmt(x, 10)
+    if isinstance(x, dict):
+        return ", ".join(f"{k} = {_as_written(v)}" for k, v in x.items())
+    return str(x)
+
+
 @dataclass
 class Section:
     """One section of the report: a title and a list of HTML blocks."""
@@ -51,10 +62,15 @@ class Section:
         return self
 
     def inputs(self, file_dict: dict) -> Section:
-        """Append one key/value table per table of an input file (keys carry units)."""
+        """Append one key/value table per table of an input file (keys carry units).
+
+        Values are shown as the file gives them (up to 10 significant figures,
+        ``true``/``false`` as in TOML), not rounded like computed results.
+        """
         for table, values in file_dict.items():
             rows = [
-                (k, ", ".join(fmt(x) for x in v) if isinstance(v, list) else fmt(v))
+                (k, ", ".join(_as_written(x) for x in v) if isinstance(v, list)
+                 else _as_written(v))
                 for k, v in values.items()
             ]
             self.table(["key", "value"], rows, caption=f"[{table}]")

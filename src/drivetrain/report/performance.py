@@ -72,10 +72,15 @@ def performance_section(vehicle, engine, gearbox, road=None, **options) -> Secti
     sec = Section("Full-throttle performance (sec. 4.3.4)")
     shift = study.shift if isinstance(study.shift, str) else (
         f"{study.shift * 60 / (2 * np.pi):.0f} rpm")
+    if getattr(engine, "kind", "engine") == "motor":
+        start = ("Standing start at full torque: the motor drives from standstill "
+                 "(no launch clutch) in first gear, ")
+    else:
+        start = (f"Standing start at full throttle: the clutch slips with the engine "
+                 f"held at {study.launch_speed * 60 / (2 * np.pi):.0f} rpm until it "
+                 "locks in first gear, ")
     sec.text(
-        f"Standing start at full throttle: the clutch slips with the engine held at "
-        f"{study.launch_speed * 60 / (2 * np.pi):.0f} rpm until it locks in first "
-        f"gear, upshifts at {shift} with the torque interrupted for "
+        f"{start}upshifts at {shift} with the torque interrupted for "
         f"{study.shift_time:.2f} s (the vehicle coasts), tractive force capped by "
         f"the adhesion limit of the driven axle with load transfer (Eqs. 4.19–4.20) "
         f"and rotating inertias reflected to the wheels. The passing test follows "

@@ -239,6 +239,27 @@ class BatchPerformanceResult:
         }
 
 
+
+def _guarded(function, engine, *args, **kwargs):
+    """Call a batch-engine `function`; on the closed-form broadcast failure, retry.
+
+    The closed-form integrals of :mod:`drivetrain.performance` fail with a
+    numpy broadcast ``ValueError`` when the engine and adhesion branches of the
+    net force cross in fewer than half of the gears (issue 11: a linear torque
+    curve, steep slopes). A breakpoint at the middle of the speed range sends
+    the same run down the quadrature path, which handles every case; runs that
+    do not fail are unchanged.
+    """
+    try:
+        return function(*args, **kwargs)
+    except ValueError as exc:
+        if "broadcast" not in str(exc):
+            raise
+    w_mid = 0.5 * (float(engine.idle_speed) + float(engine.max_speed))
+    breaks = np.asarray(kwargs.get("torque_breakpoints", ()), dtype=float).ravel()
+    kwargs["torque_breakpoints"] = np.unique(np.append(breaks, w_mid))
+    return function(*args, **kwargs)
+
 class PerformanceStudy:
     """Full-throttle acceleration, passing, top speed and gradeability.
 
@@ -450,14 +471,16 @@ class PerformanceStudy:
         """Run all tests; results in :attr:`results`. Returns self."""
         n = self.gearbox.overall_ratios
         kw = self._kwargs()
-        m = perf.acceleration_performance(
+        m = _guarded(
+            perf.acceleration_performance, self.engine,
             n, **kw, torque_breakpoints=self._breakpoints(),
             shift_speed=self.shift, shift_time=self.shift_time,
             launch_speed=None if self.launch_model else self.launch_speed,
             launch=self._launch(), target_speed=self.target_speed,
             target_distance=self.target_distance, passing_speeds=self.passing_speeds,
             quadrature_order=self.quadrature_order)
-        per_gear_pass = perf.passing_times_per_gear(
+        per_gear_pass = _guarded(
+            perf.passing_times_per_gear, self.engine,
             n, **kw, torque_breakpoints=self._breakpoints(),
             passing_speeds=self.passing_speeds,
             quadrature_order=self.quadrature_order)[0]
@@ -569,7 +592,8 @@ class PerformanceStudy:
         parts = []
         total = n.shape[0]
         for start in range(0, total, chunk_size):
-            m = perf.acceleration_performance(
+            m = _guarded(
+                perf.acceleration_performance, engine,
                 n[start:start + chunk_size], **kw,
                 torque_breakpoints=probe._breakpoints(), shift_speed=probe.shift,
                 shift_time=probe.shift_time, launch_speed=probe.launch_speed,

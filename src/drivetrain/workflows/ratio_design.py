@@ -30,6 +30,8 @@ SPACINGS = (
 TOP_GEAR_RULES = ("max_speed", "target_speed", "engine_speed")
 TOP_GEAR_METHODS = ("power", "iterative")
 DESIGN_SLOPES = (0.0, 0.05, 0.10, 0.20, 0.30)  # grades [-] drawn in traction diagrams
+#: Largest first-gear gearbox ratio a design may need (truck crawler gears ~15). [-]
+MAX_GEARBOX_RATIO = 25.0
 
 
 def _spacing(
@@ -454,6 +456,14 @@ class GearRatioDesign:
             if self.final_drive_ratio is not None
             else overall[-1] / self.top_gearbox_ratio
         )
+        if not overall[0] / nf <= MAX_GEARBOX_RATIO:
+            raise InfeasibleDesignError(
+                f"the lowest gear needs a gearbox ratio of {overall[0] / nf:.4g} "
+                f"(overall {overall[0]:.4g} with final drive {nf:.4g}), above the "
+                f"{MAX_GEARBOX_RATIO:g} a stepped gearbox gives: the engine torque "
+                f"({e.max_torque:.4g} N·m) is too small for this vehicle, or the final "
+                "drive too small"
+            )
         w_max = e.max_speed
         v_at_max = np.asarray(road_loads.vehicle_speed(w_max, overall, r))
         v_top_gears = np.asarray(
@@ -462,6 +472,14 @@ class GearRatioDesign:
             )
         )
         v_top = float(v_top_gears[-1])
+        if not v_top > 0:
+            raise InfeasibleDesignError(
+                f"the top gear (overall ratio {overall[-1]:.3f}) cannot hold any road "
+                f"speed: its full-load tractive force stays below the road load at "
+                f"every engine speed from {max(e.idle_speed, 1e-3) / RPM:.0f} to "
+                f"{w_max / RPM:.0f} rpm (overdrive {self.overdrive:g}); lower the "
+                "overdrive or give a torque curve with more power at low speed"
+            )
         w_top = float(road_loads.engine_speed(v_top, overall[-1], r))
         grade_f = ratios.gradeability_friction_limited(
             self.road.adhesion_coefficient,
