@@ -14,7 +14,10 @@ from pathlib import Path
 from pydantic import BaseModel, ConfigDict, ValidationError
 
 from drivetrain.exceptions import InputFileError, ParameterError
-from drivetrain.io._limits import check_model
+from drivetrain.io._limits import LIMITS, check_model
+
+#: pydantic error types of a number outside a Field bound.
+_RANGE_ERRORS = ("greater_than", "greater_than_equal", "less_than", "less_than_equal")
 
 
 class Schema(BaseModel):
@@ -106,6 +109,9 @@ def validate(schema: type[Schema], data: dict, source: str = "<input>"):
                 f"{source}: {field} is not a known key (check spelling and units)"
             ) from None
         value = err.get("input")
+        limit = LIMITS.get(".".join(p for p in err["loc"] if isinstance(p, str)))
+        if limit is not None and err["type"] in _RANGE_ERRORS:
+            msg = limit.rule()  # the documented range, in the key's units
         if isinstance(value, dict) or err["type"] == "value_error":
             # a rule across keys: name the table, not its whole content
             raise InputFileError(f"{source}: {field}: {msg}") from None

@@ -373,11 +373,13 @@ def check_launch_result(result, src):
     top = LIMITS["engine.max_speed_rpm"].high
     w = np.asarray(result.engine_speed, dtype=float)
     if w.size and not (np.all(np.isfinite(w)) and np.max(np.abs(w)) / RPM <= top):
-        peak = float(np.nanmax(np.abs(w))) / RPM
+        i = int(np.argmax(~np.isfinite(w) | (np.abs(w) / RPM > top)))
+        t = float(np.asarray(result.time)[i])
         raise InfeasibleDesignError(
-            f"{src}: the engine speed runs away to {peak:.3g} rpm during the slip "
-            f"(above {top:g} rpm): the clutch capacity cannot hold the engine torque; "
-            "raise clutch.max_torque_Nm or lower the engine torque")
+            f"{src}: the engine speed passes {top:g} rpm at t = {t:.3g} s: the engine "
+            "torque has no speed limit here (a constant launch.engine_torque_Nm, or a "
+            "clutch that cannot hold it); shorten launch.end_time_s or raise "
+            "clutch.max_torque_Nm")
     dt = result.temperature_rise
     if dt is not None and not dt <= LINING_TEMPERATURE_RISE:
         warnings.warn(

@@ -339,7 +339,8 @@ def limits_markdown() -> str:
     """The table of :data:`LIMITS` and :data:`RESOURCE_LIMITS` as Markdown."""
     lines = ["| key | admissible | typical | note |", "| --- | --- | --- | --- |"]
     for key, lim in LIMITS.items():
-        typ = "" if lim.typical is None else f"{_num(lim.typical[0])}–{_num(lim.typical[1])}"
+        typ = "" if lim.typical is None else (
+            f"{_num(lim.typical[0])}–{_num(lim.typical[1])} {lim.unit}".strip())
         rule = lim.rule().removeprefix("must be ")
         if lim.low == -_INF and lim.high == _INF:
             rule = "finite"
