@@ -537,3 +537,62 @@ def test_readme_vehicle_sample_is_a_valid_design_file():
     sample = text.split("```toml\n")[1].split("\n```")[0]
     inputs = load_design_text(sample, "README.md")
     assert inputs.vehicle.mass == 1200
+
+
+# -- found by the fuzz suite -------------------------------------------------------------
+def test_power_per_kilogram_is_limited(tmp_path, capsys):
+    path = mutate(tmp_path, "vehicle_rwd_sedan.toml",
+                  {("engine", "torque_table_Nm"): [20000.0] * 8})
+    code, out, err = run(["simulate", "accel", path], capsys)
+    assert_input_error(code, out, err, path, "engine.torque_table_Nm",
+                       "kW per kg of vehicle: must be at most 2 kW/kg")
+
+
+def test_gearbox_table_with_road_speeds_of_no_road_vehicle(tmp_path, capsys):
+    path = mutate(tmp_path, "vehicle_fwd_example_4_3.toml", {
+        ("gearbox", "gear_ratios"): [0.5, 0.3], ("gearbox", "final_drive_ratio"): 0.5})
+    code, out, err = run(["simulate", "accel", path], capsys)
+    assert_input_error(code, out, err, path, "gearbox.gear_ratios[0] = 0.5",
+                       "km/h at idle in first gear")
+
+
+def test_progression_factor_above_one_is_refused(tmp_path, capsys):
+    path = mutate(tmp_path, "vehicle_rwd_sedan.toml",
+                  {("design", "progression_factor"): 1.2})
+    code, out, err = run(["design", path, "--no-report"], capsys)
+    assert_input_error(code, out, err, path, "design.progression_factor = 1.2",
+                       "(0.5, 1]")
+
+
+def test_spacing_that_does_not_decrease_is_infeasible():
+    from drivetrain.components.defaults import default_engine, default_vehicle
+    from drivetrain.workflows.ratio_design import GearRatioDesign
+
+    d = GearRatioDesign(default_vehicle("rwd"), default_engine(), number_of_gears=6,
+                        spacing="progressive", progression_factor=1.2)
+    with pytest.raises(InfeasibleDesignError, match="do not decrease"):
+        d.run()
+
+
+@pytest.mark.parametrize("text, part", [
+    ("[vehicle]\nmass_kg = " + "[" * 5000 + "]" * 5000 + "\n", "nested too deeply"),
+    ("a" * (9 * 2**20), "larger than the 8 MiB"),
+])
+def test_pathological_files(tmp_path, capsys, text, part):
+    path = tmp_path / "car.toml"
+    path.write_text(text)
+    code, out, err = run(["design", path, "--no-report"], capsys)
+    assert_input_error(code, out, err, path, part)
+
+
+def test_shaft_member_typo(tmp_path, capsys):
+    path = _train(tmp_path, lambda t: t["shafts"][0].__setitem__(2, "outptu"))
+    code, out, err = run(["planetary", path], capsys)
+    assert_input_error(code, out, err, path, "train.shafts[0][2] = 'outptu'",
+                       "output_member ('output')")
+
+
+def test_line_break_in_a_name_keeps_the_error_on_one_line(tmp_path, capsys):
+    path = _train(tmp_path, lambda t: t["sets"][0].update(name="a\nb", ring_teeth=30))
+    code, out, err = run(["planetary", path], capsys)
+    assert_input_error(code, out, err, path, "set a\\nb")

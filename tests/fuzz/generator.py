@@ -81,7 +81,7 @@ NON_EMPTY = {
     "efficiencies", "gear_inertias_kg_m2",
 }
 #: Keys whose values are names of other things in the file (a typo is an error).
-REFERENCES = {"members", "engaged", "input_member", "output_member", "fixed"}
+REFERENCES = {"members", "engaged", "input_member", "output_member", "fixed", "shafts"}
 
 #: kind → (table, key, value) additions that conflict with, or are ignored by,
 #: what the example files already say.
@@ -545,6 +545,7 @@ def make_case(seed: int, index: int, report_every: int = 4) -> Case:
     import tomllib
 
     data = tomllib.loads(original.decode("utf-8"))
+    pristine = copy.deepcopy(data)
     mutations, labels, keys, paths = [], [], [], []
     n_ops = rng.choice([1, 1, 1, 1, 2, 2, 3])
     for _ in range(n_ops):
@@ -566,6 +567,12 @@ def make_case(seed: int, index: int, report_every: int = 4) -> Case:
                 keys += k
                 paths.append(op_path)
                 break
+    for j, p in enumerate(paths):  # edits that end where they started change nothing
+        try:
+            if _get(data, p) == _get(pristine, p):
+                labels[j] = "any"
+        except (KeyError, IndexError, TypeError):
+            pass
     content = _dumps(data)
     if rng.random() < 0.12:
         got = None

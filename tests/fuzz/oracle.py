@@ -145,7 +145,7 @@ def classify(case, out) -> list[tuple[str, str]]:
             problems.append(("bad-message", f"file not named: {msg[:200]}"))
         if len(msg) > 400:
             problems.append(("bad-message", f"{len(msg)} characters: {msg[:120]}…"))
-        if case.expect == "invalid" and case.keys and not any(
+        if case.expect == "invalid" and len(case.mutations) == 1 and case.keys and not any(
             k in msg for k in case.keys
         ) and not _raw_mutation(case):
             problems.append(("message-without-key",

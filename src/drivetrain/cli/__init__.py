@@ -46,11 +46,15 @@ def cli(ctx, resource_factor):
     ctx.with_resource(scaled(resource_factor))
 
 
+def _one_line(message) -> str:
+    """A message on one line: line breaks in names shown as ``\\n``."""
+    return str(message).replace("\r", "\\r").replace("\n", "\\n")
+
+
 def _show_warning(message, category, filename, lineno, file=None, line=None):
     """Range and design warnings as one line on stderr; others as Python shows them."""
     if issubclass(category, RangeWarning):
-        text = " ".join(str(message).split())
-        click.echo(f"warning: {text}", err=True)
+        click.echo(f"warning: {_one_line(message)}", err=True)
     else:
         _python_showwarning(message, category, filename, lineno, file, line)
 
@@ -74,12 +78,12 @@ def _main(argv):
         sys.exit(1)
     except click.ClickException as exc:
         # one line, like every other input error (``--help`` shows the usage)
-        click.echo(f"error: {exc.format_message()}", err=True)
+        click.echo(f"error: {_one_line(exc.format_message())}", err=True)
         sys.exit(2)
     except DrivetrainError as exc:
-        click.echo(f"error: {exc}", err=True)
+        click.echo(f"error: {_one_line(exc)}", err=True)
         sys.exit(2)
     except OSError as exc:
-        click.echo(f"error: {exc}", err=True)
+        click.echo(f"error: {_one_line(exc)}", err=True)
         sys.exit(2)
     sys.exit(0)

@@ -37,8 +37,12 @@ def run_design(path=None):
     source = (
         "built-in default vehicle (Example 4.3.1/4.3.3)" if path is None else str(path)
     )
+    from drivetrain.io._checks import check_top_speed
+
     with naming(source):
         design = design_from_inputs(inputs, source).run()
+        check_top_speed(max(design.results.top_speed, design.results.max_top_speed),
+                        source)
         study = adhesion_study(inputs.vehicle, inputs.engine.max_torque)
         need = gearbox_need(
             inputs.vehicle,

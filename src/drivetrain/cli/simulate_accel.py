@@ -156,9 +156,12 @@ def command(vehicle_file, as_json, shift, shift_time, launch_rpm, report_path, s
         with naming(source):
             _sweep(inputs, gearbox, sweep, seed, options, as_json)
         return
+    from drivetrain.io._checks import check_top_speed
+
     with naming(source):
         study = PerformanceStudy(inputs.vehicle, inputs.engine, gearbox, inputs.road,
                                  **options).run()
+        check_top_speed(study.results.top_speed, source)
     result = study.results
     html = None
     if report_path:

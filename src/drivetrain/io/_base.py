@@ -27,15 +27,24 @@ class Schema(BaseModel):
                               allow_inf_nan=False)
 
 
+#: Largest input file read. [bytes]
+MAX_FILE_BYTES = 8 * 2**20
+
+
 def load_file(path) -> dict:
     """Parse a TOML (or ``.json``) file into a dict; syntax errors give the line."""
     path = Path(path)
     try:
-        raw = path.read_bytes()
+        with open(path, "rb") as fh:
+            raw = fh.read(MAX_FILE_BYTES + 1)
     except FileNotFoundError:
         raise InputFileError(f"{path}: file not found") from None
     except OSError as exc:
         raise InputFileError(f"{path}: cannot read ({exc.strerror})") from None
+    if len(raw) > MAX_FILE_BYTES:
+        raise InputFileError(
+            f"{path}: larger than the {MAX_FILE_BYTES // 2**20} MiB an input file may "
+            "have")
     text = decode_utf8(raw, str(path))
     return loads(text, source=str(path), json_format=path.suffix.lower() == ".json")
 
@@ -69,6 +78,8 @@ def loads(text: str, source: str = "<input>", json_format: bool = False) -> dict
         if json_format:
             return json.loads(text)
         return tomllib.loads(text)
+    except RecursionError:
+        raise InputFileError(f"{source}: arrays or tables nested too deeply") from None
     except tomllib.TOMLDecodeError as exc:
         raise InputFileError(f"{source}: malformed TOML: {exc}") from None
     except json.JSONDecodeError as exc:
@@ -102,6 +113,10 @@ def validate(schema: type[Schema], data: dict, source: str = "<input>"):
         err = errors[0]
         field = _loc(err["loc"]) or "<root>"
         msg = err["msg"].removeprefix("Value error, ")
+        if not err["loc"] and err["type"] in ("dict_type", "model_type"):
+            raise InputFileError(
+                f"{source}: the top level must be a table, got "
+                f"{type(err.get('input')).__name__}") from None
         if err["type"] == "missing":
             raise InputFileError(f"{source}: {field} is missing (required)") from None
         if err["type"] == "extra_forbidden":

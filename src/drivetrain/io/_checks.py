@@ -129,7 +129,8 @@ def check_engine(s, src, table="engine"):
                        "needs at least 2 points")
         if len(speeds) != len(torques):
             raise _bad(src, f"{table}.torque_table_Nm", torques,
-                       f"needs one torque per speed ({len(speeds)}), got {len(torques)}")
+                       f"needs one torque per speed of torque_table_speed_rpm "
+                       f"({len(speeds)}), got {len(torques)}")
         for i in range(1, len(speeds)):
             if not speeds[i] > speeds[i - 1]:
                 raise _bad(src, f"{table}.torque_table_speed_rpm[{i}]", speeds[i],
@@ -163,6 +164,62 @@ def check_engine_curve(engine, s, src, table="engine"):
                    f"the full-throttle torque peaks at {t_max:.4g} N·m: must be in "
                    f"[{MIN_PEAK_TORQUE:g}, {lim.high:g}] N·m (polynomial in rpm, "
                    "highest power first)")
+
+
+#: Largest full-load power per kilogram of vehicle (a top-fuel dragster ~7,
+#: a hypercar ~1). [W/kg]
+MAX_SPECIFIC_POWER = 2000.0
+#: Highest top speed a result may show (beyond any road tyre rating). [m/s]
+MAX_TOP_SPEED = 500 / 3.6
+
+
+def check_specific_power(vehicle, source, s, src):
+    """The torque source's maximum power per kg of vehicle, at most 2 kW/kg."""
+    p = float(source.max_power)
+    if not p / vehicle.mass <= MAX_SPECIFIC_POWER:
+        table = "engine" if getattr(source, "kind", "engine") == "engine" else "motor"
+        key = ("max_torque_Nm" if table == "motor" else
+               "torque_polynomial_rpm" if s.torque_polynomial_rpm is not None
+               else "torque_table_Nm")
+        raise _bad(src, f"{table}.{key}", getattr(s, key),
+                   f"gives a maximum power of {p / 1e3:.4g} kW, "
+                   f"{p / vehicle.mass / 1e3:.3g} kW per kg of vehicle: must be at most "
+                   f"{MAX_SPECIFIC_POWER / 1e3:g} kW/kg")
+
+
+#: Highest road speed in first gear at idle, and in top gear at the maximum
+#: engine speed, of a plausible [gearbox] table. [km/h]
+MAX_IDLE_SPEED_FIRST_GEAR = 50.0
+MAX_SPEED_TOP_GEAR = 600.0
+
+
+def check_gearing(vehicle, source, gearbox, src):
+    """A [gearbox] table whose road speeds are those of a road vehicle."""
+    n = gearbox.overall_ratios
+    r = vehicle.wheel_radius
+    v_idle = float(source.idle_speed) * r / n[0] * 3.6
+    v_top = float(source.max_speed) * r / n[-1] * 3.6
+    if v_idle > MAX_IDLE_SPEED_FIRST_GEAR:
+        raise _bad(src, "gearbox.gear_ratios[0]", gearbox.gear_ratios[0],
+                   f"with final_drive_ratio {gearbox.final_drive_ratio!r} the vehicle "
+                   f"runs at {v_idle:.4g} km/h at idle in first gear: must be at most "
+                   f"{MAX_IDLE_SPEED_FIRST_GEAR:g} km/h (a larger ratio)")
+    if v_top > MAX_SPEED_TOP_GEAR:
+        raise _bad(src, f"gearbox.gear_ratios[{len(n) - 1}]", gearbox.gear_ratios[-1],
+                   f"with final_drive_ratio {gearbox.final_drive_ratio!r} the vehicle "
+                   f"runs at {v_top:.4g} km/h at the maximum engine speed in top gear: "
+                   f"must be at most {MAX_SPEED_TOP_GEAR:g} km/h (a larger ratio)")
+
+
+def check_top_speed(top_speed, src):
+    """A computed top speed [m/s] within what road tyres allow (500 km/h)."""
+    from drivetrain.exceptions import InfeasibleDesignError
+
+    if not top_speed <= MAX_TOP_SPEED:
+        raise InfeasibleDesignError(
+            f"{src}: the top speed comes out at {top_speed * 3.6:.4g} km/h, beyond "
+            f"the {MAX_TOP_SPEED * 3.6:.0f} km/h of any road tyre: check the power, "
+            "the drag and the gear ratios")
 
 
 def check_motor(s, src, table="motor"):
@@ -465,9 +522,19 @@ def check_train(t, src):
     members = set()
     for st in t.sets:
         members |= {st.sun, st.ring, st.carrier}
-    for grp in t.shafts:
-        members |= set(grp)
+    ends = members | {t.input_member, t.output_member}
+    for i, grp in enumerate(t.shafts):
+        if len(set(grp)) != len(grp):
+            raise _bad(src, f"train.shafts[{i}]", grp, "names a member twice")
+        for j, name in enumerate(grp):
+            if name not in ends:
+                raise _bad(src, f"train.shafts[{i}][{j}]", name,
+                           f"is not a set member, input_member ({t.input_member!r}) "
+                           f"or output_member ({t.output_member!r}); set members: "
+                           f"{_names(members)}")
     connected = set(members)
+    for grp in t.shafts:
+        connected |= set(grp)
     for e in t.elements:
         connected |= set(e.members)
     for key in ("input_member", "output_member"):
@@ -475,7 +542,9 @@ def check_train(t, src):
         if name not in connected:
             raise _bad(src, f"train.{key}", name,
                        f"is not joined to the train; members: {_names(members)}")
-    members |= {t.input_member, t.output_member}
+    members = ends
+    if len(set(t.fixed)) != len(t.fixed):
+        raise _bad(src, "train.fixed", t.fixed, "names a member twice")
     for i, name in enumerate(t.fixed):
         if name not in members:
             raise _bad(src, f"train.fixed[{i}]", name,

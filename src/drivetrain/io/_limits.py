@@ -145,7 +145,7 @@ LIMITS: dict[str, Limit] = {
     "road.adhesion_coefficient": _r(0.05, 2.0, typical=(0.1, 1.2)),
     # [design]
     "design.number_of_gears": _r(2, 20, note="a resource limit too"),
-    "design.progression_factor": _r(0.5, 1.2, lo_open=True, typical=(0.8, 1.0),
+    "design.progression_factor": _r(0.5, 1.0, lo_open=True, typical=(0.8, 1.0),
                                     note="Eq. (4.58): practical 0.8–1.0"),
     "design.two_level_speed_ratio": _r(0.5, 2.0, typical=(0.9, 1.3)),
     "design.relative_low_speeds": _r(0.1, 10, lo_open=True),

@@ -47,6 +47,8 @@ from drivetrain.io._base import Schema, build, load_file, loads, validate
 from drivetrain.io._checks import (
     check_design_file,
     check_engine_curve,
+    check_gearing,
+    check_specific_power,
     check_traction,
     relevant_design_options,
 )
@@ -380,12 +382,16 @@ def inputs_from_dict(data: dict, source: str = "<input>") -> DesignInputs:
         check_engine_curve(power, s.engine, src)
     vehicle = _vehicle(s.vehicle, src)
     check_traction(vehicle, s.road, src)
+    check_specific_power(vehicle, power, s.engine or s.motor, src)
+    gearbox = None if s.gearbox is None else _gearbox(s.gearbox, src)
+    if gearbox is not None:
+        check_gearing(vehicle, power, gearbox, src)
     return DesignInputs(
         vehicle=vehicle,
         engine=power,
         road=_road(s.road, src),
         design=_design_options(s.design),
-        gearbox=None if s.gearbox is None else _gearbox(s.gearbox, src),
+        gearbox=gearbox,
     )
 
 

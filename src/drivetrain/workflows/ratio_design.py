@@ -451,6 +451,14 @@ class GearRatioDesign:
                 self.locus_slope,
             )
         overall = np.asarray(overall, dtype=float)
+        if not (np.all(np.isfinite(overall)) and np.all(np.diff(overall) < 0)):
+            i = int(np.argmax(~(np.diff(overall) < 0))) if overall.size > 1 else 0
+            j = min(i + 1, overall.size - 1)
+            raise InfeasibleDesignError(
+                f"the {self.spacing} spacing gives overall ratios that do not "
+                f"decrease from gear to gear (gear {j + 1}: {overall[j]:.4g} after "
+                f"{overall[i]:.4g}); change its parameter or the number of gears"
+            )
         nf = (
             self.final_drive_ratio
             if self.final_drive_ratio is not None
