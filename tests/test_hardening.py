@@ -596,3 +596,30 @@ def test_line_break_in_a_name_keeps_the_error_on_one_line(tmp_path, capsys):
     path = _train(tmp_path, lambda t: t["sets"][0].update(name="a\nb", ring_teeth=30))
     code, out, err = run(["planetary", path], capsys)
     assert_input_error(code, out, err, path, "set a\\nb")
+
+
+def test_readme_lists_every_option():
+    import click
+
+    from drivetrain.cli import cli
+
+    readme = (ROOT / "README.md").read_text()
+    ctx = click.Context(cli)
+    missing = []
+
+    def walk(group, path):
+        for name in group.list_commands(ctx):
+            cmd = group.get_command(ctx, name)
+            if isinstance(cmd, click.Group):
+                walk(cmd, f"{path} {name}")
+                continue
+            for p in cmd.params:
+                if isinstance(p, click.Option) and not any(
+                        re.search(rf"{re.escape(o)}\b", readme) for o in p.opts):
+                    missing.append(f"{path} {name} {p.opts[0]}")
+
+    walk(cli, "drivetrain")
+    for p in cli.params:
+        if isinstance(p, click.Option) and not any(o in readme for o in p.opts):
+            missing.append(f"drivetrain {p.opts[0]}")
+    assert missing == []
