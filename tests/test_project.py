@@ -94,9 +94,8 @@ overdrive = -0.1
 
 
 def test_bad_design_option_names_the_file_key():
-    inputs = load_design_text(CAR, "car.toml")
     with pytest.raises(InputFileError, match=r"^car.toml: design.overdrive = -0.1: "):
-        project_from_inputs(inputs, "car.toml")
+        project_from_inputs(load_design_text(CAR, "car.toml"), "car.toml")
 
 
 def test_cli_design_spacing_option(capsys, tmp_path):

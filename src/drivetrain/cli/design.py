@@ -4,7 +4,13 @@ from __future__ import annotations
 
 import click
 
-from drivetrain.cli._common import dumps, print_table, write_atomic
+from drivetrain.cli._common import (
+    check_output_path,
+    dumps,
+    naming,
+    print_table,
+    write_atomic,
+)
 from drivetrain.exceptions import InfeasibleDesignError
 from drivetrain.progression import SPACINGS
 
@@ -29,11 +35,17 @@ def run_design(path=None, full=True, spacing=None):
     source = (
         "built-in default vehicle (Example 4.3.1/4.3.3)" if path is None else str(path)
     )
+    from drivetrain.schemas._checks import check_top_speed
+
     project = project_from_inputs(inputs, source, full=full)
-    try:
-        return inputs, project.run().results
-    except InfeasibleDesignError as exc:
-        raise InfeasibleDesignError(f"{source}: {exc}") from None
+    with naming(source):
+        try:
+            result = project.run().results
+        except InfeasibleDesignError as exc:
+            raise InfeasibleDesignError(f"{source}: {exc}") from None
+        design = result.ratio_design
+        check_top_speed(max(design.top_speed, design.max_top_speed), source)
+    return inputs, result
 
 
 def _summary(result):
@@ -78,7 +90,7 @@ def _summary(result):
     default=DEFAULT_REPORT,
     show_default=True,
     type=click.Path(dir_okay=False),
-    help="HTML report to write.",
+    help="HTML report to write (with --json: only when given).",
 )
 @click.option(
     "--json",
@@ -102,8 +114,14 @@ def command(vehicle_file, output, as_json, no_report, save_inputs, spacing):
     """Design the gear ratios of VEHICLE_FILE (default: the chapter's car)."""
     from drivetrain.report.design import design_report
 
+    if as_json and click.get_current_context().get_parameter_source("output") is \
+            click.core.ParameterSource.DEFAULT:
+        no_report = True  # --json writes a report only when -o asks for one
+    check_output_path(None if no_report else output)
+    check_output_path(save_inputs, "--save-inputs")
     inputs, project = run_design(vehicle_file, full=not no_report, spacing=spacing)
-    html = None if no_report else design_report(project)
+    with naming(project.source):
+        html = None if no_report else design_report(project)
     # everything is computed before anything is written
     if save_inputs:
         from drivetrain.io.vehicle import dumps_toml

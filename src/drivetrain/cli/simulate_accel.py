@@ -13,7 +13,13 @@ from __future__ import annotations
 
 import click
 
-from drivetrain.cli._common import dumps, print_table, write_atomic
+from drivetrain.cli._common import (
+    check_output_path,
+    dumps,
+    naming,
+    print_table,
+    write_atomic,
+)
 
 DEFAULT_SOURCE = "built-in default vehicle (Example 4.3.1/4.3.3)"
 
@@ -28,9 +34,11 @@ def load_inputs(path=None):
     from drivetrain.workflows.project import gearbox_or_design
 
     inputs = default_inputs() if path is None else load_design(path)
-    gearbox = gearbox_or_design(inputs.vehicle, inputs.engine, inputs.road,
-                                inputs.gearbox, inputs.design)
-    return inputs, gearbox, DEFAULT_SOURCE if path is None else str(path)
+    source = DEFAULT_SOURCE if path is None else str(path)
+    with naming(source):
+        gearbox = gearbox_or_design(inputs.vehicle, inputs.engine, inputs.road,
+                                    inputs.gearbox, inputs.design)
+    return inputs, gearbox, source
 
 
 def _shift(text):
@@ -42,22 +50,52 @@ def _shift(text):
     if text in SHIFT_RULES:
         return text
     try:
-        return float(text) * RPM
+        rpm = float(text)
     except ValueError:
+        rpm = None
+    if rpm is None or not 0 < rpm <= 30_000:
         raise ParameterError(
             f"--shift must be one of {', '.join(SHIFT_RULES.names())} or an engine "
-            f"speed in rpm, got {text!r}") from None
+            f"speed in (0, 30000] rpm, got {text!r}")
+    return rpm * RPM
+
+
+def _check_options(engine, shift_time, launch_rpm):
+    """--shift-time within [0, 10] s, --launch-rpm within the engine's speeds (rpm)."""
+    import math
+
+    from drivetrain.exceptions import ParameterError
+    from drivetrain.units import RPM
+
+    if not 0 <= shift_time <= 10:
+        raise ParameterError(f"--shift-time must be in [0, 10] s, got {shift_time!r}")
+    if launch_rpm is not None:
+        if not engine.idle_speed > 0:
+            raise ParameterError(
+                "--launch-rpm needs an engine with a launch clutch; an electric motor "
+                "starts in gear from standstill")
+        lo, hi = engine.idle_speed / RPM, engine.max_speed / RPM
+        if not (math.isfinite(launch_rpm) and lo <= launch_rpm <= hi):
+            raise ParameterError(
+                f"--launch-rpm must lie between idle and the maximum engine speed, "
+                f"{lo:.0f}–{hi:.0f} rpm, got {launch_rpm!r}")
 
 
 def _sweep(inputs, powertrain, n, seed, as_json):
     from rich.progress import Progress
 
     from drivetrain.exceptions import ParameterError
+    from drivetrain.schemas._limits import resource_limit
     from drivetrain.units import KPH
     from drivetrain.workflows.project import performance_sweep
 
     if n < 1:
         raise ParameterError(f"--sweep must be >= 1, got {n}")
+    limit = resource_limit("sweep_designs")
+    if n > limit:
+        raise ParameterError(
+            f"--sweep {n} designs is above the limit {limit:,.0f} (raise it with "
+            "drivetrain --resource-factor)")
     with Progress(transient=True) as bar:
         task = bar.add_task(f"{n} designs", total=n)
         sweep = performance_sweep(
@@ -90,8 +128,9 @@ def _sweep(inputs, powertrain, n, seed, as_json):
 @click.option("--launch-rpm", default=None, type=float,
               help="Engine speed held while the clutch slips [rpm] "
                    "(default: maximum-torque speed).")
-@click.option("--report", "report_path", default=None, type=click.Path(dir_okay=False),
-              help="Also write an HTML report with the plots.")
+@click.option("-o", "--output", "--report", "report_path", default=None,
+              type=click.Path(dir_okay=False),
+              help="Also write an HTML report with the plots (--report: old name).")
 @click.option("--sweep", default=None, type=int,
               help="Evaluate this many random ratio sets around the gearbox.")
 @click.option("--seed", default=0, show_default=True, type=int,
@@ -103,23 +142,32 @@ def command(vehicle_file, as_json, shift, shift_time, launch_rpm, report_path, s
     from drivetrain.units import RPM
     from drivetrain.workflows.project import performance_run
 
+    check_output_path(report_path)
     inputs, gearbox, source = load_inputs(vehicle_file)
-    powertrain = Powertrain(
-        inputs.engine, gearbox,
-        coupling=None if launch_rpm is None else SlippingClutch(launch_rpm * RPM),
-        shift=ShiftLogic(_shift(shift), shift_time))
+    _check_options(inputs.engine, shift_time, launch_rpm)
+    with naming(source):
+        powertrain = Powertrain(
+            inputs.engine, gearbox,
+            coupling=None if launch_rpm is None else SlippingClutch(launch_rpm * RPM),
+            shift=ShiftLogic(_shift(shift), shift_time))
     if sweep is not None:
-        _sweep(inputs, powertrain, sweep, seed, as_json)
+        with naming(source):
+            _sweep(inputs, powertrain, sweep, seed, as_json)
         return
-    run = performance_run(inputs.vehicle, powertrain, inputs.road)
+    from drivetrain.schemas._checks import check_top_speed
+
+    with naming(source):
+        run = performance_run(inputs.vehicle, powertrain, inputs.road)
+        check_top_speed(run.results.top_speed, source)
     result = run.results
     html = None
     if report_path:
         from drivetrain.report.html import render
         from drivetrain.report.performance import performance_section
 
-        html = render("drivetrain simulate accel", [performance_section(run)],
-                      subtitle=f"{inputs.vehicle.name or 'vehicle'} — {source}")
+        with naming(source):
+            html = render("drivetrain simulate accel", [performance_section(run)],
+                          subtitle=f"{inputs.vehicle.name or 'vehicle'} — {source}")
     if as_json:
         click.echo(dumps({"source": source, **result.to_dict()}))
     else:

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import click
 
-from drivetrain.cli._common import dumps, print_table, write_atomic
+from drivetrain.cli._common import check_output_path, dumps, print_table, write_atomic
 from drivetrain.exceptions import DrivetrainError
 
 DEFAULT_SOURCE = "built-in default scenario (Example 4.5.3, Table 4.11)"
@@ -22,10 +22,14 @@ def run_launch(path=None):
         inputs = launch_from_dict(default_launch_dict(), DEFAULT_SOURCE)
     else:
         inputs = load_launch(path)
+    from drivetrain.schemas._checks import check_launch_result
+
     try:
-        return inputs, inputs.study.run().results
+        result = inputs.study.run().results
     except DrivetrainError as exc:  # e.g. a slope the clutch cannot hold: name the file
         raise type(exc)(f"{inputs.source}: {exc}") from None
+    check_launch_result(result, inputs.source)
+    return inputs, result
 
 
 def build_report(inputs, result) -> str:
@@ -54,6 +58,7 @@ def command(launch_file, as_json, output, no_history):
     """Simulate a clutch launch from LAUNCH_FILE (default: Example 4.5.3)."""
     from drivetrain.report.engagement import summary_rows
 
+    check_output_path(output)
     inputs, result = run_launch(launch_file)
     html = build_report(inputs, result) if output else None
     if html is not None:

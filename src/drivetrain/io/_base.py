@@ -18,17 +18,49 @@ from drivetrain.schemas._base import Schema as Schema
 from drivetrain.schemas._base import build as build
 from drivetrain.schemas._base import validate as validate
 
+#: Largest input file read. [bytes]
+MAX_FILE_BYTES = 8 * 2**20
+
 
 def load_file(path) -> dict:
     """Parse a TOML (or ``.json``) file into a dict; syntax errors give the line."""
     path = Path(path)
     try:
-        text = path.read_text(encoding="utf-8")
+        with open(path, "rb") as fh:
+            raw = fh.read(MAX_FILE_BYTES + 1)
     except FileNotFoundError:
         raise InputFileError(f"{path}: file not found") from None
     except OSError as exc:
         raise InputFileError(f"{path}: cannot read ({exc.strerror})") from None
+    if len(raw) > MAX_FILE_BYTES:
+        raise InputFileError(
+            f"{path}: larger than the {MAX_FILE_BYTES // 2**20} MiB an input file may "
+            "have")
+    text = decode_utf8(raw, str(path))
     return loads(text, source=str(path), json_format=path.suffix.lower() == ".json")
+
+
+def decode_utf8(raw: bytes, source: str = "<input>") -> str:
+    """Decode a file's bytes as UTF-8 (a leading byte-order mark is dropped).
+
+    A byte that is not UTF-8 gives an InputFileError naming its offset and line.
+
+    >>> decode_utf8(b"a = 1")
+    'a = 1'
+    >>> decode_utf8(b"a = 1\\n\\xff", "f.toml")  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    drivetrain.exceptions.InputFileError: f.toml: not UTF-8 text: byte 0xff at offset 6 ...
+    """
+    try:
+        return raw.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        start = exc.start + (3 if raw.startswith(b"\xef\xbb\xbf") else 0)
+        line = raw.count(b"\n", 0, start) + 1
+        raise InputFileError(
+            f"{source}: not UTF-8 text: byte 0x{raw[start]:02x} at offset {start} "
+            f"(line {line}); save the file as UTF-8"
+        ) from None
 
 
 def loads(text: str, source: str = "<input>", json_format: bool = False) -> dict:
@@ -37,6 +69,8 @@ def loads(text: str, source: str = "<input>", json_format: bool = False) -> dict
         if json_format:
             return json.loads(text)
         return tomllib.loads(text)
+    except RecursionError:
+        raise InputFileError(f"{source}: arrays or tables nested too deeply") from None
     except tomllib.TOMLDecodeError as exc:
         raise InputFileError(f"{source}: malformed TOML: {exc}") from None
     except json.JSONDecodeError as exc:

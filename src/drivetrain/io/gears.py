@@ -29,6 +29,7 @@ and ``[[train.gears]]`` (gear, engaged, published_ratio). The train schema is
 from __future__ import annotations
 
 import math
+from pathlib import Path
 from typing import Literal
 
 import tomli_w
@@ -37,6 +38,8 @@ from pydantic import Field
 from drivetrain import library
 from drivetrain.components.gear_train import GearTrain
 from drivetrain.io._base import Schema, build, load_file, validate
+from drivetrain.schemas._checks import check_box
+from drivetrain.schemas._limits import resource_limit
 
 # the train schema lives in drivetrain.schemas.train (shared with drivetrain.library)
 from drivetrain.schemas.train import TrainFile as TrainFile
@@ -75,6 +78,7 @@ class BoxFile(Schema):
 def box_from_dict(data: dict, source: str = "<input>") -> ToothNumberDesign:
     """Build a :class:`ToothNumberDesign` from a parsed box file."""
     b = validate(BoxFile, data, source).box
+    check_box(b, source)
     modules = (tuple(m * MM for m in b.modules_mm) if b.modules_mm
                else MODULE_SERIES)
     return build(
@@ -89,6 +93,7 @@ def box_from_dict(data: dict, source: str = "<input>") -> ToothNumberDesign:
         max_ratio_error=b.max_ratio_error,
         addendum_coefficient=b.addendum_coefficient,
         prefer_hunting=b.prefer_hunting, max_candidates=b.max_candidates,
+        max_search_size=resource_limit("tooth_search_elements"),
     )
 
 
@@ -121,7 +126,7 @@ def box_to_dict(d: ToothNumberDesign) -> dict:
 def load_train(path_or_name) -> GearTrain:
     """Read a train TOML file, or return a library train by name."""
     text = str(path_or_name)
-    if not text.endswith((".toml", ".json")):
+    if not (text.lower().endswith((".toml", ".json")) or Path(text).is_file()):
         return library.train(text)
     return train_from_dict(load_file(path_or_name), text)
 

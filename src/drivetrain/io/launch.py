@@ -63,6 +63,11 @@ from drivetrain.components.launch import (
 )
 from drivetrain.exceptions import InputFileError
 from drivetrain.io._base import Schema, build, load_file, loads, validate
+from drivetrain.schemas._checks import (
+    LAUNCH_UNUSED_VEHICLE_KEYS,
+    check_engine_curve,
+    check_launch_file,
+)
 from drivetrain.schemas.clutch import (
     ActuationSchema,
     CushionSchema,
@@ -269,8 +274,11 @@ def launch_from_dict(data: dict, source: str = "<input>") -> LaunchInputs:
         raise InputFileError(f"{source}: the top level must be a table")
     s = validate(LaunchFileSchema, data, source)
     _check_tables(s, source)
+    check_launch_file(s, source)
     veh = _vehicle(s.vehicle, source)
     src, inertia_key = _source(s, source)
+    if s.engine is not None:
+        check_engine_curve(src, s.engine, source)
     gearbox = _gearbox(s.gearbox, source)
     powertrain = build(lambda: Powertrain(src, gearbox), source)
     release = _release(s, source)
@@ -287,7 +295,10 @@ def launch_from_dict(data: dict, source: str = "<input>") -> LaunchInputs:
         release=release, scenario=_scenario(la, source), road=_road(s.road, source),
         gear=la.gear, t_end=la.end_time_s, stall_speed=la.stall_speed_rpm * RPM,
         thermal_mass=la.thermal_mass_J_per_K, include_aero=la.include_aero)
-    return LaunchInputs(study=study, data=s.model_dump(exclude_none=True), source=source)
+    data = s.model_dump(exclude_none=True)
+    for key in LAUNCH_UNUSED_VEHICLE_KEYS:  # echo only what the launch uses
+        data["vehicle"].pop(key, None)
+    return LaunchInputs(study=study, data=data, source=source)
 
 
 def load_launch(path) -> LaunchInputs:

@@ -48,6 +48,7 @@ import tomli_w
 from drivetrain import library
 from drivetrain.components import ElectricMotor, Gearbox, Road, Vehicle
 from drivetrain.io._base import build, load_file, loads
+from drivetrain.schemas._checks import relevant_design_options
 from drivetrain.schemas.vehicle import DesignFileSchema as DesignFileSchema
 from drivetrain.schemas.vehicle import DesignInputs, inputs_from_dict
 from drivetrain.schemas.vehicle import DesignSchema as DesignSchema
@@ -197,7 +198,7 @@ def gearbox_to_dict(g: Gearbox) -> dict:
 def inputs_to_dict(inputs: DesignInputs) -> dict:
     """The whole design file as a dict (same keys as read)."""
     name, src = source_to_dict(inputs.engine)
-    design = dict(inputs.design)
+    design = relevant_design_options(inputs.design)
     ts = design.pop("target_top_speed", None)
     design["target_top_speed_kph"] = None if ts is None else _clean(ts / KPH)
     out = {

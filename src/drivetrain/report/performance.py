@@ -75,10 +75,15 @@ def performance_section(run) -> Section:
     shift = (rule if isinstance(rule, str) else
              f"{rule * 60 / (2 * np.pi):.0f} rpm" if isinstance(rule, float) else
              getattr(rule, "__name__", "a custom rule"))
+    if run.launch_speed == 0:
+        start = ("Standing start at full torque: the motor drives from standstill "
+                 "(no launch clutch) in first gear, ")
+    else:
+        start = (f"Standing start at full throttle: the clutch slips with the engine "
+                 f"held at {run.launch_speed * 60 / (2 * np.pi):.0f} rpm until it "
+                 "locks in first gear, ")
     sec.text(
-        f"Standing start at full throttle: the clutch slips with the engine held at "
-        f"{run.launch_speed * 60 / (2 * np.pi):.0f} rpm until it locks in first "
-        f"gear, upshifts at {shift} with the torque interrupted for "
+        f"{start}upshifts at {shift} with the torque interrupted for "
         f"{run.shift_time:.2f} s (the vehicle coasts), tractive force capped by "
         f"the adhesion limit of the driven axle with load transfer (Eqs. 4.19–4.20) "
         f"and rotating inertias reflected to the wheels. The passing test follows "

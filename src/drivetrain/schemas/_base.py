@@ -13,6 +13,10 @@ from __future__ import annotations
 from pydantic import BaseModel, ConfigDict, ValidationError
 
 from drivetrain.exceptions import InputFileError, ParameterError
+from drivetrain.schemas._limits import LIMITS, check_model
+
+#: pydantic error types of a number outside a Field bound.
+_RANGE_ERRORS = ("greater_than", "greater_than_equal", "less_than", "less_than_equal")
 
 
 class Schema(BaseModel):
@@ -23,20 +27,34 @@ class Schema(BaseModel):
 
 
 def _loc(loc) -> str:
-    return ".".join(str(p) for p in loc)
+    out = ""
+    for p in loc:
+        if isinstance(p, int):
+            out += f"[{p}]"
+        elif p not in ("function-after",):  # pydantic's validator step names
+            out += f".{p}" if out else str(p)
+    return out
 
 
 def validate(schema: type[Schema], data: dict, source: str = "<input>"):
-    """Validate `data` against `schema`; the first error becomes an InputFileError."""
+    """Validate `data` against `schema`; the first error becomes an InputFileError.
+
+    A valid file is then checked against the per-key ranges of
+    :data:`drivetrain.schemas._limits.LIMITS` (in the file's own units).
+    """
     try:
-        return schema.model_validate(data)
+        model = schema.model_validate(data)
     except ValidationError as exc:
         errors = exc.errors()
         # a misspelled key explains the "missing" error it causes: report it first
         errors.sort(key=lambda e: e["type"] != "extra_forbidden")
         err = errors[0]
         field = _loc(err["loc"]) or "<root>"
-        msg = err["msg"]
+        msg = err["msg"].removeprefix("Value error, ")
+        if not err["loc"] and err["type"] in ("dict_type", "model_type"):
+            raise InputFileError(
+                f"{source}: the top level must be a table, got "
+                f"{type(err.get('input')).__name__}") from None
         if err["type"] == "missing":
             raise InputFileError(f"{source}: {field} is missing (required)") from None
         if err["type"] == "extra_forbidden":
@@ -44,7 +62,18 @@ def validate(schema: type[Schema], data: dict, source: str = "<input>"):
                 f"{source}: {field} is not a known key (check spelling and units)"
             ) from None
         value = err.get("input")
-        raise InputFileError(f"{source}: {field} = {value!r}: {msg}") from None
+        limit = LIMITS.get(".".join(p for p in err["loc"] if isinstance(p, str)))
+        if limit is not None and err["type"] in _RANGE_ERRORS:
+            msg = limit.rule()  # the documented range, in the key's units
+        if isinstance(value, dict) or err["type"] == "value_error":
+            # a rule across keys: name the table, not its whole content
+            raise InputFileError(f"{source}: {field}: {msg}") from None
+        shown = repr(value)
+        if len(shown) > 80:
+            shown = shown[:60] + "…"
+        raise InputFileError(f"{source}: {field} = {shown}: {msg}") from None
+    check_model(model, source)
+    return model
 
 
 def build(factory, source: str, section: str = "", keys: dict | None = None, **kwargs):
@@ -52,17 +81,20 @@ def build(factory, source: str, section: str = "", keys: dict | None = None, **k
 
     `keys` maps a component field to ``(file_key, file_value)``, so that a
     failed check on, say, ``idle_speed`` is reported as
-    ``engine.idle_speed_rpm = -5: must be > 0`` in the file's own terms.
+    ``engine.idle_speed_rpm = -5: must be > 0`` in the file's own terms; the
+    entry for ``None`` names the key of a failed check that has no field.
     """
     try:
         return factory(**kwargs)
     except ParameterError as exc:
         keys = keys or {}
         prefix = f"{section}." if section else ""
-        if exc.field in keys and exc.rule:
+        if exc.field in keys and (exc.rule or exc.field is None):
+            # a ``None`` entry names the key behind a rule without a field
             key, raw = keys[exc.field]
             raise InputFileError(
-                f"{source}: {prefix}{key} = {raw!r}: {exc.rule}"
+                f"{source}: {prefix}{key} = {raw!r}: {exc.rule or exc}"
             ) from None
         where = f"{source}: {section}: " if section else f"{source}: "
         raise InputFileError(f"{where}{exc}") from None
+

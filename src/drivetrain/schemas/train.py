@@ -16,6 +16,7 @@ from pydantic import Field
 
 from drivetrain.components.gear_train import GearTrain, PlanetarySet, ShiftElement
 from drivetrain.schemas._base import Schema, build, validate
+from drivetrain.schemas._checks import check_train
 
 
 class SetSchema(Schema):
@@ -64,6 +65,7 @@ def train_from_dict(data: dict, source: str = "<input>") -> GearTrain:
     t = validate(TrainFile, data, source).train
     sets = tuple(build(PlanetarySet, source, f"train.sets[{i}]", **s.model_dump())
                  for i, s in enumerate(t.sets))
+    check_train(t, source)
     elements = tuple(
         build(ShiftElement, source, f"train.elements[{i}]", name=e.name,
               kind=e.kind, members=tuple(e.members))

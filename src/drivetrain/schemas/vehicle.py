@@ -21,6 +21,13 @@ from drivetrain.exceptions import InputFileError
 from drivetrain.progression import SPACINGS
 from drivetrain.ratios import TOP_GEAR_METHODS
 from drivetrain.schemas._base import Schema, build, validate
+from drivetrain.schemas._checks import (
+    check_design_file,
+    check_engine_curve,
+    check_gearing,
+    check_specific_power,
+    check_traction,
+)
 from drivetrain.units import DEG, KPH, RPM
 
 Number = float
@@ -252,6 +259,10 @@ def _engine(s: EngineSchema, src: str) -> Engine:
         "table_speed": ("torque_table_speed_rpm", s.torque_table_speed_rpm),
         "table_torque": ("torque_table_Nm", s.torque_table_Nm),
     }
+    if s.torque_polynomial_rpm is not None:
+        keys[None] = ("torque_polynomial_rpm", s.torque_polynomial_rpm)
+    else:
+        keys[None] = ("torque_table_Nm", s.torque_table_Nm)
     idle = None if s.idle_speed_rpm is None else s.idle_speed_rpm * RPM
     top = None if s.max_speed_rpm is None else s.max_speed_rpm * RPM
     if s.torque_polynomial_rpm is not None:
@@ -362,13 +373,22 @@ def inputs_from_dict(data: dict, source: str = "<input>") -> DesignInputs:
         raise InputFileError(f"{source}: the top level must be a table")
     s = validate(DesignFileSchema, data, source)
     src = source
+    check_design_file(s, src)
     power = _engine(s.engine, src) if s.engine is not None else _motor(s.motor, src)
+    if s.engine is not None:
+        check_engine_curve(power, s.engine, src)
+    vehicle = _vehicle(s.vehicle, src)
+    check_traction(vehicle, s.road, src)
+    check_specific_power(vehicle, power, s.engine or s.motor, src)
+    gearbox = None if s.gearbox is None else _gearbox(s.gearbox, src)
+    if gearbox is not None:
+        check_gearing(vehicle, power, gearbox, src)
     return DesignInputs(
-        vehicle=_vehicle(s.vehicle, src),
+        vehicle=vehicle,
         engine=power,
         road=_road(s.road, src),
         design=_design_options(s.design),
-        gearbox=None if s.gearbox is None else _gearbox(s.gearbox, src),
+        gearbox=gearbox,
     )
 
 

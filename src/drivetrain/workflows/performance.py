@@ -294,6 +294,7 @@ class BatchPerformanceResult(Result):
         })
 
 
+
 class PerformanceStudy:
     """Full-throttle acceleration, passing, top speed and gradeability.
 

@@ -342,7 +342,8 @@ class DesignProjectResult(Result):
     tooth_numbers : ToothNumbersRun or None
         Tooth numbers for the designed gearbox ratios (sec. 4.4.1).
     clutch_sizing : ClutchSizingResult or None
-        A single-plate dry clutch for the source's maximum torque (sec. 4.5.2).
+        A single-plate dry clutch for the engine's maximum torque (sec. 4.5.2);
+        None for an electric motor (no launch clutch).
 
     The last three are None when the project ran with ``full=False``.
     """
@@ -415,7 +416,10 @@ class DesignProject:
             gear_ratios = [float(x) for x in design.gearbox_ratios]
             teeth = tooth_numbers(gear_ratios, **tooth_search_options(gear_ratios,
                                                                       v.drive))
-            clutch = ClutchSizing(e.max_torque, **CLUTCH_SIZING_OPTIONS).run().results
+            if e.idle_speed > 0:
+                # a single-plate dry clutch for the engine's maximum torque; an
+                # electric motor starts from standstill and needs no launch clutch
+                clutch = ClutchSizing(e.max_torque, **CLUTCH_SIZING_OPTIONS).run().results
         self.results = DesignProjectResult(
             source=self.source, inputs=self.inputs, vehicle_name=v.name or "",
             ratio_design=design, gearbox_need=need, adhesion=adhesion,

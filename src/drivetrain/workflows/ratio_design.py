@@ -31,6 +31,8 @@ TOP_GEAR_METHODS = ratios.TOP_GEAR_METHODS
 #: design class whose steps they are).
 TOP_GEAR_RULES = Registry("top-gear rule", field="top_gear")
 DESIGN_SLOPES = (0.0, 0.05, 0.10, 0.20, 0.30)  # grades [-] drawn in traction diagrams
+#: Largest first-gear gearbox ratio a design may need (truck crawler gears ~15). [-]
+MAX_GEARBOX_RATIO = 25.0
 
 
 @dataclass(frozen=True, repr=False)
@@ -399,11 +401,27 @@ class GearRatioDesign:
                 locus_slope=self.locus_slope,
             )
         overall = np.asarray(overall, dtype=float)
+        if not (np.all(np.isfinite(overall)) and np.all(np.diff(overall) < 0)):
+            i = int(np.argmax(~(np.diff(overall) < 0))) if overall.size > 1 else 0
+            j = min(i + 1, overall.size - 1)
+            raise InfeasibleDesignError(
+                f"the {self.spacing} spacing gives overall ratios that do not "
+                f"decrease from gear to gear (gear {j + 1}: {overall[j]:.4g} after "
+                f"{overall[i]:.4g}); change its parameter or the number of gears"
+            )
         nf = (
             self.final_drive_ratio
             if self.final_drive_ratio is not None
             else overall[-1] / self.top_gearbox_ratio
         )
+        if not overall[0] / nf <= MAX_GEARBOX_RATIO:
+            raise InfeasibleDesignError(
+                f"the lowest gear needs a gearbox ratio of {overall[0] / nf:.4g} "
+                f"(overall {overall[0]:.4g} with final drive {nf:.4g}), above the "
+                f"{MAX_GEARBOX_RATIO:g} a stepped gearbox gives: the engine torque "
+                f"({e.max_torque:.4g} N·m) is too small for this vehicle, or the final "
+                "drive too small"
+            )
         w_max = e.max_speed
         v_at_max = np.asarray(road_loads.vehicle_speed(w_max, overall, r))
         v_top_gears = np.asarray(
@@ -412,6 +430,14 @@ class GearRatioDesign:
             )
         )
         v_top = float(v_top_gears[-1])
+        if not v_top > 0:
+            raise InfeasibleDesignError(
+                f"the top gear (overall ratio {overall[-1]:.3f}) cannot hold any road "
+                f"speed: its full-load tractive force stays below the road load at "
+                f"every engine speed from {max(e.idle_speed, 1e-3) / RPM:.0f} to "
+                f"{w_max / RPM:.0f} rpm (overdrive {self.overdrive:g}); lower the "
+                "overdrive or give a torque curve with more power at low speed"
+            )
         w_top = float(road_loads.engine_speed(v_top, overall[-1], r))
         grade_f = ratios.gradeability_friction_limited(
             self.road.adhesion_coefficient,
