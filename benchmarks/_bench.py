@@ -64,9 +64,10 @@ class Timing:
         return (self.high - self.low) / self.median if self.median > 0 else 0.0
 
     def ms(self):
-        """'12.3 ms (n=5, spread 4 %)'."""
-        return (f"{self.median * 1e3:.3g} ms (median of {len(self.times)}, spread "
-                f"{100 * self.spread:.0f} %)")
+        """'12.3 ms (median of 5, spread 4 %)' (seconds from 1 s on)."""
+        t = (f"{self.median:.3g} s" if self.median >= 1.0 else
+             f"{self.median * 1e3:.3g} ms")
+        return f"{t} (median of {len(self.times)}, spread {100 * self.spread:.0f} %)"
 
 
 def measure(fn, repeat=5, number=1, warmup=1):

@@ -82,7 +82,6 @@ TABLE_PEAKS = dict(max_power=55e3, max_power_speed=5500 * RPM, max_torque=107.0,
                    max_torque_speed=4250 * RPM)
 #: share of each kind of design in the mix
 KINDS = {"normal": 0.90, "tall on a 25 % grade": 0.05, "crawler first gear": 0.05}
-KIND_CODE = {k: i for i, k in enumerate(KINDS)}
 TALL_GRADE = np.arctan(0.25)
 
 
