@@ -308,7 +308,7 @@ def main(argv=None):
     sizes = {"quadratic": a.designs or (40_000 if quick else 1_000_000),
              "table": a.table_designs or (4_000 if quick else 100_000)}
     n_sample = a.sample or (3 if quick else 12)
-    mem_n = {"quadratic": 100_000 if quick else 1_000_000,
+    mem_n = {"quadratic": 100_000 if quick else 1_000_000,  # chunked: bounded work memory
              "table": 10_000 if quick else 100_000}
     rep, procs = max(a.repeat, 1), a.processes
     t_start = time.perf_counter()
@@ -422,9 +422,16 @@ def main(argv=None):
         if mem_n[engine] == 1_000_000:
             summ.add(label, above / 1e6, "MB above in.", "<= 300 MB", above <= 300e6)
         else:
-            est = per * 1e6 / 1e6
-            summ.add(label, est, "MB above in.", "<= 300 MB", est <= 300,
-                     f"extrapolated from {mem_n[engine]:,}")
+            # the call is chunked (performance.api.CHUNK_SIZE designs at a time), so
+            # its work memory does not grow with the size: only the outputs (about
+            # 100 B per design) do; a bound, not a measurement
+            from drivetrain.performance.api import CHUNK_SIZE
+
+            est = (above + 100.0 * (1e6 - mem_n[engine])) / 1e6
+            note = (f"measured at {mem_n[engine]:,} (> chunk {CHUNK_SIZE:,}) + outputs"
+                    if mem_n[engine] > CHUNK_SIZE else
+                    f"extrapolated from {mem_n[engine]:,}")
+            summ.add(label, est, "MB above in.", "<= 300 MB", est <= 300, note)
 
     print("\nstart-up (reported apart; in no rate above):")
     st = startup(rep)
