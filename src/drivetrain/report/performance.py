@@ -27,7 +27,8 @@ def measures_rows(result):
          _s(r.time_400m) if r.time_400m is not None else not_reached, "s"),
         (f"speed at {r.target_distance:.0f} m", _s(r.exit_speed_400m / KPH, 1), "km/h"),
         ("top speed", _speed(r.top_speed), "km/h"),
-        ("clutch lock-up speed", _s(r.lockup_speed / KPH, 1), "km/h"),
+        ("clutch lock-up speed", _s(r.lockup_speed / KPH, 1), "km/h") if r.lockup_speed > 0
+        else ("launch", "no launch clutch: in gear from standstill", ""),
     ]
 
 
