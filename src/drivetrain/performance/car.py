@@ -345,7 +345,11 @@ def _gather(a, k):
     a = np.asarray(a)
     if a.ndim < 2 or a.shape[1] == 1:
         return a
-    return np.take_along_axis(a, np.asarray(k).reshape(-1, 1), axis=1)
+    k = np.asarray(k).reshape(-1)
+    if k.size == 1:                      # one index for every row
+        return a[:, k]
+    # plain fancy indexing (take_along_axis costs ~8 µs of checks per call)
+    return a[np.arange(a.shape[0]), k][:, None]
 
 
 def _rows(car, idx):
