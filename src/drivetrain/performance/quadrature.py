@@ -82,8 +82,10 @@ def _kink_speed(car, va, vb, gear, iterations=5):
         vk[:, cols] = vk_c
         return vk, kink
     # entries without a sign change iterate on the single point vb (discarded)
+    # a split point: 1e-9 of the speed keeps each Gauss piece on one branch to
+    # far below the quadrature error
     vm = _illinois(h, np.where(kink, va, vb), vb, np.where(kink, ha, hb), hb,
-                   iterations)
+                   iterations, rtol=1e-9)
     return np.where(kink, vm, vb), kink
 
 

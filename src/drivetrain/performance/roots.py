@@ -28,18 +28,20 @@ def _illinois(f, lo, hi, f_lo, f_hi, iterations=12, rtol=1e-13, max_iterations=2
     """Root of f in [lo, hi] (f(lo) > 0 >= f(hi) or the reverse), vectorized
     Illinois regula falsi, converged.
 
-    At least `iterations` steps, then on until the bracket of every row is
-    narrower than `rtol` of the root (a bisection every fourth step bounds
-    the count; rows without a sign change keep their clipped estimate and
-    are masked by the callers). Returns the estimate inside the bracket."""
+    At least `iterations` steps, then on until every row's step (or its
+    bracket) is below `rtol` of the root; every eighth step bisects, which
+    bounds the count whatever the shape of f. Rows without a sign change keep
+    their clipped estimate and are masked by the callers. Returns the estimate
+    inside the bracket."""
     side = np.zeros(lo.shape)
     v = lo
     sign_lo = f_lo > 0
     for it in range(max_iterations):
+        v_old = v
         with np.errstate(all="ignore"):
             v = (lo * f_hi - hi * f_lo) / (f_hi - f_lo)
         v = np.where(np.isfinite(v), np.clip(v, lo, hi), 0.5 * (lo + hi))
-        if it % 4 == 3:
+        if it % 8 == 7:
             v = 0.5 * (lo + hi)
         fv = f(v)
         same = (fv > 0) == sign_lo
@@ -51,8 +53,8 @@ def _illinois(f, lo, hi, f_lo, f_hi, iterations=12, rtol=1e-13, max_iterations=2
         f_lo = np.where(~same & (side == -1), 0.5 * f_lo, f_lo)
         side = np.where(same, 1, -1)
         if it + 1 >= iterations:
-            width = np.abs(hi - lo)
-            if np.all((width <= rtol * np.abs(v) + 1e-300) | (fv == 0)
+            tol = rtol * np.abs(v) + 1e-300
+            if np.all((np.abs(v - v_old) <= tol) | (np.abs(hi - lo) <= tol) | (fv == 0)
                       | ((f_lo > 0) == (f_hi > 0))):
                 break
     return v
