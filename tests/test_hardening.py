@@ -625,3 +625,19 @@ def test_readme_lists_every_option():
         if isinstance(p, click.Option) and not any(o in readme for o in p.opts):
             missing.append(f"drivetrain {p.opts[0]}")
     assert missing == []
+
+
+# -- the new-user review of this session ------------------------------------------------
+@pytest.mark.parametrize("args, part", [
+    (["simulate", "accel", "--shift", "9000"], "--shift 9000 rpm must lie above idle"),
+    (["simulate", "accel", "--sweep", "10", "-o", "sweep.html"], "--sweep prints"),
+    (["simulate", "accel", "examples/vehicle_ev_two_speed.toml", "--launch-rpm", "3000"],
+     "electric motor starts in gear"),
+    (["examples", "--only", "9.9"], "no example number starts with it"),
+])
+def test_cli_options_are_checked_in_their_own_terms(tmp_path, capsys, monkeypatch, args,
+                                                    part):
+    monkeypatch.chdir(ROOT)
+    code, out, err = run(args, capsys)
+    assert code == 2 and out == "" and part in err, err
+    assert not (ROOT / "sweep.html").exists()

@@ -24,6 +24,13 @@ def command(as_json, only):
     records = all_records()
     if only:
         records = [r for r in records if any(r.example.startswith(o) for o in only)]
+        if not records:
+            from drivetrain.exceptions import ParameterError
+
+            numbers = sorted({r.example.split()[0] for r in all_records()})
+            raise ParameterError(
+                f"--only {' '.join(only)}: no example number starts with it; the "
+                f"examples are {', '.join(numbers[:6])} … {numbers[-1]}")
     if as_json:
         click.echo(dumps([r.to_dict() for r in records]))
         return

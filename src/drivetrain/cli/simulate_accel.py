@@ -60,8 +60,9 @@ def _shift(text):
     return rpm * RPM
 
 
-def _check_options(engine, shift_time, launch_rpm):
-    """--shift-time within [0, 10] s, --launch-rpm within the engine's speeds (rpm)."""
+def _check_options(engine, shift_time, launch_rpm, shift=None):
+    """--shift-time within [0, 10] s; --launch-rpm and a --shift speed within the
+    engine's speeds, stated in rpm as given."""
     import math
 
     from drivetrain.exceptions import ParameterError
@@ -69,6 +70,12 @@ def _check_options(engine, shift_time, launch_rpm):
 
     if not 0 <= shift_time <= 10:
         raise ParameterError(f"--shift-time must be in [0, 10] s, got {shift_time!r}")
+    if isinstance(shift, float):
+        lo, hi, rpm = engine.idle_speed / RPM, engine.max_speed / RPM, shift / RPM
+        if not lo < rpm <= hi * (1 + 1e-12):
+            raise ParameterError(
+                f"--shift {rpm:g} rpm must lie above idle ({lo:.0f} rpm) and at most "
+                f"the maximum engine speed ({hi:.0f} rpm)")
     if launch_rpm is not None:
         if not engine.idle_speed > 0:
             raise ParameterError(
@@ -105,7 +112,7 @@ def _sweep(inputs, powertrain, n, seed, as_json):
         click.echo(dumps(sweep))
         return
     summary, res, best = sweep.summary(), sweep.batch, sweep.best
-    click.echo(f"{n} geometric designs around the file's ratios: "
+    click.echo(f"{n} geometric designs around the gearbox's ratios: "
                f"{summary['feasible']} feasible, {summary['reached_100']} reach "
                f"100 km/h")
     if summary["best_time_0_100_s"] is not None:
@@ -144,13 +151,19 @@ def command(vehicle_file, as_json, shift, shift_time, launch_rpm, report_path, s
 
     check_output_path(report_path)
     inputs, gearbox, source = load_inputs(vehicle_file)
-    _check_options(inputs.engine, shift_time, launch_rpm)
+    _check_options(inputs.engine, shift_time, launch_rpm, _shift(shift))
     with naming(source):
         powertrain = Powertrain(
             inputs.engine, gearbox,
             coupling=None if launch_rpm is None else SlippingClutch(launch_rpm * RPM),
             shift=ShiftLogic(_shift(shift), shift_time))
     if sweep is not None:
+        if report_path:
+            from drivetrain.exceptions import ParameterError
+
+            raise ParameterError(
+                "-o/--output writes the report of a single run; --sweep prints its "
+                "summary (or --json) only: give one of them")
         with naming(source):
             _sweep(inputs, powertrain, sweep, seed, as_json)
         return
