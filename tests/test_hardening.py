@@ -641,3 +641,10 @@ def test_cli_options_are_checked_in_their_own_terms(tmp_path, capsys, monkeypatc
     code, out, err = run(args, capsys)
     assert code == 2 and out == "" and part in err, err
     assert not (ROOT / "sweep.html").exists()
+
+
+def test_resource_factor_reaches_the_tooth_search_of_the_design_report(tmp_path, capsys):
+    report = tmp_path / "r.html"
+    code, _, err = run(["--resource-factor", "1e-6", "design", "-o", report], capsys)
+    assert code == 0, err
+    assert "tooth search would examine" in report.read_text()

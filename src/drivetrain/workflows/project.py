@@ -33,6 +33,7 @@ from drivetrain._results import Result, jsonable
 from drivetrain.components import Gearbox, Road, Vehicle
 from drivetrain.components.powertrain import Powertrain
 from drivetrain.exceptions import InfeasibleDesignError, ParameterError
+from drivetrain.schemas._limits import resource_limit
 from drivetrain.units import DEG
 from drivetrain.workflows.clutch_design import ClutchSizing, ClutchSizingResult
 from drivetrain.workflows.performance import (
@@ -179,6 +180,7 @@ def tooth_numbers(
             min_teeth=min_teeth, max_teeth=max_teeth,
             min_centre_distance=min_centre_distance, max_centre_distance=math.inf,
             max_ratio_error=max_ratio_error, max_candidates=max_candidates,
+            max_search_size=resource_limit("tooth_search_elements"),
         ).run().results
     except InfeasibleDesignError as exc:
         return ToothNumbersRun(**options, results=None, error=str(exc))
