@@ -7,6 +7,8 @@ or passed directly — runs through both.
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from drivetrain.components import ElectricMotor, Engine, Gearbox, Road
 from drivetrain.components.powertrain import (
@@ -271,3 +273,41 @@ def test_a_rigid_coupling_needs_a_source_that_starts_from_standstill():
         Powertrain(default_engine(), GEARBOX, coupling="none")
     ev = Powertrain(_motor(), Gearbox((9.0,)), coupling="none")
     assert ev.launch_speed == 0.0
+
+
+@st.composite
+def real_looking_cars(draw):
+    """Cars like the shipped table's: power 40–250 kW at 4,000–6,500 rpm (or a
+    diesel's 3,600–4,400), torque peak at 1,500–4,500 rpm, 5–8 gears from a
+    first of 3.3–4.6 to a top of 0.65–0.95, final drive 2.5–4.5, 900–2,200 kg."""
+    diesel = draw(st.booleans())
+    p_max = draw(st.floats(40e3, 250e3))
+    w_p = draw(st.floats(3600, 4400) if diesel else st.floats(4000, 6500)) * RPM
+    w_t = draw(st.floats(1500, 2500) if diesel else st.floats(2500, 4500)) * RPM
+    t_p = p_max / w_p
+    t_max = t_p * draw(st.floats(1.05, 1.6))
+    idle, top = 800 * RPM, w_p * 1.12
+    speeds = np.linspace(idle, top, 13)
+    # rises to the torque peak, plateaus a little, falls to the power peak and beyond
+    torque = np.interp(speeds, [idle, w_t, 0.5 * (w_t + w_p), w_p, top],
+                       [0.55 * t_max, t_max, 0.5 * (t_max + t_p), t_p, 0.8 * t_p])
+    engine = Engine.from_table(speeds, torque, idle_speed=idle, max_speed=top,
+                               inertia=draw(st.floats(0.1, 0.4)))
+    ng = draw(st.integers(5, 8))
+    ratios = np.geomspace(draw(st.floats(3.3, 4.6)), draw(st.floats(0.65, 0.95)), ng)
+    gb = Gearbox(tuple(ratios), draw(st.floats(2.5, 4.5)))
+    from dataclasses import replace
+
+    veh = replace(default_vehicle(), mass=draw(st.floats(900, 2200)),
+                  wheel_radius=draw(st.floats(0.28, 0.34)),
+                  drive=draw(st.sampled_from(["fwd", "rwd", "awd"])))
+    rule = draw(st.sampled_from(["max_speed", "optimal"]))
+    return veh, Powertrain(engine, gb, shift=ShiftLogic(rule, draw(st.floats(0.1, 0.6))))
+
+
+@settings(max_examples=12)
+@given(real_looking_cars())
+def test_property_batch_and_reference_agree_on_real_looking_cars(car):
+    veh, pt = car
+    res, _ = _agree(PerformanceStudy(veh, pt, default_road()))
+    assert np.all(np.diff(res.upshift_speeds[:3]) > 0)
