@@ -70,10 +70,16 @@ def _summary(result):
         ["gear", "gearbox", "overall", "step", "v at ω_max [km/h]", "top speed [km/h]"],
         rows,
     )
+    best = int(r.top_speed_per_gear.argmax())
+    other = ""
+    if r.top_speed_per_gear[best] > r.top_speed * (1 + 1e-9):
+        # an overdrive top gear: a lower gear reaches a higher speed
+        other = (f"; gear {best + 1} reaches "
+                 f"{r.top_speed_per_gear[best] / KPH:.1f} km/h")
     click.echo(
-        f"final drive {r.final_drive_ratio:.3f} | top speed {r.top_speed / KPH:.1f} km/h "
-        f"at {r.top_speed_engine_speed / RPM:.0f} rpm (max possible "
-        f"{r.max_top_speed / KPH:.1f} km/h) | gradeability "
+        f"final drive {r.final_drive_ratio:.3f} | top speed in top gear "
+        f"{r.top_speed / KPH:.1f} km/h at {r.top_speed_engine_speed / RPM:.0f} rpm "
+        f"(max possible {r.max_top_speed / KPH:.1f} km/h{other}) | gradeability "
         f"{min(r.gradeability_friction, r.gradeability_torque[0]) / DEG:.1f}° "
         f"(adhesion {r.gradeability_friction / DEG:.1f}°, torque "
         f"{r.gradeability_torque[0] / DEG:.1f}°)"
