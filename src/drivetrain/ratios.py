@@ -21,6 +21,7 @@ from drivetrain._registry import Registry
 from drivetrain._validation import check_fraction, scalar_or_array
 from drivetrain.constants import STANDARD_GRAVITY
 from drivetrain.exceptions import ParameterError
+from drivetrain.shifting.rules import bracketed_root
 from drivetrain.units import KPH
 
 g = STANDARD_GRAVITY
@@ -728,7 +729,8 @@ def top_speed_in_gear(
     grid_points : int, default 129
         Points of the scan that brackets the last crossing. [-]
     iterations : int, default 50
-        Bisection steps inside the bracket. [-]
+        Bound on the root-finder steps inside the grid bracket (plus a
+        bisection reserve); the root is converged to 1e-13 of the speed. [-]
 
     Returns
     -------
@@ -773,12 +775,20 @@ def top_speed_in_gear(
     hi = grid[np.minimum(last + 1, grid_points - 1)]
     lo = lo[..., None]
     hi = hi[..., None]
-    for _ in range(iterations):
-        mid = 0.5 * (lo + hi)
-        pos = excess(mid) > 0
-        lo = np.where(pos, mid, lo)
-        hi = np.where(pos, hi, mid)
-    w_top = np.where(at_max, max_speed, 0.5 * (lo + hi)[..., 0])
+    # the root of the excess force in [lo, hi]: regula falsi (Illinois) with a
+    # bisection safeguard, converged to 1e-13 of the speed; brackets without
+    # a sign change (at the speed limit, or no positive excess) get a dummy
+    # root at their middle and are masked below
+    solve = (any_pos & ~at_max)[..., None]
+    lo, hi = np.broadcast_arrays(lo, hi, solve)[:2]
+    mid0 = 0.5 * (lo + hi)
+
+    def bracketed_excess(w):
+        return np.where(solve, excess(w), mid0 - w)
+
+    w_root = bracketed_root(bracketed_excess, lo, hi, 1e-13 * np.maximum(hi, 1.0),
+                            max_iterations=max(int(iterations), 1) + 150)
+    w_top = np.where(at_max, max_speed, w_root[..., 0])
     w_top = np.where(any_pos, w_top, 0.0)
     v = r[..., 0] * w_top / n[..., 0]
     return scalar_or_array(v)
