@@ -127,3 +127,13 @@ def test_plots_return_figures(mplcleanup):
     m = launch_quality_map(table_4_11_vehicle(), table_4_11_powertrain(), 1000 * RPM,
                            110.0, np.linspace(0.5, 2, 5), np.array([[40.0], [60.0]]))
     assert ep.plot_launch_map(m, "friction_loss").axes
+
+
+def test_text_output_names_events_and_no_stall_in_words():
+    res = CliRunner().invoke(command, [])
+    assert res.exit_code == 0, res.output
+    assert "clutch locks up" in res.output and "vehicle starts moving" in res.output
+    assert "breakpoint" not in res.output and "vehicle_starts" not in res.output
+    stall = next(line for line in res.output.splitlines() if "engine stall" in line)
+    cells = [c.strip() for c in stall.split("│")[1:-1]]
+    assert cells == ["engine stall", "none", ""]

@@ -68,8 +68,10 @@ def command(launch_file, as_json, output, no_history):
                           "result": result.to_dict(histories=not no_history)}))
         return
     print_table("Clutch engagement", ["quantity", "value", "unit"], summary_rows(result))
+    from drivetrain.report.engagement import event_label
+
     for t, name in result.events:
-        click.echo(f"  {t:8.4f} s  {name}")
+        click.echo(f"  {t:8.4f} s  {event_label(name)}")
     click.echo(result.message)
     if output:
         click.echo(f"report written to {output}")

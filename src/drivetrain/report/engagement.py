@@ -7,6 +7,22 @@ from drivetrain.report.html import Section
 from drivetrain.report.html import fmt as _f
 from drivetrain.units import DEG, KPH, RPM
 
+#: Readable names of the engagement events (the simulation's own names are ids).
+EVENT_LABELS = {
+    "lockup": "clutch locks up",
+    "breakaway": "clutch breaks away (slips again)",
+    "engine_stall": "engine stalls",
+    "vehicle_stops": "vehicle stops",
+    "vehicle_starts": "vehicle starts moving",
+    "vehicle_rolls_back": "vehicle rolls back",
+    "breakpoint": "kink of the clutch-torque law (end of the release ramp)",
+}
+
+
+def event_label(name: str) -> str:
+    """A readable name of an engagement event."""
+    return EVENT_LABELS.get(name, name.replace("_", " "))
+
 
 def inputs_section(file_dict: dict, source: str) -> Section:
     """Echo of the launch file (keys carry their units)."""
@@ -28,7 +44,8 @@ def summary_rows(result):
         ("load torque: grade / rolling (Eq. 4.191)",
          f"{_f(sc.get('grade_torque'))} / {_f(sc.get('rolling_torque'))}", "N·m"),
         ("lock-up time", _f(r.lockup_time), "s"),
-        ("engine stall", _f(r.stall_time) if r.stalled else "no", "s"),
+        ("engine stall", _f(r.stall_time) if r.stalled else "none",
+         "s" if r.stalled else ""),
         ("input energy E_i (Eq. 4.187)", _f(r.input_energy), "J"),
         ("kinetic energy at lock-up (Eq. 4.188)", _f(r.kinetic_energy), "J"),
         ("friction loss E_loss (Eq. 4.189)", _f(r.friction_loss), "J"),
