@@ -152,3 +152,17 @@ def test_gears_tables_and_planetary_design(capsys):
     assert code == 0 and json.loads(out)["ring_teeth"][0] == 72
     code, _, err = _run(capsys, "planetary", "--design", "1.5")
     assert code == 2 and "lies in" in err
+
+
+def test_planetary_text_shows_member_speeds():
+    from click.testing import CliRunner
+
+    from drivetrain.cli.planetary import command as planetary
+
+    res = CliRunner().invoke(planetary, ["simpson_3speed"])
+    assert res.exit_code == 0, res.output
+    assert "member speeds per unit input speed" in res.output
+    speeds = res.output.split("member speeds per unit input speed")[1]
+    third = next(line for line in speeds.splitlines() if line.startswith("│    3 "))
+    # third gear is direct drive: every member turns with the input
+    assert third.count("1.0000") == 5

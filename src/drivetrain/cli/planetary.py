@@ -78,6 +78,16 @@ def command(train, as_json, all_pairs, design_ratio, alternative, planets, max_e
         rows.append([g, *marks, ratio, "—" if pub is None else f"{pub:g}"])
     print_table(f"{t.name}: shift elements and ratios (input speed / output speed)",
                 ["gear", *names, "ratio", "published"], rows)
+    members = [m for m in t.members if m not in ("input", "output")]
+    speed_rows = []
+    for g, s in states:
+        sp = getattr(s, "speeds", None) or {}
+        # member speeds per unit input speed; rounding noise (1e-15) shown as 0
+        speed_rows.append([g, *("—" if m not in sp or not math.isfinite(sp[m])
+                                else f"{0.0 if abs(sp[m]) < 1e-12 else sp[m]:.4f}"
+                                for m in members)])
+    print_table(f"{t.name}: member speeds per unit input speed [-]", ["gear", *members],
+                speed_rows)
     if all_pairs:
         rows = [["+".join(s.engaged), s.status,
                  f"{s.ratio:.4f}" if math.isfinite(s.ratio) else "—", s.message]
