@@ -93,7 +93,6 @@ Number = float
 #: Release kinds a file can give (a torque law is a Python callable).
 FILE_RELEASES = tuple(k for k in RELEASES if k != "torque")
 #: The clutch file's tables that a pedal release reads.
-CLUTCH_TABLES = ("plate", "spring", "actuation", "cushion")
 
 
 class ConstantTorqueSchema(Schema):
@@ -147,42 +146,6 @@ class LaunchFileSchema(Schema):
     spring: SpringSchema | None = None
     actuation: ActuationSchema | None = None
     cushion: CushionSchema | None = None
-
-
-def _check_tables(s: LaunchFileSchema, src: str) -> None:
-    """Rules across tables: one source, a throttle needs an engine, clutch tables."""
-    def fail(msg):
-        raise InputFileError(f"{src}: {msg}")
-
-    if (s.engine is None) == (s.constant_torque is None):
-        fail("give exactly one torque source: an [engine] or a [constant_torque] table")
-    if s.engine is None and s.launch.throttle_scenario != "none":
-        fail(f"launch.throttle_scenario = {s.launch.throttle_scenario!r}: needs an "
-             "[engine] table (full-throttle curve); a constant torque has no throttle")
-    r = s.release
-    given = [t for t in CLUTCH_TABLES if getattr(s, t) is not None]
-    if r.kind == "uniform":
-        if r.max_torque_Nm is None:
-            fail("release.max_torque_Nm is missing (required for a uniform release: "
-                 "the clutch capacity)")
-        if given:
-            fail(f"the clutch tables {', '.join(f'[{t}]' for t in given)} belong to a "
-                 "pedal release (release.kind = 'pedal'); a uniform release takes "
-                 "release.max_torque_Nm")
-        return
-    missing = [f"[{t}]" for t in CLUTCH_TABLES if t not in given]
-    if missing:
-        fail(f"release.kind = 'pedal' needs the clutch tables {', '.join(missing)} "
-             "(as in the clutch file)")
-    for key, why in (
-        ("torque_limit", "max_torque_Nm is the pedal release's torque limit (omit it "
-         "for none)"),
-        ("static_capacity_ratio", "a pedal release takes µs/µk from "
-         "plate.static_friction_coefficient"),
-    ):
-        if getattr(r, key) is not None:
-            fail(f"release.{key} = {getattr(r, key)!r}: does not apply to a pedal "
-                 f"release: {why}")
 
 
 @dataclass(frozen=True)
@@ -273,7 +236,6 @@ def launch_from_dict(data: dict, source: str = "<input>") -> LaunchInputs:
     if not isinstance(data, dict):
         raise InputFileError(f"{source}: the top level must be a table")
     s = validate(LaunchFileSchema, data, source)
-    _check_tables(s, source)
     check_launch_file(s, source)
     veh = _vehicle(s.vehicle, source)
     src, inertia_key = _source(s, source)

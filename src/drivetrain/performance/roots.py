@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from drivetrain._roots import illinois
 from drivetrain.performance.car import (
     _cf_engine_coefficients,
     _engine_force,
@@ -26,38 +27,12 @@ _TAIL = 1e-6
 
 def _illinois(f, lo, hi, f_lo, f_hi, iterations=12, rtol=1e-13, max_iterations=200):
     """Root of f in [lo, hi] (f(lo) > 0 >= f(hi) or the reverse), vectorized
-    Illinois regula falsi, converged.
-
-    At least `iterations` steps, then on until every row's step (or its
-    bracket) is below `rtol` of the root; every eighth step bisects, which
-    bounds the count whatever the shape of f. Rows without a sign change keep
-    their clipped estimate and are masked by the callers. Returns the estimate
-    inside the bracket."""
-    side = np.zeros(lo.shape)
-    v = lo
-    sign_lo = f_lo > 0
-    for it in range(max_iterations):
-        v_old = v
-        with np.errstate(all="ignore"):
-            v = (lo * f_hi - hi * f_lo) / (f_hi - f_lo)
-        v = np.where(np.isfinite(v), np.clip(v, lo, hi), 0.5 * (lo + hi))
-        if it % 8 == 7:
-            v = 0.5 * (lo + hi)
-        fv = f(v)
-        same = (fv > 0) == sign_lo
-        lo = np.where(same, v, lo)
-        f_lo = np.where(same, fv, f_lo)
-        hi = np.where(same, hi, v)
-        f_hi = np.where(same, f_hi, fv)
-        f_hi = np.where(same & (side == 1), 0.5 * f_hi, f_hi)
-        f_lo = np.where(~same & (side == -1), 0.5 * f_lo, f_lo)
-        side = np.where(same, 1, -1)
-        if it + 1 >= iterations:
-            tol = rtol * np.abs(v) + 1e-300
-            if np.all((np.abs(v - v_old) <= tol) | (np.abs(hi - lo) <= tol) | (fv == 0)
-                      | ((f_lo > 0) == (f_hi > 0))):
-                break
-    return v
+    Illinois regula falsi converged to `rtol` after at least `iterations`
+    steps (:func:`drivetrain._roots.illinois`, the package's one root finder).
+    Rows without a sign change keep their clipped estimate and are masked by
+    the callers."""
+    return illinois(f, lo, hi, f_lo, f_hi, rtol=rtol, min_iterations=iterations,
+                    max_iterations=max_iterations)
 
 
 def _first_root(a, b, c, lo, hi):

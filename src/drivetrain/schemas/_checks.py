@@ -345,6 +345,46 @@ _THROTTLE_KEYS = {  # key → scenarios that use it
 }
 
 
+#: the clutch-file tables a pedal release reads
+CLUTCH_TABLES = ("plate", "spring", "actuation", "cushion")
+
+
+def _check_launch_tables(s, src):
+    """Rules across tables: one source, a throttle needs an engine, clutch tables."""
+    def fail(msg):
+        raise InputFileError(f"{src}: {msg}")
+
+    if (s.engine is None) == (s.constant_torque is None):
+        fail("give exactly one torque source: an [engine] or a [constant_torque] table")
+    if s.engine is None and s.launch.throttle_scenario != "none":
+        fail(f"launch.throttle_scenario = {s.launch.throttle_scenario!r}: needs an "
+             "[engine] table (full-throttle curve); a constant torque has no throttle")
+    r = s.release
+    given = [t for t in CLUTCH_TABLES if getattr(s, t) is not None]
+    if r.kind == "uniform":
+        if r.max_torque_Nm is None:
+            fail("release.max_torque_Nm is missing (required for a uniform release: "
+                 "the clutch capacity)")
+        if given:
+            fail(f"the clutch tables {', '.join(f'[{t}]' for t in given)} belong to a "
+                 "pedal release (release.kind = 'pedal'); a uniform release takes "
+                 "release.max_torque_Nm")
+        return
+    missing = [f"[{t}]" for t in CLUTCH_TABLES if t not in given]
+    if missing:
+        fail(f"release.kind = 'pedal' needs the clutch tables {', '.join(missing)} "
+             "(as in the clutch file)")
+    for key, why in (
+        ("torque_limit", "max_torque_Nm is the pedal release's torque limit (omit it "
+         "for none)"),
+        ("static_capacity_ratio", "a pedal release takes µs/µk from "
+         "plate.static_friction_coefficient"),
+    ):
+        if getattr(r, key) is not None:
+            fail(f"release.{key} = {getattr(r, key)!r}: does not apply to a pedal "
+                 f"release: {why}")
+
+
 def check_launch_file(s, src):
     """Every cross-key rule of a launch file, and its simulation size.
 
@@ -354,6 +394,7 @@ def check_launch_file(s, src):
     clutch can hold, the stall speed below the start speed, and the number of
     output steps of the run.
     """
+    _check_launch_tables(s, src)
     check_vehicle(s.vehicle, src, launch=True)
     if s.engine is not None:
         check_engine(s.engine, src)

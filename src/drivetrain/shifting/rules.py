@@ -39,6 +39,7 @@ from typing import NamedTuple
 import numpy as np
 
 from drivetrain._registry import Registry
+from drivetrain._roots import illinois
 from drivetrain._validation import as_float_array
 from drivetrain.exceptions import ParameterError
 
@@ -123,9 +124,10 @@ class ShiftContext(NamedTuple):
 def bracketed_root(f, lo, hi, xtol, max_iterations=200):
     """Vectorized root of `f` on brackets [lo, hi] to an absolute tolerance.
 
-    Illinois regula falsi with a bisection safeguard; every row is iterated
-    until its bracket is narrower than `xtol` (per row), so the answer is
-    converged, not the last estimate after a fixed count. ``f(lo)`` and
+    The package's root finder (:func:`drivetrain._roots.illinois`: Illinois
+    regula falsi with a bisection safeguard) iterated until every row's step
+    or bracket is below `xtol`, so the answer is converged, not the last
+    estimate after a fixed count. ``f(lo)`` and
     ``f(hi)`` must differ in sign (rows where they do not raise).
 
     Parameters
@@ -157,31 +159,7 @@ def bracketed_root(f, lo, hi, xtol, max_iterations=200):
     if np.any((f_lo > 0) == (f_hi > 0)):
         raise ParameterError("bracketed_root: f(lo) and f(hi) must differ in sign")
     xtol = np.broadcast_to(np.asarray(xtol, dtype=float), lo.shape)
-    side = np.zeros(lo.shape)
-    x = 0.5 * (lo + hi)
-    for it in range(max_iterations):
-        open_ = np.abs(hi - lo) > xtol
-        if not np.any(open_):
-            break
-        with np.errstate(all="ignore"):
-            x = (lo * f_hi - hi * f_lo) / (f_hi - f_lo)
-        # every fourth step bisects: a guaranteed halving whatever the shape
-        bad = ~np.isfinite(x) | (x <= np.minimum(lo, hi)) | (x >= np.maximum(lo, hi))
-        x = np.where(bad | (it % 4 == 3), 0.5 * (lo + hi), x)
-        fx = np.asarray(f(x), dtype=float)
-        same = (fx > 0) == (f_lo > 0)
-        lo = np.where(open_ & same, x, lo)
-        f_lo = np.where(open_ & same, fx, f_lo)
-        hi = np.where(open_ & ~same, x, hi)
-        f_hi = np.where(open_ & ~same, fx, f_hi)
-        f_hi = np.where(open_ & same & (side == 1), 0.5 * f_hi, f_hi)
-        f_lo = np.where(open_ & ~same & (side == -1), 0.5 * f_lo, f_lo)
-        side = np.where(open_, np.where(same, 1, -1), side)
-        done = fx == 0
-        lo, hi = np.where(done, x, lo), np.where(done, x, hi)
-    else:  # pragma: no cover - the bisection safeguard makes this unreachable
-        raise ParameterError("bracketed_root did not converge")
-    return np.where(np.abs(f_lo) <= np.abs(f_hi), lo, hi)
+    return illinois(f, lo, hi, f_lo, f_hi, xtol=xtol, max_iterations=max_iterations)
 
 
 def crossing_speed(ctx, gear, lo, hi, xtol=1e-9):

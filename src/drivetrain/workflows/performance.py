@@ -539,35 +539,31 @@ class PerformanceStudy:
             launch=launch, launch_history=shown, samples=samples,
             quadrature_order=self.quadrature_order)
 
-    def reference_run(self, upshift_speeds=None, **options):
+    def reference_run(self, **options):
         """The standing start integrated in time: the time-domain reference.
+
+        The powertrain's parameters handed to
+        :func:`drivetrain.performance_reference.simulate_acceleration` (the
+        time-domain model with the batch engine's upshift speeds).
 
         Parameters
         ----------
-        upshift_speeds : array_like, optional
-            Vehicle speeds of the upshifts [m/s]; default those of the
-            powertrain's shift rule from the batch engine.
         **options
-            Passed to :func:`drivetrain.dynamics.longitudinal.simulate_full_throttle`
-            (``rtol``, ``atol``, ``end_time``, ``samples``, …).
+            ``rtol``, ``atol``, ``end_time``, ``t_max``, ``samples`` of that
+            function.
 
         Returns
         -------
         drivetrain.dynamics.longitudinal.LongitudinalRun
         """
-        from drivetrain.dynamics import longitudinal  # scipy: only for the reference
+        from drivetrain import performance_reference  # scipy: only for the reference
 
         pt = self.powertrain
-        if upshift_speeds is None:
-            upshift_speeds = perf.upshift_speeds(
-                pt.overall_ratios, **self.model_parameters(),
-                shift_speed=pt.shift.rule)[0]
-        model = longitudinal.DrivelineModel.from_parameters(
-            pt.overall_ratios, **self.model_parameters())
-        return longitudinal.simulate_full_throttle(
-            model, upshift_speeds, shift_time=pt.shift.shift_time,
-            launch_speed=pt.launch_speed, target_speed=self.target_speed,
-            target_distance=self.target_distance, **options)
+        return performance_reference.simulate_acceleration(
+            pt.overall_ratios, **self.model_parameters(), shift_speed=pt.shift.rule,
+            shift_time=pt.shift.shift_time, launch_speed=pt.launch_speed,
+            target_speed=self.target_speed, target_distance=self.target_distance,
+            **options)
 
     def _traction(self, run, points=80):
         """Traction diagram (per gear, adhesion-capped), road load and the path."""
