@@ -147,7 +147,7 @@ def test_one_row_of_the_batch_is_the_cars_own_engine(turbo):
         np.array(car.overall_ratios), eng.full_load_curve, args["idle_speed"][0] / k[0],
         w_max, car.test_mass, car.wheel_radius,
         rules.rolling_resistance_coefficient, args["aerodynamic_coefficient"][0],
-        rules.adhesion_coefficient, args["front_weight_fraction"][0],
+        args["adhesion_coefficient"][0], args["front_weight_fraction"][0],
         args["cg_height_ratio"][0], drive=str(drives[0]),
         driveline_efficiency=args["driveline_efficiency"][0, 0],
         engine_inertia=args["engine_inertia"][0] * k[0] ** 2,

@@ -10,6 +10,7 @@ from numpy.testing import assert_allclose
 from drivetrain import library
 from drivetrain.exceptions import ParameterError, RangeWarning
 from drivetrain.schemas.fleet import FleetRules, parse_fleet
+from drivetrain.units import RPM
 from drivetrain.workflows.validation import VARIANTS, fleet_arrays, normalized_curve
 
 TEXT = library.text("fleets", "eurosegment_cars")
@@ -197,3 +198,178 @@ def test_chosen_on_table_states_the_current_values():
     text = " ".join(rules.chosen_on_table())
     assert "manual shift time 0.7 s" in text and "DCT shift time 0.2 s" in text
     assert "0.8 × width × height" in text
+
+
+# --- the physics rules of the accuracy round (issue 16): each on constructed rows
+
+P_MAX, WP = "Fuel Engine-Max power", "Fuel Engine-Max power RPM"
+TRANS = "General Specifications-Transmission"
+
+
+def _car(**cells):
+    return parse_fleet(_one_row(**cells), "one.csv").cars[0]
+
+
+def test_rolling_resistance_rises_with_the_square_of_speed():
+    rules = FleetRules()
+    f0, f2 = rules.rolling_resistance_coefficient, rules.rolling_resistance_speed_coefficient
+    v = np.array([0.0, 100 / 3.6, 200 / 3.6])
+    assert_allclose(rules.rolling_resistance(v), [f0, f0 + f2, f0 + 4 * f2])
+    assert rules.rolling_resistance(50 / 3.6) > f0
+    flat = FleetRules(rolling_resistance_speed_coefficient=0.0)
+    assert_allclose(flat.rolling_resistance(v), f0)
+
+
+def test_speed_term_of_rolling_resistance_is_carried_beside_the_drag():
+    """The batch's road load f0 m g + c v² equals m g f_R(v) + ½ρ C_d A v² of
+    the car; the C_d variants scale the drag only, not the tyre term."""
+    from drivetrain.constants import AIR_DENSITY, STANDARD_GRAVITY
+
+    rules = FleetRules()
+    car = _row_car()
+    args = fleet_arrays([car], rules, {"base": VARIANTS["base"],
+                                       "cd_plus_10": VARIANTS["cd_plus_10"]})
+    cd = rules.drag_coefficients[car.body]
+    drag = 0.5 * AIR_DENSITY * cd * rules.area_fill * car.frontal_area
+    m = car.test_mass
+    for v in (10.0, 30.0, 60.0):
+        batch = (args["rolling_resistance_coefficient"] * m * STANDARD_GRAVITY
+                 + args["aerodynamic_coefficient"][0] * v * v)
+        want = m * STANDARD_GRAVITY * rules.rolling_resistance(v) + drag * v * v
+        assert_allclose(batch, want, rtol=1e-12)
+    assert_allclose(args["aerodynamic_coefficient"][1] - args["aerodynamic_coefficient"][0],
+                    0.1 * drag, rtol=1e-12)
+
+
+def _row_car():
+    return parse_fleet(ROW, "one.csv").cars[0]
+
+
+def test_speed_term_lowers_the_top_speed_only_a_little_at_low_speed():
+    """The v² term of f_R costs top speed (high v) and little 0–100 km/h time."""
+    from drivetrain.schemas.fleet import FleetTable
+    from drivetrain.workflows.validation import FleetValidation
+
+    car = _car(**{TRANS: "manual"})
+    table = FleetTable("one.csv", (car,))
+    flat = FleetValidation(table, FleetRules(
+        rolling_resistance_speed_coefficient=0.0)).predictions()
+    speed = FleetValidation(table, FleetRules(
+        rolling_resistance_speed_coefficient=0.004)).predictions()
+    dv = speed[1][0] / flat[1][0] - 1
+    dt = speed[0]["base"][0] / flat[0]["base"][0] - 1
+    assert dv < -0.005                    # slower at the top
+    assert 0 < dt < abs(dv)               # a smaller share of the 0–100 km/h run
+
+
+def test_performance_tyres_by_power_to_weight():
+    rules = FleetRules()
+    low = _car(**{P_MAX: "100", WP: "6000"})
+    high = _car(**{P_MAX: "300", WP: "6000"})
+    assert low.max_power / low.test_mass < rules.performance_tyre_power_to_mass
+    assert high.max_power / high.test_mass >= rules.performance_tyre_power_to_mass
+    args = fleet_arrays([low, high], rules, {"base": VARIANTS["base"]})
+    assert_allclose(args["adhesion_coefficient"],
+                    [rules.adhesion_coefficient, rules.performance_tyre_adhesion])
+    # the threshold itself counts as a performance car
+    edge = rules.performance_tyre_power_to_mass * 1000.0
+    assert rules.adhesion_coefficients(edge, 1000.0) == rules.performance_tyre_adhesion
+    off = FleetRules(performance_tyre_power_to_mass=float("inf"))
+    assert_allclose(fleet_arrays([low, high], off, {"base": VARIANTS["base"]})
+                    ["adhesion_coefficient"], rules.adhesion_coefficient)
+
+
+def test_performance_tyres_shorten_an_adhesion_limited_launch():
+    """A 300 kW rear-driven car is grip-limited at launch: more μ is faster;
+    a 60 kW car is engine-limited: the rule does not touch it."""
+    from drivetrain.schemas.fleet import FleetTable
+    from drivetrain.workflows.validation import FleetValidation
+
+    drive, trans = "Drive-Wheel drive", TRANS
+    strong = _car(**{P_MAX: "300", WP: "6000", drive: "rear", trans: "manual",
+                     "Fuel Engine-Max torque": "500"})
+    weak = _car(**{P_MAX: "60", WP: "6000", drive: "rear", trans: "manual",
+                   "Fuel Engine-Max torque": "120"})
+    table = FleetTable("two.csv", (strong, weak))
+    touring = FleetRules(performance_tyre_power_to_mass=float("inf"))
+    t_tour = FleetValidation(table, touring).predictions()[0]["base"]
+    t_uhp = FleetValidation(table, FleetRules()).predictions()[0]["base"]
+    assert t_uhp[0] < 0.97 * t_tour[0]
+    assert t_uhp[1] == t_tour[1]
+
+
+def test_converter_stall_speed_rule():
+    """K is sized so that the stall speed is 2300 rpm whatever the rated
+    speed; held below 0.8 × the speed limit of a low-revving engine; None:
+    the older fraction of ω(Pmax)."""
+    rules = FleetRules()
+    na = _car(**{"Fuel Engine-Turbo": "no", WP: "6500", "Fuel Engine-Max torque RPM":
+                 "4000"})
+    low = _car(**{"Drive-Fuel": "diesel", WP: "2000",
+                  "Fuel Engine-Max torque RPM": "1500"})
+    assert na.kind == low.kind == "converter"
+    args = fleet_arrays([na, low], rules, {"base": VARIANTS["base"]})
+    stall = args["converter"]["stall_speed"] / args["k"] / RPM
+    w_max = rules.max_speed_over_power_speed["diesel"] * 2000.0
+    assert_allclose(stall, [2300.0, 0.8 * w_max], rtol=1e-12)
+    old = FleetRules(converter_stall_speed_rpm=None)
+    args = fleet_arrays([na], old, {"base": VARIANTS["base"]})
+    assert_allclose(args["converter"]["stall_speed"] / args["k"],
+                    old.converter_stall_speed_over_power_speed * na.max_power_speed)
+
+
+def test_a_lower_stall_speed_launches_a_converter_car_later():
+    """Less engine speed at stall: less torque through the converter, a
+    slower 0–100 km/h (the naturally aspirated engine's torque rises with
+    speed)."""
+    from drivetrain.schemas.fleet import FleetTable
+    from drivetrain.workflows.validation import FleetValidation
+
+    na = _car(**{"Fuel Engine-Turbo": "no", WP: "6500",
+                 "Fuel Engine-Max torque RPM": "4000"})
+    table = FleetTable("one.csv", (na,))
+    t = [FleetValidation(table, FleetRules(converter_stall_speed_rpm=rpm))
+         .predictions()[0]["base"][0] for rpm in (2000.0, 2900.0)]
+    assert t[0] > t[1]
+
+
+@pytest.mark.parametrize("name, value", [
+    ("rolling_resistance_speed_coefficient", -0.001),
+    ("rolling_resistance_coefficient", 0.5),
+    ("performance_tyre_adhesion", 0.0),
+    ("performance_tyre_power_to_mass", -1.0),
+    ("converter_stall_speed_rpm", 100.0),
+])
+def test_rules_reject_values_out_of_range(name, value):
+    with pytest.raises(ParameterError, match=name) as exc:
+        FleetRules(**{name: value})
+    assert "\n" not in str(exc.value) and exc.value.field == name
+
+
+def test_new_rules_are_stated_and_the_picked_ones_marked():
+    rules = FleetRules()
+    text = " ".join(rules.assumptions())
+    assert "(v / 100 km/h)²" in text and "1.15" in text and "2300 rpm" in text
+    assert "Eqs. (4.19)–(4.20)" in text
+    chosen = " ".join(rules.chosen_on_table())
+    assert "performance tyres from 150 W/kg" in chosen
+    assert "0.0015 × (v / 100 km/h)²" in chosen and "2300 rpm" in chosen
+
+
+def test_two_fold_check_reports_top_speed_of_each_half():
+    from drivetrain.workflows.validation import cross_validate
+
+    rng = np.random.default_rng(1)
+    n = 12
+    pub = rng.uniform(6, 14, n)
+    v_pub = rng.uniform(40, 70, n)
+    v_pred = v_pub * 1.02
+    scored = np.ones(n, dtype=bool)
+    scored[0] = False
+    v_pred[0] = 2 * v_pub[0]                      # a limited row: not scored
+    cv = cross_validate(rng.uniform(5, 20, n), pub, pub * 1.05, seed=3,
+                        top_speed=(v_pred, v_pub, scored))
+    assert len(cv["folds"]) == 2
+    for f in cv["folds"]:
+        assert_allclose(f["model_mape_pct"], 5.0)
+        assert_allclose(f["model_top_speed_mape_pct"], 2.0)

@@ -76,9 +76,12 @@ def validation_sections(result) -> list[Section]:
     s1.text(f"Power law fitted to these rows: t = {pl['a']:.3f}·(m/P)^{pl['b']:.3f} "
             "(m test mass in kg, P peak power in kW).")
     for f in result.cross_validation["folds"]:
+        top = f.get("model_top_speed_mape_pct")
         s1.text(f"Two-fold check, {f['test_rows']} held-out rows: model MAPE "
                 f"{fmt(f['model_mape_pct'], 3)} %, power law fitted on the other "
-                f"half {fmt(f['power_law_mape_pct'], 3)} %.")
+                f"half {fmt(f['power_law_mape_pct'], 3)} %"
+                + ("" if top is None else
+                   f"; model top-speed MAPE {fmt(top, 3)} %") + ".")
     for note in result.notes:
         s1.text(note)
     met = sum(bool(t["met"]) for t in result.targets)

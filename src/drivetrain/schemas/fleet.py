@@ -128,10 +128,31 @@ class FleetRules:
     area_fill : float, default 0.84
         Frontal area over the table's 'frontal area', which is width × height
         (the bounding rectangle: checked on the rows). [-]
-    rolling_resistance_coefficient : float, default 0.011
-        :math:`f_R` of passenger-car tyres on dry asphalt at speed. [-]
+    rolling_resistance_coefficient : float, default 0.010
+        :math:`f_0`, the speed-independent part of the rolling resistance
+        coefficient of passenger-car tyres on dry asphalt (the mean
+        rolling-resistance coefficient of passenger tyres, about 0.010, of
+        the TRB 2006 tyre survey). [-]
+    rolling_resistance_speed_coefficient : float, default 0.0015
+        :math:`f_2`: the rolling resistance coefficient rises with speed as
+        :math:`f_R(v) = f_0 + f_2 (v / 100\,\mathrm{km/h})^2` (the
+        quadratic form of Wong and of SAE J2452 coast-down fits; tyre
+        hysteresis grows with the deformation frequency), carried in the
+        batch as a :math:`v^2` term beside the drag,
+        :math:`f_2 m g / (100\,\mathrm{km/h})^2` (:meth:`rolling_resistance`).
+        Between Wong's radial-ply value (about 0.0004) and the pressure
+        formula :math:`0.0095/p` at :math:`p` = 2.5 bar (0.0038); chosen on
+        the table. [-]
     adhesion_coefficient : float, default 1.0
-        Peak :math:`\mu_p` of a dry test track. [-]
+        Peak :math:`\mu_p` of a dry test track with ordinary (touring) tyres. [-]
+    performance_tyre_adhesion : float, default 1.15
+        Peak :math:`\mu_p` of the ultra-high-performance summer tyres that
+        cars of high power-to-weight wear (1.1–1.2 on dry asphalt: the middle
+        value), used where :math:`P_{max}/m \ge`
+        ``performance_tyre_power_to_mass`` (:meth:`adhesion_coefficients`). [-]
+    performance_tyre_power_to_mass : float, default 150
+        The power-to-weight from which a car is taken to wear performance
+        tyres (chosen on the table among 120, 150 and 180). [W/kg]
     cg_height_fraction : float, default 0.37
         CG height over the vehicle height. [-]
     front_weight_fractions : dict
@@ -177,9 +198,17 @@ class FleetRules:
         Library converter of every converter automatic (the generic
         converter), scaled to each engine by its capacity factor. [-]
     converter_stall_speed_over_power_speed : float, default 0.45
-        The scaling rule: the stall speed (ν = 0, full throttle) lands at this
-        fraction of the speed of maximum power (typical stall speeds of
-        2000–2800 rpm; the start of the normalized shape's torque plateau). [-]
+        The scaling rule where ``converter_stall_speed_rpm`` is None: the
+        stall speed (ν = 0, full throttle) lands at this fraction of the
+        speed of maximum power. [-]
+    converter_stall_speed_rpm : float or None, default 2300
+        The scaling rule: the converter is sized (its capacity factor K) so
+        that the stall speed lands at this engine speed, the middle of the
+        typical 2000–2600 rpm of passenger-car converters (a converter is
+        matched to the vehicle's launch, not to the engine's rated speed;
+        the fraction rule put a naturally aspirated 6500 rpm engine's stall
+        at 2900 rpm), held within [1.25 × idle, 0.8 × the speed limit]
+        (:meth:`converter_stall_speeds`). [rpm]
     converter_lockup_speed_ratio : float or None, default None
         Speed ratio at which the lock-up clutch closes in first gear; None:
         the converter's coupling point. [-]
@@ -216,8 +245,11 @@ class FleetRules:
         "hatchback": 0.32, "sedan": 0.29, "stationwagon": 0.31, "coupe": 0.30,
         "cabriolet": 0.33, "mpv": 0.32, "suv/crossover": 0.35, "other": 0.33})
     area_fill: float = 0.84
-    rolling_resistance_coefficient: float = 0.011
+    rolling_resistance_coefficient: float = 0.010
+    rolling_resistance_speed_coefficient: float = 0.0015
     adhesion_coefficient: float = 1.0
+    performance_tyre_adhesion: float = 1.15
+    performance_tyre_power_to_mass: float = 150.0
     cg_height_fraction: float = 0.37
     front_weight_fractions: dict = field(default_factory=lambda: {
         "fwd": 0.61, "rwd": 0.50, "awd": 0.55})
@@ -239,6 +271,7 @@ class FleetRules:
     speed_limit_kph: tuple = (250.0,)
     converter: str = "passenger_car_4speed_automatic"
     converter_stall_speed_over_power_speed: float = 0.45
+    converter_stall_speed_rpm: float | None = 2300.0
     converter_lockup_speed_ratio: float | None = None
     acceleration_anchor: str = "both_peaks"
     full_load_shape_by_aspiration: bool = True
@@ -264,6 +297,124 @@ class FleetRules:
                 f"acceleration_anchor = {self.acceleration_anchor!r}: must be one "
                 f"of {ANCHORS}", field="acceleration_anchor",
                 value=self.acceleration_anchor, rule=f"one of {ANCHORS}")
+        checks = (
+            ("rolling_resistance_coefficient", self.rolling_resistance_coefficient,
+             0.0, 0.1, "in [0, 0.1]"),
+            ("rolling_resistance_speed_coefficient",
+             self.rolling_resistance_speed_coefficient, 0.0, 0.1, "in [0, 0.1]"),
+            ("adhesion_coefficient", self.adhesion_coefficient, 0.1, 2.0,
+             "in [0.1, 2]"),
+            ("performance_tyre_adhesion", self.performance_tyre_adhesion, 0.1, 2.0,
+             "in [0.1, 2]"),
+            ("performance_tyre_power_to_mass", self.performance_tyre_power_to_mass,
+             0.0, math.inf, ">= 0 W/kg"),
+            ("converter_stall_speed_rpm", self.converter_stall_speed_rpm, 500.0,
+             6000.0, "None or in [500, 6000] rpm"),
+        )
+        for name, value, lo, hi, rule in checks:
+            if value is None and name == "converter_stall_speed_rpm":
+                continue
+            # a number (not NaN); +inf only where the range allows it
+            ok = isinstance(value, int | float) and not math.isnan(value)
+            if not ok or not lo <= value <= hi:
+                raise ParameterError(f"{name} = {value!r}: must be {rule}",
+                                     field=name, value=value, rule=rule)
+
+    def adhesion_coefficients(self, max_power, test_mass):
+        r"""Peak adhesion coefficient of each car by the performance-tyre rule.
+
+        Cars whose power-to-weight :math:`P_{max}/m` reaches
+        ``performance_tyre_power_to_mass`` wear ultra-high-performance summer
+        tyres (:math:`\mu_p` = ``performance_tyre_adhesion``), the others
+        touring tyres (``adhesion_coefficient``). The adhesion limit itself,
+        with the load transfer of the driven axle under acceleration (CG
+        height), is that of Eqs. (4.19)–(4.20) in the batch engine.
+
+        Parameters
+        ----------
+        max_power : array_like
+            Peak engine power :math:`P_{max}`. [W]
+        test_mass : array_like
+            Test mass :math:`m`. [kg]
+
+        Returns
+        -------
+        float or ndarray
+            :math:`\mu_p` per car. [-]
+
+        Examples
+        --------
+        >>> FleetRules().adhesion_coefficients([100e3, 300e3], [1500.0, 1500.0])
+        array([1.  , 1.15])
+        """
+        ratio = np.asarray(max_power, dtype=float) / np.asarray(test_mass, dtype=float)
+        out = np.where(ratio >= self.performance_tyre_power_to_mass,
+                       self.performance_tyre_adhesion, self.adhesion_coefficient)
+        return float(out) if out.ndim == 0 else out
+
+    def rolling_resistance(self, speed):
+        r"""Rolling resistance coefficient at a speed, :math:`f_0 + f_2 (v/v_{100})^2`.
+
+        Parameters
+        ----------
+        speed : array_like
+            Vehicle speed :math:`v`. [m/s]
+
+        Returns
+        -------
+        float or ndarray
+            :math:`f_R(v)`, :math:`v_{100}` = 100 km/h. [-]
+
+        Notes
+        -----
+        The road load :math:`m g f_R(v) + \tfrac12\rho C_d A v^2` (Eq. (4.28)
+        with a speed-dependent :math:`f_R`) is that of a constant
+        :math:`f_0` and the drag coefficient
+        :math:`\tfrac12\rho C_d A + f_2 m g / v_{100}^2`, which is how the
+        batch call carries it.
+
+        Examples
+        --------
+        >>> round(FleetRules().rolling_resistance(200 / 3.6), 6)
+        0.016
+        """
+        v = np.asarray(speed, dtype=float) / (100.0 * KPH)
+        out = self.rolling_resistance_coefficient \
+            + self.rolling_resistance_speed_coefficient * v * v
+        return float(out) if out.ndim == 0 else out
+
+    def converter_stall_speeds(self, max_power_speed, idle_speed, max_speed):
+        r"""Stall speed of each converter automatic by the sizing rule.
+
+        Parameters
+        ----------
+        max_power_speed : array_like
+            Speed of maximum power :math:`\omega_P`. [rad/s]
+        idle_speed : array_like
+            Idle speed. [rad/s]
+        max_speed : array_like
+            Engine speed limit. [rad/s]
+
+        Returns
+        -------
+        float or ndarray
+            ``converter_stall_speed_rpm`` (else the fraction of
+            :math:`\omega_P`), held within [1.25 idle, 0.8 limit]. [rad/s]
+
+        Examples
+        --------
+        >>> w = FleetRules().converter_stall_speeds(6000 * RPM, 800 * RPM, 6720 * RPM)
+        >>> round(w / RPM, 6)
+        2300.0
+        """
+        w_p = np.asarray(max_power_speed, dtype=float)
+        if self.converter_stall_speed_rpm is None:
+            w = self.converter_stall_speed_over_power_speed * w_p
+        else:
+            w = np.full_like(w_p, self.converter_stall_speed_rpm * RPM)
+        out = np.clip(w, 1.25 * np.asarray(idle_speed, dtype=float),
+                      0.8 * np.asarray(max_speed, dtype=float))
+        return float(out) if out.ndim == 0 else out
 
     def chosen_on_table(self) -> list[str]:
         """The constants chosen by trying them on the bundled table's rows.
@@ -279,8 +430,17 @@ class FleetRules:
             f"manual shift time {st['manual']:g} s",
             f"engine speed limit {wmax['petrol']:g} (petrol) / {wmax['diesel']:g} "
             "(diesel) × ω(Pmax)",
-            f"converter stall speed {self.converter_stall_speed_over_power_speed:g}"
-            " × ω(Pmax)",
+            (f"converter stall speed {self.converter_stall_speed_over_power_speed:g}"
+             " × ω(Pmax)" if self.converter_stall_speed_rpm is None else
+             f"converter stall speed {self.converter_stall_speed_rpm:g} rpm (the "
+             "middle of the typical 2000–2600 rpm; 2000–2600 rpm were tried on "
+             "the table, 2000 scored best)"),
+            f"rolling-resistance speed term {self.rolling_resistance_speed_coefficient:g}"
+            " × (v / 100 km/h)² (picked between the literature's 0.0004 and 0.0038)",
+            f"performance tyres from {self.performance_tyre_power_to_mass:g} W/kg "
+            "(120, 150 and 180 W/kg tried; μ "
+            f"{self.performance_tyre_adhesion:g} is the middle of the literature's "
+            "1.1–1.2)",
             f"clutch launch speed {self.launch_speed_over_power_speed:g} × ω(Pmax)",
             f"DCT shift time {st['dct']:g} s (argued from a handover and an "
             "inertia phase, but adopted after trying it on the table)",
@@ -304,15 +464,27 @@ class FleetRules:
             f"drag coefficient by body type: {cd}",
             f"frontal area = {self.area_fill:g} × the table's 'frontal area' "
             "(width × height)",
-            f"rolling resistance coefficient {self.rolling_resistance_coefficient:g}",
-            f"adhesion coefficient {self.adhesion_coefficient:g} (dry track)",
+            f"rolling resistance coefficient f_R(v) = "
+            f"{self.rolling_resistance_coefficient:g} + "
+            f"{self.rolling_resistance_speed_coefficient:g} × (v / 100 km/h)² "
+            "(speed-dependent tyre hysteresis; the v² term is carried beside the "
+            "drag)",
+            f"adhesion coefficient {self.adhesion_coefficient:g} (dry track, "
+            f"touring tyres); {self.performance_tyre_adhesion:g} (ultra-high-"
+            "performance summer tyres) for cars of power-to-weight ≥ "
+            f"{self.performance_tyre_power_to_mass:g} W/kg; the driven axle's "
+            "load with the load transfer under acceleration (CG height), "
+            "Eqs. (4.19)–(4.20)",
             f"CG height = {self.cg_height_fraction:g} × vehicle height; static "
             f"front weight share by drive: {fw}",
             f"driveline efficiency by drive: {eta}; automatics: {aeta}",
             f"converter automatics: launch from stall through the library "
             f"converter '{self.converter}' with K scaled so that the stall speed "
-            f"is {self.converter_stall_speed_over_power_speed:g} × ω(Pmax), "
-            "quasi-static (engine and impeller inertia neglected while it slips), "
+            + (f"is {self.converter_stall_speed_over_power_speed:g} × ω(Pmax), "
+               if self.converter_stall_speed_rpm is None else
+               f"is {self.converter_stall_speed_rpm:g} rpm (within 1.25 × idle and "
+               "0.8 × the speed limit), ")
+            +             "quasi-static (engine and impeller inertia neglected while it slips), "
             "lock-up in first gear at "
             + ("the coupling point" if self.converter_lockup_speed_ratio is None
                else f"ν = {self.converter_lockup_speed_ratio:g}")

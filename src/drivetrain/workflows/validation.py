@@ -64,6 +64,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from drivetrain._results import Result
+from drivetrain.constants import STANDARD_GRAVITY
 from drivetrain.converter import absorption_at
 from drivetrain.engine import table_torque_curve
 from drivetrain.exceptions import ParameterError
@@ -256,7 +257,7 @@ def fleet_arrays(cars, rules: FleetRules, variants=VARIANTS, curve=None):
     conv_inertia = conv.pump_inertia + conv.turbine_inertia
     c = {k: np.empty(nc) for k in (
         "P", "wP", "T", "m", "r", "cda", "eta", "ie", "iw", "hl", "bl",
-        "st", "ratio_max", "launch")}
+        "st", "ratio_max", "launch", "mu")}
     n = np.empty((nc, g))
     real = np.empty(nc, dtype=int)
     drive = []
@@ -287,6 +288,8 @@ def fleet_arrays(cars, rules: FleetRules, variants=VARIANTS, curve=None):
             c["ie"][i] += conv_inertia
         c["ratio_max"][i] = rules.max_speed_over_power_speed[car.fuel]
         drive.append(car.drive)
+    # the performance-tyre rule: mu_p by power-to-weight
+    c["mu"] = np.asarray(rules.adhesion_coefficients(c["P"], c["m"]), dtype=float)
     tau_car = c["T"] * c["wP"] / c["P"]
     rows = {k: [] for k in ("n", "k", "scale", "cda", "st")}
     both = rules.acceleration_anchor == "both_peaks"
@@ -312,13 +315,22 @@ def fleet_arrays(cars, rules: FleetRules, variants=VARIANTS, curve=None):
     from drivetrain.constants import AIR_DENSITY
 
     drives = np.array(drive)
+    # f_R(v) = f_0 + f_2 (v / 100 km/h)^2: the v^2 part of the rolling
+    # resistance, m g f_2 / (100 km/h)^2, is carried beside the drag (not
+    # scaled by the drag variants)
+    rolling_v2 = rules.rolling_resistance_speed_coefficient * STANDARD_GRAVITY * c["m"] \
+        / (100.0 * KPH) ** 2
+    # the converter sizing rule, in real engine speeds, then normalized by k
+    stall = rules.converter_stall_speeds(
+        c["wP"], rules.idle_speed_rpm * RPM, c["ratio_max"] * c["wP"])
     return dict(
         overall_ratios=np.concatenate(rows["n"]), torque_curve=curve,
         idle_speed=w_idle, max_speed=w_max, vehicle_mass=tile(c["m"]),
         wheel_radius=tile(c["r"]),
         rolling_resistance_coefficient=rules.rolling_resistance_coefficient,
-        aerodynamic_coefficient=0.5 * AIR_DENSITY * np.concatenate(rows["cda"]),
-        adhesion_coefficient=rules.adhesion_coefficient,
+        aerodynamic_coefficient=0.5 * AIR_DENSITY * np.concatenate(rows["cda"])
+        + tile(rolling_v2),
+        adhesion_coefficient=tile(c["mu"]),
         front_weight_fraction=tile(c["bl"]), cg_height_ratio=tile(c["hl"]),
         driveline_efficiency=tile(c["eta"])[:, None],
         engine_inertia=tile(c["ie"]) / k ** 2,
@@ -329,8 +341,7 @@ def fleet_arrays(cars, rules: FleetRules, variants=VARIANTS, curve=None):
         natural=tile(na),
         converter=dict(
             kinds=np.tile(np.array([car.kind for car in cars]), nv),
-            stall_speed=rules.converter_stall_speed_over_power_speed
-            * np.concatenate([c["wP"]] * nv) * k,
+            stall_speed=tile(np.atleast_1d(stall)) * k,
             turbine_inertia=conv.turbine_inertia / k ** 2))
 
 
@@ -592,7 +603,9 @@ class FleetValidation:
                     "car": r["name"].removeprefix(f"{r['id']} "),
                     "error_0_100_pct": r["error_0_100_pct"],
                     "likely_reason": r["likely_reason"]} for r in worst],
-            cross_validation=cross_validate(m_over_p, pub_t, t0),
+            cross_validation=cross_validate(
+                m_over_p, pub_t, t0, top_speed=(
+                    top, pub_v, np.array([not c.speed_limited for c in cars]))),
             assumptions=self.rules.assumptions(), skipped=list(self.table.skipped),
             notes=notes, targets=targets(agg),
             chosen_on_table=self.rules.chosen_on_table())
@@ -713,19 +726,33 @@ def aggregate(rows):
     return out
 
 
-def cross_validate(m_over_p, published, predicted, seed=0):
+def cross_validate(m_over_p, published, predicted, seed=0, top_speed=None):
     """Two-fold check: the power law fitted on one half, scored on the other.
 
-    The model itself has no constant fitted to the rows (its rules are
-    generic), so its score on either half is its held-out score; the power
-    law's fitted constants are scored out of sample. Halves by a seeded
-    permutation.
+    The model's rules are generic (the same for every car), so its score on
+    either half is the check that a rule helps both halves: a change that
+    helps one half and hurts the other is a fit to that half
+    (``FleetRules.chosen_on_table`` lists the constants picked on the
+    table); the power law's fitted constants are scored out of sample.
+    Halves by a seeded permutation.
+
+    Parameters
+    ----------
+    m_over_p : ndarray
+        Test mass over peak power per car. [kg/kW]
+    published, predicted : ndarray
+        Published and predicted 0–100 km/h times per car. [s]
+    seed : int, default 0
+        Seed of the permutation. [-]
+    top_speed : tuple of ndarray, optional
+        (predicted, published, scored mask) of the top speeds: each half's
+        top-speed MAPE of the scored cars is added. [m/s, m/s, -]
 
     Returns
     -------
     dict
         MAPE [%] of each half for the model and the power law (fit on the
-        other half).
+        other half), and the model's top-speed MAPE of each half.
     """
     rng = np.random.default_rng(seed)
     idx = rng.permutation(len(published))
@@ -745,5 +772,11 @@ def cross_validate(m_over_p, published, predicted, seed=0):
             "power_law_mape_pct": score(a * m_over_p[test] ** b,
                                         published[test])["mape_pct"],
         })
+        if top_speed is not None:
+            v_pred, v_pub, scored = (np.asarray(x) for x in top_speed)
+            sel = test[scored[test].astype(bool)]
+            out[-1]["model_top_speed_mape_pct"] = score(v_pred[sel],
+                                                        v_pub[sel])["mape_pct"]
     return {"folds": out, "seed": seed,
-            "note": "model rules are generic (not fitted to these rows)"}
+            "note": "model rules are generic (the same for every car); the "
+                    "constants chosen on the table are listed apart"}
