@@ -373,3 +373,28 @@ def test_two_fold_check_reports_top_speed_of_each_half():
     for f in cv["folds"]:
         assert_allclose(f["model_mape_pct"], 5.0)
         assert_allclose(f["model_top_speed_mape_pct"], 2.0)
+
+
+def test_load_following_awd_split_reaches_mu_w():
+    """The 'load_following' split puts the torque where the dynamic axle
+    loads are, so both axles reach μ together: F_T = μ m g (Eqs. (4.19)–
+    (4.20) with Problem 4.6's split); never less grip than the fixed split."""
+    from drivetrain.axle_loads import max_tractive_force
+    from drivetrain.constants import STANDARD_GRAVITY
+    from drivetrain.workflows.validation import awd_torque_shares
+
+    rules = FleetRules(awd_torque_split="load_following")
+    car = _car(**{"Drive-Wheel drive": "front+rear", P_MAX: "300"})
+    args = fleet_arrays([car], rules, {"base": VARIANTS["base"]})
+    s = awd_torque_shares(rules, args)[0]
+    mu, bl, hl = (args[k][0] for k in ("adhesion_coefficient", "front_weight_fraction",
+                                       "cg_height_ratio"))
+    f_r = args["rolling_resistance_coefficient"]
+    m = car.test_mass
+    got = max_tractive_force(m, mu, bl, hl, f_r, "awd", s)
+    assert_allclose(got, mu * m * STANDARD_GRAVITY, rtol=1e-9)
+    fixed = max_tractive_force(m, mu, bl, hl, f_r, "awd", rules.awd_front_torque_share)
+    assert fixed < got
+    assert_allclose(awd_torque_shares(FleetRules(), args), FleetRules().awd_front_torque_share)
+    with pytest.raises(ParameterError, match="awd_torque_split"):
+        FleetRules(awd_torque_split="torsen")

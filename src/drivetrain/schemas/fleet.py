@@ -106,6 +106,8 @@ FUELS = ("petrol", "diesel")
 TURBO = {"yes": True, "no": False, "true": True, "false": False, "1": True, "0": False}
 #: scalings of the normalized full-load shape to a car (FleetRules.acceleration_anchor)
 ANCHORS = ("both_peaks", "power_peak")
+#: torque split rules of an all-wheel drive (FleetRules.awd_torque_split)
+AWD_SPLITS = ("load_following", "fixed")
 
 
 @dataclass(frozen=True)
@@ -159,6 +161,13 @@ class FleetRules:
         Static front share of the weight by drive layout. [-]
     awd_front_torque_share : float, default 0.45
         Front share of the drive torque of an all-wheel drive. [-]
+    awd_torque_split : {'fixed', 'load_following'}, default 'fixed'
+        'fixed': the share above; 'load_following': the share follows the
+        dynamic axle loads at the grip limit (a torque-sensing or controlled
+        centre coupling), so both axles reach :math:`\mu_p` together
+        (:func:`drivetrain.workflows.validation.awd_torque_shares`). Not the
+        default: it helped one half of the table's two-fold check and hurt
+        the other. [-]
     driveline_efficiencies : dict
         Driveline efficiency by drive layout (manual box; an automatic's
         factor below multiplies it). [-]
@@ -254,6 +263,7 @@ class FleetRules:
     front_weight_fractions: dict = field(default_factory=lambda: {
         "fwd": 0.61, "rwd": 0.50, "awd": 0.55})
     awd_front_torque_share: float = 0.45
+    awd_torque_split: str = "fixed"
     driveline_efficiencies: dict = field(default_factory=lambda: {
         "fwd": 0.93, "rwd": 0.91, "awd": 0.89})
     automatic_efficiency: dict = field(default_factory=lambda: {
@@ -292,6 +302,11 @@ class FleetRules:
             self.natural_aspiration_torque_speed_ratio
 
     def __post_init__(self):
+        if self.awd_torque_split not in AWD_SPLITS:
+            raise ParameterError(
+                f"awd_torque_split = {self.awd_torque_split!r}: must be one of "
+                f"{AWD_SPLITS}", field="awd_torque_split",
+                value=self.awd_torque_split, rule=f"one of {AWD_SPLITS}")
         if self.acceleration_anchor not in ANCHORS:
             raise ParameterError(
                 f"acceleration_anchor = {self.acceleration_anchor!r}: must be one "
@@ -476,7 +491,10 @@ class FleetRules:
             "load with the load transfer under acceleration (CG height), "
             "Eqs. (4.19)–(4.20)",
             f"CG height = {self.cg_height_fraction:g} × vehicle height; static "
-            f"front weight share by drive: {fw}",
+            f"front weight share by drive: {fw}; all-wheel drive: "
+            + (f"front torque share {self.awd_front_torque_share:g}"
+               if self.awd_torque_split == "fixed" else
+               "torque split following the dynamic axle loads (both axles at μ)"),
             f"driveline efficiency by drive: {eta}; automatics: {aeta}",
             f"converter automatics: launch from stall through the library "
             f"converter '{self.converter}' with K scaled so that the stall speed "

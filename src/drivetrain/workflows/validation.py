@@ -36,6 +36,19 @@ run on the torque plateau); for the top speed, reached near the power peak,
 it is scaled through the power peak (:math:`P_{max}` at :math:`\omega_P`).
 The curve-shape variant of the error bar takes the other anchor.
 
+Road load and grip
+------------------
+The rolling resistance rises with speed, :math:`f_R(v) = f_0 + f_2
+(v/100\,\mathrm{km/h})^2` (``FleetRules.rolling_resistance``): the batch
+engine's road load :math:`m g f_R + c v^2` (Eq. (4.28)) carries it exactly
+with the constant :math:`f_0` and :math:`c = \tfrac12\rho C_d A + f_2 m g
+/ (100\,\mathrm{km/h})^2`. The adhesion limit of the driven axle(s) with
+the load transfer under acceleration (CG height, Eqs. (4.19)–(4.20); RWD
+gains load, FWD loses it) is the batch engine's; the peak adhesion
+coefficient is a rule of the car's power-to-weight
+(``FleetRules.adhesion_coefficients``: performance tyres, :math:`\mu_p` =
+1.15, from 150 W/kg; touring tyres 1.0 below).
+
 Uncertainty
 -----------
 Each car's 0–100 km/h time is rerun with C_d ±10 %, with the curve-shape
@@ -49,8 +62,9 @@ Each automatic is classified by the rule of
 launch through the quasi-static converter launch
 (:func:`drivetrain.performance.converter_launch.converter_launch`) of a
 generic converter (:func:`generic_converter`, K scaled so that the stall
-speed lands at ``FleetRules.converter_stall_speed_over_power_speed`` of the
-power-peak speed), given to the batch engine as its ``launch=``, and upshift
+speed lands at ``FleetRules.converter_stall_speed_rpm``, 2300 rpm, the
+middle of the typical 2000–2600 rpm), given to the batch engine as its
+``launch=``, and upshift
 under power (shift time 0); DCTs run as a manual with a clutch launch and
 the DCT's short equivalent shift time; CVTs (none in the bundled table) run
 with the stepped stand-in and are flagged ``stand_in``.
@@ -345,6 +359,48 @@ def fleet_arrays(cars, rules: FleetRules, variants=VARIANTS, curve=None):
             turbine_inertia=conv.turbine_inertia / k ** 2))
 
 
+def awd_torque_shares(rules: FleetRules, args):
+    r"""Front torque share of every row if it were an all-wheel drive.
+
+    ``rules.awd_torque_split = 'fixed'``: ``rules.awd_front_torque_share``
+    for every row. ``'load_following'``: the share that makes both axles
+    reach their adhesion limit together (a torque-sensing or electronically
+    controlled centre coupling sends the torque to the axle that has the
+    grip): with the front axle load of Eq. (4.15) at the adhesion-limited
+    tractive force :math:`F_T = \mu_p W`,
+
+    .. math::
+
+        s^* = rac{N_{f0}}{W} - \mu_p rac{h}{l}, \qquad
+        rac{N_{f0}}{W} = rac{b}{l} + f_R rac{h}{l},
+
+    for which the two bounds of Eqs. (4.19)–(4.20) (Problem 4.6) coincide
+    at :math:`F_T = \mu_p W` (level road, drag neglected in the load
+    transfer, as in the batch engine); held within [0.05, 0.95].
+
+    Parameters
+    ----------
+    rules : FleetRules
+        The split rule and the fixed share. [-]
+    args : dict
+        :func:`fleet_arrays` output (``front_weight_fraction``,
+        ``cg_height_ratio``, ``adhesion_coefficient``,
+        ``rolling_resistance_coefficient`` per row). [-]
+
+    Returns
+    -------
+    ndarray
+        Front torque share per row. [-]
+    """
+    bl = np.asarray(args["front_weight_fraction"], dtype=float)
+    if rules.awd_torque_split == "fixed":
+        return np.full_like(bl, rules.awd_front_torque_share)
+    hl = np.asarray(args["cg_height_ratio"], dtype=float)
+    mu = np.asarray(args["adhesion_coefficient"], dtype=float) * np.ones_like(bl)
+    f_r = args["rolling_resistance_coefficient"]
+    return np.clip(bl + f_r * hl - mu * hl, 0.05, 0.95)
+
+
 def power_law_fit(mass_over_power, time):
     r"""Fit :math:`t = a (m/P)^b` by least squares in logs.
 
@@ -458,7 +514,7 @@ class FleetValidation:
         # FWD and RWD are the all-wheel-drive bound with front torque share 1
         # and 0 (axle_loads.max_tractive_force): one call for every layout
         share = np.select([drives == "fwd", drives == "rwd"], [1.0, 0.0],
-                          self.rules.awd_front_torque_share)[:, None]
+                          awd_torque_shares(self.rules, args))[:, None]
         launch = self._launches(args, share, **conv)
         args.pop("launch_speed")
         res = acceleration_performance(drive="awd", front_torque_share=share,
