@@ -100,6 +100,7 @@ of numpy arrays):
 
 from drivetrain.performance.api import (
     acceleration_performance,
+    full_throttle_run,
     gradeability_per_gear,
     optimal_upshift_speeds,
     passing_times_per_gear,
@@ -127,6 +128,7 @@ __all__ = [
     "coasting_speed",
     "default_launch_speed",
     "equivalent_mass",
+    "full_throttle_run",
     "gradeability_per_gear",
     "optimal_upshift_speeds",
     "passing_times_per_gear",

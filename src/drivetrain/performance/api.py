@@ -383,6 +383,13 @@ def _measures(overall_ratios, torque_curve, idle_speed, max_speed, vehicle_mass,
                     driveline_efficiency, engine_inertia, gearbox_inertia,
                     wheel_inertia, torque_breakpoints, torque_scale=torque_scale,
                     closed_form_rows=True)
+    return _measures_of(car, shift_speed, shift_time, launch_speed, launch, target_speed,
+                        target_distance, passing_speeds, quadrature_order)
+
+
+def _measures_of(car, shift_speed, shift_time, launch_speed, launch, target_speed,
+                 target_distance, passing_speeds, quadrature_order):
+    """The measures of :func:`acceleration_performance` from built arrays `car`."""
     if launch_speed is None and launch is None:
         launch_speed = _default_launch_speed(car)
     nodes, weights = _nodes(quadrature_order)
@@ -447,6 +454,11 @@ def passing_times_per_gear(overall_ratios, torque_curve, idle_speed, max_speed,
                     front_torque_share, aero_height_ratio, slope,
                     driveline_efficiency, engine_inertia, gearbox_inertia,
                     wheel_inertia, torque_breakpoints, torque_scale=torque_scale)
+    return _passing_of(car, passing_speeds, quadrature_order)
+
+
+def _passing_of(car, passing_speeds, quadrature_order):
+    """:func:`passing_times_per_gear` from built arrays `car`."""
     nd, ng = car.n.shape
     v1, v2 = _passing_speeds(car, passing_speeds)
     nodes, weights = _nodes(quadrature_order)
@@ -709,6 +721,14 @@ def time_history(overall_ratios, torque_curve, idle_speed, max_speed, vehicle_ma
                     driveline_efficiency, engine_inertia, gearbox_inertia,
                     wheel_inertia, torque_breakpoints, torque_scale=torque_scale,
                     closed_form_rows=True)
+    return _history_of(car, shift_speed, shift_time, launch_speed, target_speed,
+                       target_distance, samples, quadrature_order, launch,
+                       launch_history)
+
+
+def _history_of(car, shift_speed, shift_time, launch_speed, target_speed,
+                target_distance, samples, quadrature_order, launch, launch_history):
+    """:func:`time_history` from built arrays `car` (one design)."""
     if car.n.shape[0] != 1:
         raise ParameterError(
             f"time_history takes one design, got {car.n.shape[0]} rows of ratios")
@@ -724,3 +744,98 @@ def time_history(overall_ratios, torque_curve, idle_speed, max_speed, vehicle_ma
 
 
 time_history.__doc__ = time_history.__doc__.replace("{common}", _COMMON_DOC)
+
+
+def full_throttle_run(overall_ratios, torque_curve, idle_speed, max_speed,
+                      vehicle_mass, wheel_radius, rolling_resistance_coefficient,
+                      aerodynamic_coefficient, adhesion_coefficient,
+                      front_weight_fraction, cg_height_ratio, drive="fwd",
+                      front_torque_share=0.5, aero_height_ratio=None, slope=0.0,
+                      driveline_efficiency=1.0, engine_inertia=0.0,
+                      gearbox_inertia=0.0, wheel_inertia=0.0, torque_breakpoints=(),
+                      torque_scale=1.0, shift_speed="max_speed", shift_time=0.0,
+                      launch_speed=None, launch=None, target_speed=100 * KPH,
+                      target_distance=400.0, passing_speeds=(80 * KPH, 120 * KPH),
+                      samples=60, quadrature_order=6, launch_history=None):
+    """One design's measures, passing time per gear and time history at once.
+
+    :func:`acceleration_performance`, :func:`passing_times_per_gear` and
+    :func:`time_history` of the same design from one validated set of arrays
+    (:func:`~drivetrain.performance.car.build_car` runs once, not three
+    times): the same functions on the same arrays, so each result equals that
+    of its own function. This is what
+    :meth:`drivetrain.workflows.performance.PerformanceStudy.run` calls.
+
+    Parameters
+    ----------{common}
+    shift_speed : str, array_like or callable, default 'max_speed'
+        Upshift rule (as :func:`acceleration_performance`). [rad/s]
+    shift_time : float, default 0
+        Duration of each upshift with the torque interrupted. [s]
+    launch_speed : float, optional
+        Engine speed held while the clutch slips; default the maximum-torque
+        speed. [rad/s]
+    launch : LaunchResult or None, default None
+        A launch computed by another model (as :func:`acceleration_performance`). [-]
+    target_speed : float, default 100 km/h
+        Speed of the 0-to-speed test. [m/s]
+    target_distance : float, default 400
+        Distance of the standing-start test. [m]
+    passing_speeds : tuple of float, default (80 km/h, 120 km/h)
+        Start and end speeds of the kick-down test. [m/s]
+    samples : int, default 60
+        Samples of the history per gear and per shift. [-]
+    quadrature_order : int, default 6
+        Gauss–Legendre points per smooth piece (quadrature path). [-]
+    launch_history : tuple of array_like, optional
+        The given launch's samples (as :func:`time_history`). [s, m, m/s, m/s², rad/s]
+
+    Returns
+    -------
+    measures : PerformanceMeasures
+        As :func:`acceleration_performance` (one row).
+    passing_time_per_gear : ndarray
+        As :func:`passing_times_per_gear`, shape (n_gears,); ``inf`` where not
+        possible. [s]
+    history : drivetrain.performance.history.FullThrottleHistory
+        As :func:`time_history`.
+
+    Raises
+    ------
+    ParameterError
+        As those three functions; also for more than one design.
+
+    Examples
+    --------
+    >>> from drivetrain.engine import polynomial_torque, polynomial_coefficients_from_rpm
+    >>> c = polynomial_coefficients_from_rpm([-4.45e-6, 0.0317, 55.24])
+    >>> m, per_gear, h = full_throttle_run(np.geomspace(14.4, 3.13, 5),
+    ...     lambda w: polynomial_torque(w, c), 104.72, 628.32, 1000.0, 0.3, 0.02,
+    ...     0.35, 0.9, 0.58, 0.3, shift_time=0.5)
+    >>> round(float(m.time_to_speed[0]), 1), per_gear.shape, int(h.gear.max())
+    (11.2, (5,), 4)
+    """
+    car = build_car(overall_ratios, torque_curve, idle_speed, max_speed, vehicle_mass,
+                    wheel_radius, rolling_resistance_coefficient,
+                    aerodynamic_coefficient, adhesion_coefficient,
+                    front_weight_fraction, cg_height_ratio, drive,
+                    front_torque_share, aero_height_ratio, slope,
+                    driveline_efficiency, engine_inertia, gearbox_inertia,
+                    wheel_inertia, torque_breakpoints, torque_scale=torque_scale,
+                    closed_form_rows=True)
+    if car.n.shape[0] != 1:
+        raise ParameterError(
+            f"full_throttle_run takes one design, got {car.n.shape[0]} rows of ratios")
+    measures = _measures_of(car, shift_speed, shift_time, launch_speed, launch,
+                            target_speed, target_distance, passing_speeds,
+                            quadrature_order)
+    # one design: closed_form_rows leaves cf_bad None (all or nothing), so the
+    # arrays are those passing_times_per_gear builds without it
+    per_gear = _passing_of(car, passing_speeds, quadrature_order)[0]
+    history = _history_of(car, shift_speed, shift_time, launch_speed, target_speed,
+                          target_distance, samples, quadrature_order, launch,
+                          launch_history)
+    return measures, per_gear, history
+
+
+full_throttle_run.__doc__ = full_throttle_run.__doc__.replace("{common}", _COMMON_DOC)

@@ -10,6 +10,7 @@ The torque curve is probed here to detect that case (:func:`_quadratic_fit`).
 
 from __future__ import annotations
 
+import math
 from typing import NamedTuple
 
 import numpy as np
@@ -51,6 +52,9 @@ class DesignArrays(NamedTuple):
 
 
 def _per_design(x, name, n_designs):
+    if isinstance(x, float) and math.isfinite(x):
+        # the usual scalar (one value for all designs): no array round trip
+        return np.full((n_designs, 1), float(x))
     a = as_float_array(x, name)
     if a.ndim == 0:
         return np.full((n_designs, 1), float(a))

@@ -87,12 +87,64 @@ def _drive_samples(car, gear, va, vb, stall, k, nodes, weights):
 
 
 def _drive_state(car, gear, v):
-    """Acceleration and grip flag along speeds `v` in a gear (1-design)."""
+    """Acceleration and grip flag along speeds `v` (one row of columns) in the
+    gear factors `gear` (broadcasting against `v`; 1-design)."""
     vv = v[None, :]
-    g = _wide(gear, v.size)
-    acc = _net_force(car, vv, g)[0] / np.broadcast_to(g.mass, (1, v.size))[0]
+    shape = (1, v.size)
+    g = _wide(gear, v.size) if np.shape(gear.ws) != shape else gear
+    acc = _net_force(car, vv, g)[0] / np.broadcast_to(g.mass, shape)[0]
     grip = _engine_force(car, vv, g)[0] > _grip(car, vv, g)[0]
     return acc, grip
+
+
+def _grid(lo, hi, k):
+    """``np.linspace(lo[j], hi[j], k)`` for every j, one row each.
+
+    The arithmetic of the scalar call (step, then the end point set exactly),
+    so the samples of a gear do not depend on how many gears are sampled
+    together (``np.linspace`` of arrays changes its arithmetic for all rows
+    when one of them has a zero step)."""
+    step = (hi - lo) / (k - 1)
+    y = np.arange(k, dtype=float)[None, :] * step[:, None] + lo[:, None]
+    y[:, -1] = hi
+    return y
+
+
+def _columns(gears, idx, k):
+    """The factors of the gears `idx` of a one-design :class:`_Gear` (1, G),
+    each repeated `k` times: one (1, len(idx) k) row of columns."""
+    ng = np.shape(gears.ws)[-1]
+    return _Gear(*(None if a is None else
+                   np.repeat(np.broadcast_to(a, (1, ng))[0, idx], k)[None, :]
+                   for a in gears))
+
+
+def _gear_samples(car, sg, n_drive, k, nodes, weights):
+    """Speeds, times and distances (from each gear's entry) of gears
+    1..`n_drive` of design 0, (n_drive, k) each, and their acceleration and
+    grip flags: one evaluation of t(v), x(v) for all gears on their sampled
+    grids (the last gear may end at its balance speed: graded in the log of
+    the gap, :func:`_drive_samples`)."""
+    va, vb = sg.va[0, :n_drive], sg.vb[0, :n_drive]
+    stall = bool(sg.stall[0, n_drive])
+    smooth = n_drive - 1 if stall else n_drive
+    v = np.empty((n_drive, k))
+    t = np.empty((n_drive, k))
+    x = np.empty((n_drive, k))
+    if smooth:
+        v[:smooth] = _grid(va[:smooth], vb[:smooth], k)
+        lo = np.repeat(va[:smooth], k)[None, :]
+        ti, xi, _ = _integrals(car, lo, v[:smooth].reshape(1, -1),
+                               _columns(sg.gears, np.arange(smooth), k), nodes, weights)
+        t[:smooth] = ti.reshape(smooth, k)
+        x[:smooth] = xi.reshape(smooth, k)
+    if stall:
+        i = n_drive - 1
+        v[i], t[i], x[i] = _drive_samples(car, sg.gears.take(np.array([i])),
+                                          float(va[i]), float(vb[i]), True, k, nodes,
+                                          weights)
+    a, grip = _drive_state(car, _columns(sg.gears, np.arange(n_drive), k), v.ravel())
+    return v, t, x, a.reshape(n_drive, k), grip.reshape(n_drive, k)
 
 
 def _sampled_history(car, sg, target_speed, target_distance, nodes, weights,
@@ -105,7 +157,8 @@ def _sampled_history(car, sg, target_speed, target_distance, nodes, weights,
     entered after a shift (the shift is kept). `launch_history`, the
     (time, distance, speed, acceleration, engine speed) arrays of a launch
     computed by another model (the clutch engagement of section 4.5.4), takes
-    the place of the slipping-clutch launch.
+    the place of the slipping-clutch launch. The gears are sampled all at
+    once (:func:`_gear_samples`), the coasts of the shifts likewise.
     """
     k = max(int(samples), 2)
     r = float(car.r[0, 0])
@@ -124,7 +177,8 @@ def _sampled_history(car, sg, target_speed, target_distance, nodes, weights,
     v_so_far = np.maximum.accumulate(np.where(np.isfinite(vb_s), vb_s, 0.0))
     done = (x_end >= target_distance) & (v_so_far >= target_speed)
     done &= np.arange(ng + 1) <= last
-    end = int(np.argmax(done)) if done.any() else last
+    reached = bool(done.any())
+    end = int(np.argmax(done)) if reached else last
     # --- launch (segment 0)
     v_lock = float(sg.v_lock[0, 0])
     if launch_history is not None:
@@ -144,43 +198,45 @@ def _sampled_history(car, sg, target_speed, target_distance, nodes, weights,
                            "balance speed with the clutch slipping (no lock-up)"))
             return _assemble(parts, events)
         events.append((float(t[-1]), "clutch lock-up"))
-    # --- gears and the shifts between them
-    for i in range(ng):
+    # --- gears 1..end (segment s = gear index + 1) and the shifts between them
+    n_drive = min(end, ng)
+    if n_drive < 1:
+        return _assemble(parts, events)
+    v_g, t_g, x_g, a_g, grip_g = _gear_samples(car, sg, n_drive, k, nodes, weights)
+    t_g += t_start[1:n_drive + 1, None]
+    x_g += x_start[1:n_drive + 1, None]
+    w_g = n[:n_drive, None] * v_g / r
+    # the coasts after each gear (the torque interrupted), all at once
+    ts = float(sg.ts[0, 0])
+    if ts > 0:
+        tt = np.linspace(0.0, ts, k)
+        m_c, a0, c = car.m_coast[0, 0], car.a0[0, 0], car.c[0, 0]
+        vc, xc = _coast(sg.vb[0, :n_drive, None], tt[None, :], m_c, a0, c)
+        ac = -(a0 + c * vc * vc) / m_c
+    for i in range(n_drive):
         s = i + 1
-        if s > end:
-            break
-        gear = sg.gears.take(np.array([i]))
-        va, vb = float(sg.va[0, i]), float(sg.vb[0, i])
-        stall = bool(sg.stall[0, s])
-        v, t, x = _drive_samples(car, gear, va, vb, stall, k, nodes, weights)
-        a, grip = _drive_state(car, gear, v)
-        t, x = t + t_start[s], x + x_start[s]
-        parts.append((t, x, v, a, np.full(v.size, s), n[i] * v / r, grip))
-        if stall:
-            events.append((float(t[-1]), f"balance speed in gear {s}"))
+        t_end = float(t_g[i, -1])
+        parts.append((t_g[i], x_g[i], v_g[i], a_g[i], np.full(k, s), w_g[i], grip_g[i]))
+        if bool(sg.stall[0, s]):
+            events.append((t_end, f"balance speed in gear {s}"))
             break
         if s == ng:
-            events.append((float(t[-1]), "engine speed limit in top gear"))
+            events.append((t_end, "engine speed limit in top gear"))
             break
-        if s == end and done.any():
-            events.append((float(t[-1]), "targets reached"))
+        if s == end and reached:
+            events.append((t_end, "targets reached"))
             break
-        # the shift to the next gear: the torque is interrupted, the vehicle coasts
-        events.append((float(t[-1]), f"upshift {s}-{s + 1}"))
-        ts = float(sg.ts[0, 0])
+        events.append((t_end, f"upshift {s}-{s + 1}"))
         if ts > 0:
-            tt = np.linspace(0.0, ts, k)
-            vc, xc = _coast(vb, tt, car.m_coast[0, 0], car.a0[0, 0], car.c[0, 0])
-            ac = -(car.a0[0, 0] + car.c[0, 0] * vc * vc) / car.m_coast[0, 0]
-            parts.append((t[-1] + tt, x[-1] + xc, vc, ac, np.full(k, -1),
-                          np.full(k, np.nan), np.zeros(k, bool)))
-            events.append((float(t[-1] + ts), f"shift {s}-{s + 1} done"))
+            parts.append((t_g[i, -1] + tt, x_g[i, -1] + xc[i], vc[i], ac[i],
+                          np.full(k, -1), np.full(k, np.nan), np.zeros(k, bool)))
+            events.append((float(t_g[i, -1] + ts), f"shift {s}-{s + 1} done"))
         if s == last:
             # the run could not go on in the next gear
             why = {2: "engine below idle after shift",
                    3: "vehicle at rest during shift"}.get(int(sg.reason[0]),
                                                           f"no acceleration in gear {s + 1}")
-            events.append((float(t[-1] + ts), why))
+            events.append((float(t_g[i, -1] + ts), why))
             break
     return _assemble(parts, events)
 

@@ -475,13 +475,11 @@ class PerformanceStudy:
         opts = self.run_options()
         self._engagement = None
         launch = self._launch()
-        m = perf.acceleration_performance(
+        # measures, passing per gear and the history from one set of arrays
+        m, per_gear_pass, run = perf.full_throttle_run(
             n, **kw, **opts, launch_speed=None if launch else pt.launch_speed,
-            launch=launch, quadrature_order=self.quadrature_order)
-        per_gear_pass = perf.passing_times_per_gear(
-            n, **kw, torque_breakpoints=opts["torque_breakpoints"],
-            passing_speeds=self.passing_speeds,
-            quadrature_order=self.quadrature_order)[0]
+            launch=launch, launch_history=self._launch_history(launch),
+            quadrature_order=self.quadrature_order)
         v, e = self.vehicle, pt.source
         eta = kw["driveline_efficiency"]
         top_gear, top = perf.top_speeds_per_gear(
@@ -491,7 +489,6 @@ class PerformanceStudy:
             n, e.max_torque, v.mass, v.wheel_radius, v.rolling_resistance_coefficient,
             self.road.adhesion_coefficient, v.front_weight_fraction, v.cg_height_ratio,
             v.drive, v.front_torque_share, eta)[0]
-        run = self.history()
         self._engagement = None
         diag_v, diag_f, road_v, road_f, f_path = self._traction(run)
         reached_v = bool(m.speed_reached[0])
@@ -537,18 +534,21 @@ class PerformanceStudy:
         opts = self.run_options()
         opts.pop("passing_speeds")
         launch = self._launch()
-        shown = None
-        if launch is not None and pt.coupling.kind == "engaging_clutch" and \
-                self.launch is None and bool(launch.feasible[0]):
-            # the engagement's own history up to lock-up, then the gears
-            e = self._engagement_results()
-            shown = (e.time, e.vehicle_distance, e.vehicle_speed,
-                     e.vehicle_acceleration, e.engine_speed)
         return perf.time_history(
             pt.overall_ratios, **self.model_parameters(), **opts,
             launch_speed=None if launch is not None else pt.launch_speed,
-            launch=launch, launch_history=shown, samples=samples,
-            quadrature_order=self.quadrature_order)
+            launch=launch, launch_history=self._launch_history(launch),
+            samples=samples, quadrature_order=self.quadrature_order)
+
+    def _launch_history(self, launch):
+        """The engagement's own history up to lock-up (shown in the time
+        history in place of the launch), or None."""
+        if launch is not None and self.powertrain.coupling.kind == "engaging_clutch" \
+                and self.launch is None and bool(launch.feasible[0]):
+            e = self._engagement_results()
+            return (e.time, e.vehicle_distance, e.vehicle_speed, e.vehicle_acceleration,
+                    e.engine_speed)
+        return None
 
     def reference_run(self, **options):
         """The standing start integrated in time: the time-domain reference.
@@ -585,14 +585,12 @@ class PerformanceStudy:
         hi = e.max_speed * v.wheel_radius / n
         speed = lo[:, None] + (hi - lo)[:, None] * np.linspace(0, 1, points)[None, :]
 
-        def force(gear_index, vel, w=None):
-            w = n[gear_index] * vel / v.wheel_radius if w is None else w
-            return perf.available_tractive_force(
-                e.torque(w), n[gear_index], v.wheel_radius,
-                v.max_tractive_force(road.adhesion_coefficient, road.slope, vel),
-                eta[gear_index])
-
-        diag = np.vstack([force(i, speed[i]) for i in range(n.size)])
+        # all gears at once: row i is gear i (elementwise as one gear at a time)
+        col_n, col_eta = n[:, None], np.asarray(eta, dtype=float)[:, None]
+        diag = np.asarray(perf.available_tractive_force(
+            e.torque(col_n * speed / v.wheel_radius), col_n, v.wheel_radius,
+            v.max_tractive_force(road.adhesion_coefficient, road.slope, speed),
+            col_eta), dtype=float).reshape(speed.shape)
         road_v = np.linspace(0.0, 1.05 * float(hi.max()), 120)
         road_f = np.asarray(v.resistive_force(road_v, road.slope))
         # the force the tyres pass along the run: F_x = m a + F_R (without
