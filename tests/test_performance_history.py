@@ -1,0 +1,186 @@
+"""The time history from the speed-domain solution (issue 10).
+
+The history samples every gear in one evaluation of t(v), x(v) and the
+coasts of all shifts at once; these tests hold it to the same samples taken
+one gear at a time, and :func:`drivetrain.performance.full_throttle_run` to
+the three functions whose work it shares (measures, passing per gear,
+history). The agreement with the solve_ivp reference is in
+``tests/test_powertrain_core.py``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from drivetrain import performance as perf
+from drivetrain.components import ElectricMotor, Engine, Gearbox, Road
+from drivetrain.components.powertrain import Powertrain, ShiftLogic
+from drivetrain.exceptions import ParameterError
+from drivetrain.library import default_engine, default_road, default_vehicle
+from drivetrain.performance import history as hist_mod
+from drivetrain.performance.car import build_car
+from drivetrain.performance.driver import _segments
+from drivetrain.performance.equations import _coast
+from drivetrain.performance.quadrature import _nodes
+from drivetrain.units import RPM
+from drivetrain.workflows.performance import PerformanceStudy
+
+GEARBOX = Gearbox((3.58, 2.02, 1.35, 0.98, 0.81), final_drive_ratio=4.06)
+
+
+def _table_engine():
+    rpm = np.array([800, 1000, 1250, 1600, 2000, 2400, 2800, 3200, 3600, 4000,
+                    4200, 4500, 4800.0])
+    tq = np.array([260, 330, 420, 500, 500, 500, 480, 440, 390, 355, 341, 300, 240.0])
+    return Engine.from_table(rpm * RPM, tq, idle_speed=800 * RPM, max_speed=4800 * RPM,
+                             inertia=0.25)
+
+
+def _motor():
+    return ElectricMotor(250.0, 4000 * RPM, 12000 * RPM, inertia=0.04)
+
+
+def _studies():
+    veh, road = default_vehicle(), default_road()
+    return {
+        "quadratic": PerformanceStudy(
+            veh, Powertrain(default_engine(), GEARBOX, shift=ShiftLogic("max_speed", 0.5)),
+            road),
+        "table, optimal shifts": PerformanceStudy(
+            replace(veh, mass=1560.0, drive="rwd"),
+            Powertrain(_table_engine(), GEARBOX, shift=ShiftLogic("optimal", 0.3)), road),
+        "motor": PerformanceStudy(
+            veh, Powertrain(_motor(), Gearbox((2.5, 1.0), 3.5),
+                            shift=ShiftLogic("max_speed", 0.2)), road),
+        "cannot launch": PerformanceStudy(
+            veh, Powertrain(default_engine(), Gearbox((1.2, 0.9, 0.7), 2.0)),
+            Road(slope=float(np.arctan(0.25)))),
+        "below idle after a shift": PerformanceStudy(
+            veh, Powertrain(default_engine(), Gearbox((20.0, 2.0, 1.35, 0.98), 4.06),
+                            shift=ShiftLogic("max_speed", 1.0)), road),
+        "no pull in gear 3": PerformanceStudy(veh, Powertrain(default_engine(), GEARBOX),
+                                              Road(slope=0.12)),
+        "table, balance speed in gear 3": PerformanceStudy(
+            veh, Powertrain(_table_engine(), Gearbox((3.58, 1.5, 0.7), 3.0),
+                            shift=ShiftLogic("max_speed", 0.5)), Road(slope=0.15)),
+    }
+
+
+STUDIES = _studies()
+
+
+def _inputs(study):
+    """The layer-1 arguments of a study's time history."""
+    opts = study.run_options()
+    opts.pop("passing_speeds")
+    return study.model_parameters(), opts
+
+
+@pytest.mark.parametrize("name", list(STUDIES))
+def test_history_equals_the_samples_taken_one_gear_at_a_time(name):
+    """Gear by gear with the one-gear sampler (its own grid, integrals and
+    state per gear) gives the same samples, to 1e-12, as the history that
+    evaluates all gears at once; the coasts likewise."""
+    study = STUDIES[name]
+    kw, opts = _inputs(study)
+    k = 13
+    h = perf.time_history(study.powertrain.overall_ratios, **kw, **opts,
+                          launch_speed=study.powertrain.launch_speed, samples=k)
+    car = build_car(study.powertrain.overall_ratios, **kw,
+                    torque_breakpoints=opts["torque_breakpoints"], closed_form_rows=True)
+    nodes, weights = _nodes(6)
+    sg = _segments(car, opts["shift_speed"], opts["shift_time"],
+                   study.powertrain.launch_speed, None, nodes, weights)
+    gears = [int(g) for g in np.unique(h.gear[h.gear >= 1])]
+    if name == "cannot launch":
+        assert h.time.size == 0 and h.events == ((0.0, "cannot launch"),)
+        return
+    assert gears == list(range(1, len(gears) + 1))
+    r = float(car.r[0, 0])
+    for s in gears:
+        i = s - 1
+        v, t, x = hist_mod._drive_samples(
+            car, sg.gears.take(np.array([i])), float(sg.va[0, i]), float(sg.vb[0, i]),
+            bool(sg.stall[0, s]), k, nodes, weights)
+        a, grip = hist_mod._drive_state(car, sg.gears.take(np.array([i])), v)
+        sel = h.gear == s
+        np.testing.assert_allclose(h.speed[sel], v, rtol=1e-12, atol=0)
+        np.testing.assert_allclose(h.time[sel], t + sg.t_start[0, s], rtol=1e-12, atol=0)
+        np.testing.assert_allclose(h.distance[sel], x + sg.x_start[0, s], rtol=1e-12,
+                                   atol=1e-12)
+        np.testing.assert_allclose(h.acceleration[sel], a, rtol=1e-12, atol=1e-12)
+        np.testing.assert_array_equal(h.grip_limited[sel], grip)
+        np.testing.assert_allclose(h.engine_speed[sel], car.n[0, i] * v / r, rtol=1e-12)
+    # the shifts: coasts from each upshift speed over the shift time
+    ts = float(sg.ts[0, 0])
+    shifting = h.gear == -1
+    if ts > 0 and shifting.any():
+        starts = np.flatnonzero(shifting & ~np.roll(shifting, 1))
+        for j, st in enumerate(starts):
+            vc, xc = _coast(float(sg.vb[0, j]), np.linspace(0.0, ts, k), car.m_coast[0, 0],
+                            car.a0[0, 0], car.c[0, 0])
+            np.testing.assert_allclose(h.speed[st:st + k], vc, rtol=1e-12)
+            np.testing.assert_allclose(h.distance[st:st + k] - h.distance[st], xc,
+                                       rtol=1e-12, atol=1e-9)
+            assert np.all(np.isnan(h.engine_speed[st:st + k]))
+
+
+def test_the_grid_is_linspace_row_by_row():
+    """One row per gear with the scalar linspace's arithmetic, also beside a
+    row of zero length (where numpy's linspace of arrays changes its
+    arithmetic for every row)."""
+    lo = np.array([0.0, 3.1, 7.7, 12.25])
+    hi = np.array([3.1, 7.7, 7.7, 40.0 / 3.0])
+    for k in (7, 13, 60):
+        y = hist_mod._grid(lo, hi, k)
+        for j in range(lo.size):
+            assert np.array_equal(y[j], np.linspace(lo[j], hi[j], k))
+
+
+@pytest.mark.parametrize("name", list(STUDIES))
+def test_full_throttle_run_equals_its_three_functions(name):
+    """One set of arrays for the measures, the passing time per gear and the
+    history: each equals the result of its own function."""
+    study = STUDIES[name]
+    pt = study.powertrain
+    kw, opts = _inputs(study)
+    n = pt.overall_ratios
+    m, per_gear, h = perf.full_throttle_run(n, **kw, **opts,
+                                            passing_speeds=study.passing_speeds,
+                                            launch_speed=pt.launch_speed, samples=11)
+    m_ref = perf.acceleration_performance(n, **kw, **opts,
+                                          passing_speeds=study.passing_speeds,
+                                          launch_speed=pt.launch_speed)
+    for field in m_ref._fields:
+        np.testing.assert_array_equal(getattr(m, field), getattr(m_ref, field))
+    pass_ref = perf.passing_times_per_gear(
+        n, **kw, torque_breakpoints=opts["torque_breakpoints"],
+        passing_speeds=study.passing_speeds)[0]
+    np.testing.assert_array_equal(per_gear, pass_ref)
+    h_ref = perf.time_history(n, **kw, **opts, launch_speed=pt.launch_speed, samples=11)
+    for field in h_ref.TABLE_FIELDS:
+        np.testing.assert_array_equal(getattr(h, field), getattr(h_ref, field))
+    assert h.events == h_ref.events
+
+
+def test_the_study_run_keeps_the_history_of_its_history_method():
+    """PerformanceStudy.run's history is its history() (one set of arrays for
+    all of run, the same samples), with the engaging clutch's own launch."""
+    for study in (STUDIES["table, optimal shifts"], PerformanceStudy(
+            default_vehicle(), Powertrain(default_engine(), GEARBOX,
+                                          coupling="engaging_clutch"), default_road())):
+        res = study.run().results
+        h = study.history()
+        for field in ("time", "distance", "speed", "acceleration", "gear",
+                      "engine_speed"):
+            np.testing.assert_array_equal(getattr(res, field), getattr(h, field))
+
+
+def test_full_throttle_run_takes_one_design():
+    kw, opts = _inputs(STUDIES["quadratic"])
+    n = STUDIES["quadratic"].powertrain.overall_ratios
+    with pytest.raises(ParameterError, match="one design, got 2 rows"):
+        perf.full_throttle_run(np.vstack([n, n]), **kw, **opts)
