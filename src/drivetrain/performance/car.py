@@ -338,8 +338,14 @@ def _grip(car, v, gear):
 
 def _net_force(car, v, gear):
     """m_eff times the acceleration at full throttle (engine or grip branch)."""
-    f = np.minimum(_engine_force(car, v, gear), _grip(car, v, gear))
-    return f - car.a0 - car.c * (v * v)
+    return _drive_forces(car, v, gear)[2]
+
+
+def _drive_forces(car, v, gear):
+    """Engine force, grip limit (:func:`_grip`) and net force (:func:`_net_force`)
+    at `v`, each evaluated once."""
+    f, cap = _engine_force(car, v, gear), _grip(car, v, gear)
+    return f, cap, np.minimum(f, cap) - car.a0 - car.c * (v * v)
 
 
 def _cf_engine_coefficients(car, gear):

@@ -19,7 +19,7 @@ from typing import ClassVar
 import numpy as np
 
 from drivetrain._results import Result
-from drivetrain.performance.car import _engine_force, _Gear, _grip, _net_force
+from drivetrain.performance.car import _drive_forces, _Gear, _net_force
 from drivetrain.performance.equations import _coast
 from drivetrain.performance.quadrature import _graded_log, _integrals
 
@@ -92,9 +92,8 @@ def _drive_state(car, gear, v):
     vv = v[None, :]
     shape = (1, v.size)
     g = _wide(gear, v.size) if np.shape(gear.ws) != shape else gear
-    acc = _net_force(car, vv, g)[0] / np.broadcast_to(g.mass, shape)[0]
-    grip = _engine_force(car, vv, g)[0] > _grip(car, vv, g)[0]
-    return acc, grip
+    f, cap, net = _drive_forces(car, vv, g)
+    return net[0] / np.broadcast_to(g.mass, shape)[0], f[0] > cap[0]
 
 
 def _grid(lo, hi, k):
