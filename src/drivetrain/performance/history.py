@@ -7,7 +7,10 @@ Sampling those at a few speeds per segment gives the whole history (time,
 speed, distance, gear, engine speed, acceleration, grip limit) of one design
 without integrating in time: the same segments, launch, shift rule and
 integrals the measures come from (:func:`~drivetrain.performance.driver._segments`),
-so history and measures cannot disagree. The time-domain model of
+so history and measures cannot disagree. All gears are sampled in one
+evaluation of :math:`t(v)`, :math:`x(v)` (their grids side by side as the
+columns of one call) and all coasts in one call of the coasting solution,
+with the samples a gear-by-gear evaluation gives. The time-domain model of
 :mod:`drivetrain.dynamics.longitudinal` stays as the reference in tests.
 """
 
