@@ -184,3 +184,31 @@ def test_full_throttle_run_takes_one_design():
     n = STUDIES["quadratic"].powertrain.overall_ratios
     with pytest.raises(ParameterError, match="one design, got 2 rows"):
         perf.full_throttle_run(np.vstack([n, n]), **kw, **opts)
+
+
+def test_the_quadratic_probe_is_kept_for_frozen_components_only():
+    """The closed-form probe of an Engine's torque method is computed once
+    (the frozen component's curve cannot change) and equals a fresh probe;
+    a plain callable is probed on every call."""
+    from drivetrain.performance import car as car_mod
+
+    e = default_engine()
+    lo, hi = e.idle_speed, e.max_speed
+    car_mod._FITS.clear()
+    fit = car_mod._quadratic_fit(e.torque, lo, hi)
+    assert fit is not None and fit == car_mod._probe_quadratic(e.torque, lo, hi)
+    assert list(car_mod._FITS) == [(e.torque, lo, hi)]
+    assert car_mod._quadratic_fit(e.torque, lo, hi) is car_mod._FITS[(e.torque, lo, hi)]
+    # an equal engine is another component: its own entry
+    other = replace(e)
+    car_mod._quadratic_fit(other.torque, lo, hi)
+    assert len(car_mod._FITS) == 2
+    calls = []
+
+    def curve(w):
+        calls.append(1)
+        return 100.0 - 1e-4 * w * w
+
+    for _ in range(2):
+        assert car_mod._quadratic_fit(curve, lo, hi) is not None
+    assert len(calls) == 2 and len(car_mod._FITS) == 2

@@ -178,9 +178,9 @@ def build_car(overall_ratios, torque_curve, idle_speed, max_speed, vehicle_mass,
     if n.ndim != 2 or n.shape[1] < 1:
         raise ParameterError(
             f"overall_ratios must have shape (n_designs, n_gears), got {n.shape}")
-    if np.any(n <= 0):
+    if (n <= 0).any():
         raise ParameterError("overall_ratios must be > 0")
-    if n.shape[1] > 1 and np.any(np.diff(n, axis=1) >= 0):
+    if n.shape[1] > 1 and (np.diff(n, axis=1) >= 0).any():
         raise ParameterError(
             "overall_ratios must strictly decrease from first to top gear in every "
             "design")
@@ -201,20 +201,20 @@ def build_car(overall_ratios, torque_curve, idle_speed, max_speed, vehicle_mass,
     w_max = _per_design(max_speed, "max_speed", nd)
     for arr, name in ((m, "vehicle_mass"), (r, "wheel_radius"), (mu,
                       "adhesion_coefficient"), (w_max, "max_speed")):
-        if np.any(arr <= 0):
+        if (arr <= 0).any():
             raise ParameterError(f"{name} must be > 0")
-    if np.any(c < 0) or np.any(f_r < 0):
+    if (c < 0).any() or (f_r < 0).any():
         raise ParameterError(
             "aerodynamic_coefficient and rolling_resistance_coefficient must be >= 0")
-    if np.any(w_idle < 0) or np.any(w_max <= w_idle):
+    if (w_idle < 0).any() or (w_max <= w_idle).any():
         raise ParameterError("need 0 <= idle_speed < max_speed")
-    if np.any(np.abs(th) >= np.pi / 2):
+    if (np.abs(th) >= np.pi / 2).any():
         raise ParameterError("slope must lie in (-pi/2, pi/2)")
     eta = _per_gear(driveline_efficiency, "driveline_efficiency", n.shape)
-    if np.any((eta <= 0) | (eta > 1)):
+    if ((eta <= 0) | (eta > 1)).any():
         raise ParameterError("driveline_efficiency must be in (0, 1]")
     scale = _per_design(torque_scale, "torque_scale", nd)
-    if np.any(scale <= 0):
+    if (scale <= 0).any():
         raise ParameterError("torque_scale must be > 0")
     # the tractive force is eta n T(w) / r everywhere in the engine: a torque
     # factor per design is carried with the efficiency
@@ -222,7 +222,7 @@ def build_car(overall_ratios, torque_curve, idle_speed, max_speed, vehicle_mass,
     i_e = _per_design(engine_inertia, "engine_inertia", nd)
     i_g = _per_gear(gearbox_inertia, "gearbox_inertia", n.shape)
     i_w = _per_design(wheel_inertia, "wheel_inertia", nd)
-    if np.any(i_e < 0) or np.any(i_g < 0) or np.any(i_w < 0):
+    if (i_e < 0).any() or (i_g < 0).any() or (i_w < 0).any():
         raise ParameterError("inertias must be >= 0")
     s = front_torque_share
     a0 = m * g * (f_r * np.cos(th) + np.sin(th))
@@ -402,9 +402,33 @@ def _rows(car, idx):
 _PROBE = np.array([0.0, 0.07, 0.19, 0.33, 0.5, 0.61, 0.74, 0.86, 0.95, 1.0])
 
 
+#: results of :func:`_quadratic_fit` for the torque methods of frozen components
+#: (which cannot change), by method and speed range; a few entries only
+_FITS: dict = {}
+_FITS_SIZE = 32
+
+
 def _quadratic_fit(torque, lo, hi):
     """(p2, p1, p0) if ``torque`` is a polynomial of degree <= 2 on [lo, hi],
-    else None (checked on ten points to 1e-10 of the largest torque)."""
+    else None (checked on ten points to 1e-10 of the largest torque).
+
+    The probe depends only on the curve: for the method of a frozen
+    component (an :class:`~drivetrain.components.Engine`'s ``torque``) it is
+    kept (the key holds the component, whose curve is fixed)."""
+    owner = getattr(torque, "__self__", None)
+    params = getattr(owner, "__dataclass_params__", None)
+    if params is None or not params.frozen:
+        return _probe_quadratic(torque, lo, hi)
+    key = (torque, lo, hi)
+    if key not in _FITS:
+        if len(_FITS) >= _FITS_SIZE:
+            _FITS.clear()
+        _FITS[key] = _probe_quadratic(torque, lo, hi)
+    return _FITS[key]
+
+
+def _probe_quadratic(torque, lo, hi):
+    """The probe of :func:`_quadratic_fit`."""
     if not hi > lo:
         return None
     w = lo + (hi - lo) * _PROBE

@@ -12,7 +12,8 @@ gearbox with its shift logic) and a :class:`~drivetrain.components.vehicle.Road`
 The measures (0–100 km/h, 80–120 km/h, 400 m) come from the batch engine,
 and so does the time history: its segments sampled in the speed domain
 (:func:`drivetrain.performance.time_history`); :meth:`PerformanceStudy.run`
-takes both from one set of arrays (:func:`drivetrain.performance.full_throttle_run`). The time-domain model
+takes both from one set of arrays
+(:func:`drivetrain.performance.full_throttle_run`). The time-domain model
 :mod:`drivetrain.dynamics.longitudinal` (the same powertrain, integrated in
 time on the hybrid driver, with the batch engine's upshift speeds) is the
 reference: :meth:`PerformanceStudy.reference_run`.
