@@ -182,7 +182,7 @@ def test_the_study_run_keeps_the_history_of_its_history_method():
 def test_full_throttle_run_takes_one_design():
     kw, opts = _inputs(STUDIES["quadratic"])
     n = STUDIES["quadratic"].powertrain.overall_ratios
-    with pytest.raises(ParameterError, match="one design, got 2 rows"):
+    with pytest.raises(ParameterError, match=r"overall_ratios .* must be one design, got 2 rows"):
         perf.full_throttle_run(np.vstack([n, n]), **kw, **opts)
 
 

@@ -825,7 +825,8 @@ def full_throttle_run(overall_ratios, torque_curve, idle_speed, max_speed,
                     closed_form_rows=True)
     if car.n.shape[0] != 1:
         raise ParameterError(
-            f"full_throttle_run takes one design, got {car.n.shape[0]} rows of ratios")
+            f"overall_ratios of full_throttle_run must be one design, got "
+            f"{car.n.shape[0]} rows", "overall_ratios", car.n.shape, "one design")
     measures = _measures_of(car, shift_speed, shift_time, launch_speed, launch,
                             target_speed, target_distance, passing_speeds,
                             quadrature_order)
