@@ -189,6 +189,28 @@ def test_measures_and_difference_with_a_pinned_design(default_values):
     assert [r["quantity"] for r in rows][:3] == ["0–100 km/h", "80–120 km/h", "0–400 m"]
 
 
+@pytest.mark.parametrize("overrides", [[], [None, 2.8]])
+def test_the_pages_quick_evaluation_is_the_full_projects(default_values, overrides):
+    import numpy as np
+
+    values, kind = default_values
+    values = {**values, "vehicle.mass_kg": 1234.5}  # not cached by another test
+    quick = model.evaluate(values, kind, overrides, full=False)
+    full = model.evaluate(values, kind, overrides, full=True)
+    assert quick is not full and quick.project.tooth_numbers is None
+    assert full.project.tooth_numbers is not None and full.project.cycle is not None
+    assert model.measure_rows(quick.project) == model.measure_rows(full.project)
+    assert model.ratio_rows(quick.project) == model.ratio_rows(full.project)
+    a, b = quick.project.performance.results, full.project.performance.results
+    for name in ("time", "speed", "tractive_force", "gear"):
+        np.testing.assert_array_equal(getattr(a, name), getattr(b, name))
+    assert quick.inputs == full.inputs and quick.warnings == full.warnings
+    # once the full project is cached it serves the page too
+    again = {**values, "vehicle.mass_kg": 1234.25}
+    full = model.evaluate(again, kind, overrides, full=True)
+    assert model.evaluate(again, kind, overrides, full=False) is full
+
+
 def test_report_download_is_the_design_report(default_values):
     values, kind = default_values
     html = model.report_html(model.evaluate(values, kind))
@@ -206,25 +228,121 @@ def test_update_keeps_the_message_and_gives_no_result_on_bad_input(default_value
 
     values, kind = default_values
     good = update(values, kind, [])
-    assert good["error"] is None and len(good["figures"]) == 4
-    # the report's later sections of the same project, as tabs
-    assert set(good["sections"]) == {"Tooth numbers (sec. 4.4)", "Dry clutch (sec. 4.5.2)"}
-    assert "<table>" in good["sections"]["Tooth numbers (sec. 4.4)"]
+    assert good["error"] is None and len(good["ratio_rows"]) == 5
+    assert good["state"] == {"values": values, "source_kind": kind, "overrides": []}
     bad = update({**values, "vehicle.mass_kg": 10}, kind, [])
     assert bad["field"] == "vehicle.mass_kg" and "must be in [50, 100000] kg" in \
         bad["error"]
-    assert "ratio_rows" not in bad
+    assert "ratio_rows" not in bad and "state" not in bad
+
+
+@needs_dash
+def test_later_sections_are_the_reports_own(default_values):
+    from drivetrain.report.gears import tooth_section
+    from drivetrain.serve.app import section, update
+
+    values, kind = default_values
+    state = update(values, kind, [])["state"]
+    project = model.evaluate(values, kind, []).project
+    assert section("tooth", state) == "".join(tooth_section(project.tooth_numbers).blocks)
+    assert "<table>" in section("tooth", state) and "<table>" in section("clutch", state)
+    with pytest.raises(KeyError, match="known: tooth, clutch"):
+        model.later_section(project, "cycle fuel")
 
 
 @needs_dash
 def test_figures_label_their_axes_with_units(default_values):
-    from drivetrain.serve.app import update
+    from drivetrain.serve import figures
+    from drivetrain.serve.app import figure, update
 
     values, kind = default_values
-    for fig in update(values, kind, [], {"values": values, "source_kind": kind})["figures"]:
+    state = update(values, kind, [])["state"]
+    for name in figures.FIGURES:
+        fig = figure(name, state, state)
         for axis in ("xaxis", "yaxis"):
             title = fig["layout"][axis]["title"]["text"]
             assert title.endswith("]") and "[" in title, title
+        assert "pinned design" in [t.get("name") for t in fig["data"]], name
+
+
+def test_curves_are_thinned_for_the_page_keeping_ends_and_breaks(default_values):
+    import numpy as np
+
+    from drivetrain.serve import figures
+
+    values, kind = default_values
+    project = model.evaluate(values, kind, []).project
+    perf = project.performance.results
+    assert perf.speed.size > figures.MAX_POINTS  # else nothing to thin
+    for name, make in figures.FIGURES.items():
+        for trace in make(project, project)["data"]:
+            assert len(trace["x"]) == len(trace["y"]) <= figures.MAX_POINTS, name
+    v, f = figures._path(perf)
+    tv, tf = figures.thin(v, f)
+    assert tv.size <= figures.MAX_POINTS
+    drive = np.isfinite(v)
+    pieces = np.flatnonzero(np.diff(drive.astype(int)) == 1).size + drive[0]
+    assert np.count_nonzero(np.isnan(tv)) == pieces - 1  # one break per shift
+    ends = np.flatnonzero(drive & ~np.roll(drive, -1) | drive & ~np.roll(drive, 1))
+    assert set(v[ends]) <= set(tv[np.isfinite(tv)])  # every piece keeps its ends
+    # the kept points lie on the line: a subset of its points, in order
+    where = [int(np.flatnonzero((v == a) & (f == b))[0])
+             for a, b in zip(tv, tf, strict=True) if np.isfinite(a)]
+    assert np.all(np.diff(where) > 0)
+
+
+def _apply(fig, ops):
+    import copy
+
+    out = copy.deepcopy(fig)
+    for path, value in ops:
+        target = out
+        for key in path[:-1]:
+            target = target[key]
+        target[path[-1]] = copy.deepcopy(value)
+    return out
+
+
+@pytest.mark.parametrize("change", [{"vehicle.mass_kg": 1300},
+                                    {"design.number_of_gears": 6},
+                                    {"road.adhesion_coefficient": 0.7}])
+def test_figure_changes_turn_the_shown_figure_into_the_new_one(default_values, change):
+    import json
+
+    from drivetrain.serve import figures
+
+    values, kind = default_values
+    before = model.evaluate(values, kind, []).project
+    after = model.evaluate({**values, **change}, kind, []).project
+    for name, make in figures.FIGURES.items():
+        old, new = make(before), make(after)
+        ops, shown = figures.changes(new, figures.fingerprint(old))
+        assert shown == figures.fingerprint(new)
+        assert _apply(old, ops) == new, name
+        assert len(json.dumps(ops)) <= len(json.dumps(new))
+        assert figures.changes(new, shown)[0] == []  # shown already: nothing to send
+        assert figures.changes(new, None)[0] is None  # nothing shown: all of it
+
+
+def test_an_unchanged_curve_is_not_sent_again(default_values):
+    from drivetrain.serve import figures
+
+    values, kind = default_values
+    base = model.evaluate(values, kind, []).project
+    pinned = model.evaluate({**values, "vehicle.mass_kg": 1300}, kind, []).project
+    old, new = figures.traction_figure(base), figures.traction_figure(base, pinned)
+    ops, _ = figures.changes(new, figures.fingerprint(old))
+    assert ops[0][0] == ("data",)  # more traces: the list is sent whole
+    # the same pinned design, a new current one: the pinned curves stay put
+    old = new
+    new = figures.traction_figure(model.evaluate({**values, "vehicle.mass_kg": 1250},
+                                                 kind, []).project, pinned)
+    ops, _ = figures.changes(new, figures.fingerprint(old))
+    sent = {path[1] for path, _ in ops if path[0] == "data"}
+    pinned_traces = {i for i, t in enumerate(new["data"])
+                     if t.get("legendgroup") == "pinned"}
+    assert pinned_traces and not sent & pinned_traces
+    assert _apply(old, ops) == new
 
 
 @pytest.fixture

@@ -28,6 +28,11 @@ from drivetrain.serve.form import BY_NAME, FIELDS, MAX_GEARS, error_field, visib
 MAX_REQUEST_BYTES = 256 * 1024
 #: Most fields a callback request may carry (the form has fewer).
 MAX_CALLBACK_INPUTS = 400
+#: The later-sections tab that shows none of them (the page opens with it).
+CLOSED = "closed"
+_NO_MARKS = {"field": None, "error": None}
+CLOSED_TEXT = ("Pick a tab to show that section of the design report for the current "
+               "design; a section is formatted and sent only while its tab is open.")
 
 CSS = """
 body { font-family: 'DejaVu Sans', Arial, sans-serif; margin: 0; color: #222;
@@ -95,9 +100,12 @@ def _html_page(title: str) -> str:
 <body>{{%app_entry%}}<footer>{{%config%}}{{%scripts%}}{{%renderer%}}</footer></body></html>"""
 
 
-# -- the page's function -----------------------------------------------------------------
+# -- the page's functions ---------------------------------------------------------------
 def update(values: dict, source_kind: str, overrides, pinned=None) -> dict:
-    """Everything the page shows for one state of the form (no Dash types).
+    """The tables and messages the page shows for one state of the form (no Dash types).
+
+    The figures (:func:`figure`) and the later sections (:func:`section`) are
+    fetched by their own requests once this state is on the page.
 
     Parameters
     ----------
@@ -115,17 +123,16 @@ def update(values: dict, source_kind: str, overrides, pinned=None) -> dict:
     dict
         ``error`` (the one-line message or None) and ``field`` (the key it
         names); without an error also ``ratio_rows``, ``measure_rows``,
-        ``summary``, ``warnings``, ``figures`` (four plotly dicts),
-        ``placeholders`` (designed gearbox ratio per gear), ``state`` (the
-        good state, for pinning and downloads) and ``ms`` (time taken).
+        ``summary``, ``warnings``, ``placeholders`` (designed gearbox ratio per
+        gear), ``state`` (the good state, for the figures, pinning and
+        downloads) and ``ms`` (time taken).
     """
     t0 = time.perf_counter()
+    state = {"values": values, "source_kind": source_kind,
+             "overrides": list(overrides or [])}
     try:
-        ev = model.evaluate(values, source_kind, overrides)
-        pin = None
-        if pinned:
-            pin = model.evaluate(pinned["values"], pinned["source_kind"],
-                                 pinned.get("overrides") or ()).project
+        ev = model.evaluate(values, source_kind, state["overrides"], full=False)
+        pin = _pinned_project(pinned)
     except DrivetrainError as exc:
         msg = str(exc).replace("\n", " ")
         return {"error": msg, "field": error_field(msg)}
@@ -136,15 +143,42 @@ def update(values: dict, source_kind: str, overrides, pinned=None) -> dict:
         "measure_rows": model.measure_rows(p, pin),
         "summary": model.summary_line(p),
         "warnings": list(ev.warnings),
-        "figures": [figures.speed_figure(p, pin), figures.traction_figure(p, pin),
-                    figures.power_figure(p, pin), figures.acceleration_figure(p, pin)],
-        "sections": model.later_sections(p),
         "placeholders": [f"{x:.3f}" for x in p.ratio_design.gearbox_ratios],
-        "state": {"values": values, "source_kind": source_kind,
-                  "overrides": list(ev.overrides)},
+        # the overrides as the page holds them, so that every request of this
+        # state finds the same evaluation in the cache
+        "state": state,
     }
     out["ms"] = 1e3 * (time.perf_counter() - t0)
     return out
+
+
+def _pinned_project(pinned):
+    if not pinned:
+        return None
+    return model.evaluate(pinned["values"], pinned["source_kind"],
+                          pinned.get("overrides") or (), full=False).project
+
+
+def figure(name: str, state: dict, pinned=None) -> dict:
+    """The plotly figure `name` (:data:`figures.FIGURES`) of a good `state`.
+
+    `state` and `pinned` are the ``state`` dicts :func:`update` returned; the
+    evaluation comes from the cache that :func:`update` filled.
+    """
+    ev = model.evaluate(state["values"], state["source_kind"], state["overrides"],
+                        full=False)
+    return figures.FIGURES[name](ev.project, _pinned_project(pinned))
+
+
+def section(key: str, state: dict) -> str:
+    """HTML of the report's later section `key` (:data:`model.SECTIONS`) of `state`.
+
+    The whole design project runs for it (the tables need only its ratio
+    design and full-throttle run), so a closed tab costs nothing.
+    """
+    ev = model.evaluate(state["values"], state["source_kind"], state["overrides"])
+    body = model.later_section(ev.project, key)
+    return "Not computed for this design." if body is None else body
 
 
 # -- layout ------------------------------------------------------------------------------
@@ -196,7 +230,9 @@ def layout(values: dict, source_kind: str, source: str):
                  "design's; set ratios go to the [gearbox] table of the download.",
                  className="unit")]))
     graphs = [dcc.Graph(id=f"graph-{name}", config={"displayModeBar": False})
-              for name in ("speed", "traction", "power", "accel")]
+              for name in figures.FIGURES]
+    tabs = [dcc.Tab(label="closed", value=CLOSED)] + [
+        dcc.Tab(label=title, value=key) for key, title in model.SECTIONS.items()]
     main = html.Div([
         html.Div("loading…", id="status"),
         html.Div([
@@ -215,7 +251,8 @@ def layout(values: dict, source_kind: str, source: str):
         html.Div(id="warnings", className="warn"),
         html.Div([html.Div(g) for g in graphs], className="graphs"),
         html.Div([html.H2("Later sections of the report"),
-                  html.Div(id="later")], className="card later"),
+                  dcc.Tabs(tabs, id="later-tabs", value=CLOSED),
+                  html.Div(CLOSED_TEXT, id="later")], className="card later"),
     ], className="main")
     return html.Div([
         html.Header([html.H1("drivetrain — interactive design"),
@@ -223,6 +260,11 @@ def layout(values: dict, source_kind: str, source: str):
                      html.Span("Mashadi & Crolla, Vehicle Powertrain Systems, ch. 4")]),
         html.Div([html.Div(groups, className="form"), main], className="page"),
         dcc.Store(id="good"), dcc.Store(id="pinned"),
+        # the error the form shows (field, message), the field marked, the
+        # ratio boxes (count, placeholders)
+        dcc.Store(id="marks"), dcc.Store(id="marked"), dcc.Store(id="hints"),
+        # the fingerprint of each figure on the page (figures.fingerprint)
+        *[dcc.Store(id=f"shown-{name}") for name in figures.FIGURES],
         dcc.Download(id="download"),
     ])
 
@@ -234,17 +276,6 @@ def _table(columns, rows, table_id):
         [html.Thead(html.Tr([html.Th(c) for c in columns])),
          html.Tbody([html.Tr([html.Td(r.get(c, "")) for c in columns]) for r in rows])],
         className="res", id=table_id)
-
-
-def _sections(sections: dict):
-    """Tabs of the report's later sections (their HTML is the report's, escaped)."""
-    from dash import dcc
-
-    if not sections:
-        return "None for this design."
-    return dcc.Tabs([dcc.Tab(dcc.Markdown(body, dangerously_allow_html=True),
-                             label=title) for title, body in sections.items()],
-                    id="later-tabs")
 
 
 # -- the application ---------------------------------------------------------------------
@@ -268,60 +299,116 @@ def create_app(inputs=None, source: str = "built-in default vehicle (Example 4.3
     names = [f.name for fs in FIELDS.values() for f in fs]
     _guard(app.server)
 
+    # 1. the tables and the status: few outputs, so the browser applies and
+    #    paints them at once; everything else follows from the stores it sets
     @app.callback(
-        Output({"type": "frow", "name": ALL}, "className"),
-        Output({"type": "ferr", "name": ALL}, "children"),
-        Output({"type": "frow", "name": ALL}, "style"),
-        Output({"type": "ratio-box", "index": ALL}, "style"),
-        Output({"type": "ratio", "index": ALL}, "placeholder"),
         Output("status", "children"), Output("status", "className"),
         Output("ratio-table", "children"), Output("measure-table", "children"),
         Output("summary", "children"), Output("warnings", "children"),
-        Output("graph-speed", "figure"), Output("graph-traction", "figure"),
-        Output("graph-power", "figure"), Output("graph-accel", "figure"),
         Output("good", "data"), Output("pin-note", "children"),
-        Output("group-engine", "style"), Output("group-motor", "style"),
-        Output("later", "children"),
+        Output("marks", "data"), Output("hints", "data"),
         Input({"type": "field", "name": ALL}, "value"),
         Input("source-kind", "value"),
         Input({"type": "ratio", "index": ALL}, "value"),
         Input("pinned", "data"),
+        State("marks", "data"), State("hints", "data"),
     )
-    def _update(field_values, source_kind, ratio_values, pinned):
+    def _update(field_values, source_kind, ratio_values, pinned, marks, hints):
         ids = [i["id"]["name"] for i in ctx.inputs_list[0]]
         vals = dict(zip(ids, field_values, strict=True))
         out = update(vals, source_kind, ratio_values, pinned)
-        spacing, top = vals.get("design.spacing"), vals.get("design.top_gear")
-        groups = [None if source_kind == t else {"display": "none"}
-                  for t in ("engine", "motor")]
-        rows = [None if visible(BY_NAME[n], spacing, top, source_kind)
-                else {"display": "none"} for n in ids]
-        bad = out["field"]
-        classes = ["frow invalid" if n == bad else "frow" for n in ids]
-        errs = [out["error"] if n == bad else "" for n in ids]
-        n_gears = vals.get("design.number_of_gears")
-        n_gears = n_gears if isinstance(n_gears, int) else 0
+        new_marks = {"field": out["field"], "error": out["error"]}
+        new_marks = no_update if new_marks == (marks or _NO_MARKS) else new_marks
         if out["error"] is not None:
+            n_gears = vals.get("design.number_of_gears")
+            n_gears = n_gears if isinstance(n_gears, int) else 0
             n_shown = n_gears if 2 <= n_gears <= MAX_GEARS else MAX_GEARS
-            boxes = [None if i < n_shown else {"display": "none"}
-                     for i in range(MAX_GEARS)]
-            return (classes, errs, rows, boxes, [no_update] * MAX_GEARS,
-                    f"error: {out['error']} (the last good result is shown)", "error",
-                    *[no_update] * 10, *groups, no_update)
+            new_hints = {**(hints or {}), "boxes": n_shown}
+            return (f"error: {out['error']} (the last good result is shown)", "error",
+                    *[no_update] * 6, new_marks,
+                    no_update if new_hints == hints else new_hints)
         n = len(out["placeholders"])
-        boxes = [None if i < n else {"display": "none"} for i in range(MAX_GEARS)]
-        holders = out["placeholders"] + [""] * (MAX_GEARS - n)
+        new_hints = {"boxes": n, "holders": out["placeholders"] + [""] * (MAX_GEARS - n)}
         ratio = _table(model.RATIO_COLUMNS, out["ratio_rows"], "ratios")
         cols = ["quantity", "unit", "current"] + (["pinned", "difference"] if pinned
                                                   else [])
         meas = _table(cols, out["measure_rows"], "measures")
         note = ("difference = current − pinned; the pinned design is drawn grey and "
                 "dashed" if pinned else "Pin a design to compare it with the next.")
-        return (classes, errs, rows, boxes, holders,
-                f"up to date: computed in {out['ms']:.0f} ms", "ok", ratio, meas,
+        return (f"up to date: computed in {out['ms']:.0f} ms", "ok", ratio, meas,
                 out["summary"], "; ".join(f"warning: {w}" for w in out["warnings"]),
-                *out["figures"], out["state"], note, *groups,
-                _sections(out["sections"]))
+                out["state"], note, new_marks,
+                no_update if new_hints == hints else new_hints)
+
+    # 2. the invalid field marked and explained; only rows whose mark changes
+    @app.callback(
+        Output({"type": "frow", "name": ALL}, "className"),
+        Output({"type": "ferr", "name": ALL}, "children"), Output("marked", "data"),
+        Input("marks", "data"), State("marked", "data"))
+    def _mark(marks, marked):
+        ids = [o["id"]["name"] for o in ctx.outputs_list[0]]
+        bad, msg = (marks or _NO_MARKS)["field"], (marks or _NO_MARKS)["error"]
+        touch = {bad, marked} if ctx.triggered_id else set(ids)
+        return ([("frow invalid" if n == bad else "frow") if n in touch else no_update
+                 for n in ids],
+                [(msg if n == bad else "") if n in touch else no_update for n in ids],
+                bad)
+
+    # 3. the rows a rule hides, when the spacing, the top-gear rule or the source change
+    @app.callback(
+        Output({"type": "frow", "name": ALL}, "style"),
+        Output("group-engine", "style"), Output("group-motor", "style"),
+        Input({"type": "field", "name": "design.spacing"}, "value"),
+        Input({"type": "field", "name": "design.top_gear"}, "value"),
+        Input("source-kind", "value"))
+    def _visible(spacing, top, source_kind):
+        ids = [o["id"]["name"] for o in ctx.outputs_list[0]]
+        return ([None if visible(BY_NAME[n], spacing, top, source_kind)
+                 else {"display": "none"} for n in ids],
+                *[None if source_kind == t else {"display": "none"}
+                  for t in ("engine", "motor")])
+
+    # 4. what follows the tables, in one request once they are on the page: the
+    #    ratio boxes, the figures (only the parts that changed, as a Patch; an
+    #    unchanged figure is neither sent nor redrawn) and the open later section
+    #    (a closed tab is neither formatted nor sent)
+    names_ = list(figures.FIGURES)
+
+    @app.callback(
+        Output({"type": "ratio-box", "index": ALL}, "style"),
+        Output({"type": "ratio", "index": ALL}, "placeholder"),
+        *[Output(f"graph-{n}", "figure") for n in names_],
+        *[Output(f"shown-{n}", "data") for n in names_],
+        Output("later", "children"),
+        Input("good", "data"), Input("hints", "data"), Input("later-tabs", "value"),
+        State("pinned", "data"), *[State(f"shown-{n}", "data") for n in names_])
+    def _views(good, hints, tab, pinned, *shown):
+        triggers = {t["prop_id"].split(".")[0] for t in ctx.triggered if t["prop_id"]}
+        if not triggers:  # the first call
+            triggers = {"good", "hints", "later-tabs"}
+        boxes = holders = [no_update] * MAX_GEARS
+        if hints and "hints" in triggers:
+            boxes = [None if i < hints["boxes"] else {"display": "none"}
+                     for i in range(MAX_GEARS)]
+            holders = hints.get("holders") or holders
+        figs = [no_update] * len(names_)
+        marks = [no_update] * len(names_)
+        if good and "good" in triggers:
+            for i, name in enumerate(names_):
+                try:
+                    figs[i], marks[i] = _figure_update(figure(name, good, pinned),
+                                                       shown[i])
+                except DrivetrainError:  # busy: keep the figure shown
+                    pass
+        later = no_update
+        if tab not in model.SECTIONS:
+            later = CLOSED_TEXT if "later-tabs" in triggers else no_update
+        elif good and triggers & {"good", "later-tabs"}:
+            try:
+                later = dcc.Markdown(section(tab, good), dangerously_allow_html=True)
+            except DrivetrainError:
+                pass
+        return (boxes, holders, *figs, *marks, later)
 
     @app.callback(Output("pinned", "data"), Input("pin", "n_clicks"),
                   Input("unpin", "n_clicks"), State("good", "data"),
@@ -340,13 +427,34 @@ def create_app(inputs=None, source: str = "built-in default vehicle (Example 4.3
     def _download(_toml, _report, good):
         if not good:
             return no_update
-        ev = model.evaluate(good["values"], good["source_kind"], good["overrides"])
-        if ctx.triggered_id == "get-toml":
+        toml = ctx.triggered_id == "get-toml"  # the inputs only: no later sections
+        ev = model.evaluate(good["values"], good["source_kind"], good["overrides"],
+                            full=not toml)
+        if toml:
             return dcc.send_string(model.toml_text(ev), "vehicle.toml")
         return dcc.send_string(model.report_html(ev), "drivetrain-report.html")
 
     app._drivetrain_fields = names  # for tests: the form's field names in order
     return app
+
+
+def _figure_update(fig: dict, shown):
+    """(what to send, its fingerprint) for the page's figure `shown` to become `fig`:
+    the whole figure, a ``dash.Patch`` of the parts that changed, or no_update."""
+    from dash import Patch, no_update
+
+    ops, now = figures.changes(fig, shown)
+    if ops is None:
+        return fig, now
+    if not ops:
+        return no_update, no_update  # the same figure: no bytes, no redraw
+    patch = Patch()
+    for path, value in ops:
+        target = patch
+        for key in path[:-1]:
+            target = target[key]
+        target[path[-1]] = value
+    return patch, now
 
 
 # -- request guards ----------------------------------------------------------------------

@@ -5,9 +5,18 @@ The same diagrams as :mod:`drivetrain.plotting.ratios` draws for the report
 function takes the project's result (and optionally a pinned one, drawn grey
 and dashed), converts to display units (km/h, rpm, kN, kW) at the last moment
 and returns the figure as a dict. Nothing here computes physics.
+
+For the browser, each curve is thinned to at most :data:`MAX_POINTS` points
+(what the eye resolves on a half-page plot) and :func:`changes` says which
+parts of a figure differ from the one the page shows (by
+:func:`fingerprint`), so that the page is sent only those parts (a
+``dash.Patch``) and plotly redraws only figures that changed.
 """
 
 from __future__ import annotations
+
+import hashlib
+import json
 
 import numpy as np
 
@@ -18,6 +27,8 @@ COLOURS = ("#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b",
            "#e377c2", "#7f7f7f", "#bcbd22", "#17becf")
 PINNED = "#888888"
 FONT = dict(family="DejaVu Sans, Arial, sans-serif", size=12)
+#: Most points of one curve sent to the page (a plot is about 560 px wide).
+MAX_POINTS = 200
 
 
 def _colour(i: int) -> str:
@@ -29,10 +40,12 @@ def _layout(title: str, xlabel: str, ylabel: str, **axes) -> dict:
         title=dict(text=title, x=0.02, xanchor="left", font=dict(size=14)),
         font=FONT, template="plotly_white", height=430,
         margin=dict(l=64, r=16, t=40, b=56),
+        # ticklabeloverflow 'allow': the margins hold the labels, and plotly's
+        # default check ('hide past div') measures every label on every redraw
         xaxis=dict(title=dict(text=xlabel, standoff=6), rangemode="tozero", zeroline=False,
-                   **axes.get("x", {})),
+                   ticklabeloverflow="allow", **axes.get("x", {})),
         yaxis=dict(title=dict(text=ylabel), rangemode="tozero", zeroline=False,
-                   **axes.get("y", {})),
+                   ticklabeloverflow="allow", **axes.get("y", {})),
         # the legend below the axes: it never hides a curve or a label
         legend=dict(font=dict(size=10), orientation="h", x=0, xanchor="left",
                     y=-0.22, yanchor="top"),
@@ -50,7 +63,55 @@ def _display(a, digits: int = 4) -> list:
     return [None if not np.isfinite(v) else v for v in np.round(a, decimals).tolist()]
 
 
+def thin(x, y, n: int = MAX_POINTS):
+    """At most `n` points of the polyline (`x`, `y`), for display only.
+
+    Runs of non-finite points (where a line is broken) shrink to one NaN; each
+    unbroken piece keeps its first and last point and a share of the `n`
+    points in proportion to its length, evenly spaced by index.
+
+    Parameters
+    ----------
+    x, y : array_like
+        Points of the line, the same length; NaN in either breaks it. [-]
+    n : int, default MAX_POINTS
+        Most points returned, breaks included. [-]
+
+    Returns
+    -------
+    x, y : ndarray
+        The thinned line. [-]
+
+    Examples
+    --------
+    >>> x = np.arange(10.0)
+    >>> y = np.where((x > 3) & (x < 6), np.nan, x)
+    >>> [float(v) for v in thin(x, y, 6)[1]]
+    [0.0, 3.0, nan, 6.0, 9.0]
+    """
+    x, y = np.asarray(x, float), np.asarray(y, float)
+    if x.size <= n:
+        return x, y
+    ok = np.isfinite(x) & np.isfinite(y)
+    edges = np.flatnonzero(np.diff(np.concatenate(([0], ok.view(np.int8), [0]))))
+    pieces = list(zip(edges[::2], edges[1::2], strict=True))  # [start, stop) of runs
+    budget = max(n - (len(pieces) - 1), 2 * len(pieces))
+    total = sum(b - a for a, b in pieces)
+    keep = []
+    for k, (a, b) in enumerate(pieces):
+        if k:
+            keep.append(-1)  # a break
+        m = min(b - a, max(2, round(budget * (b - a) / total)))
+        keep.extend(np.unique(np.round(np.linspace(a, b - 1, m)).astype(int)).tolist())
+    idx = np.array(keep)
+    nan = idx < 0
+    xs, ys = x[np.where(nan, 0, idx)], y[np.where(nan, 0, idx)]
+    xs[nan] = ys[nan] = np.nan
+    return xs, ys
+
+
 def _line(x, y, name, colour, dash="solid", width=1.6, group=None, **kw) -> dict:
+    x, y = thin(x, y)
     return dict(type="scatter", mode="lines", x=_display(x), y=_display(y), name=name,
                 line=dict(color=colour, dash=dash, width=width),
                 legendgroup=group or name, **kw)
@@ -105,13 +166,12 @@ def speed_figure(project, pinned=None) -> dict:
 
 
 def _path(perf):
-    """(speed [km/h], force [kN]) of the full-throttle run while the wheels drive,
-    at most 400 points (display only)."""
+    """(speed [km/h], force [kN]) of the full-throttle run while the wheels drive
+    (NaN during shifts)."""
     drive = perf.gear >= 0
     v = np.where(drive, perf.speed / KPH, np.nan)
     f = np.where(drive, perf.tractive_force / 1e3, np.nan)
-    step = max(1, v.size // 400)
-    return v[::step], f[::step]
+    return v, f
 
 
 def traction_figure(project, pinned=None) -> dict:
@@ -207,9 +267,7 @@ def acceleration_figure(project, pinned=None) -> dict:
         if proj is None or proj.performance is None:
             continue
         p = proj.performance.results
-        step = max(1, p.time.size // 400)
-        traces.append(_line(p.time[::step], p.speed[::step] / KPH, name, colour, dash,
-                            2.0))
+        traces.append(_line(p.time, p.speed / KPH, name, colour, dash, 2.0))
         if p.time_0_100 is not None:
             traces.append(dict(
                 type="scatter", mode="markers", x=[p.time_0_100],
@@ -217,3 +275,74 @@ def acceleration_figure(project, pinned=None) -> dict:
                 name=f"{p.target_speed / KPH:.0f} km/h in {p.time_0_100:.2f} s"))
     layout = _layout("Full-throttle standing start", "Time [s]", "Speed [km/h]")
     return dict(data=traces, layout=layout)
+
+
+#: The page's figures by name (the ``graph-<name>`` element of the page).
+FIGURES = {"speed": speed_figure, "traction": traction_figure, "power": power_figure,
+           "accel": acceleration_figure}
+
+
+def _digest(obj) -> str:
+    text = json.dumps(obj, sort_keys=True, separators=(",", ":"), default=str)
+    return hashlib.blake2b(text.encode(), digest_size=8).hexdigest()
+
+
+def fingerprint(figure: dict) -> dict:
+    """Digests of a figure's parts: per trace its style and its x and y data, and
+    each layout key (a few hundred bytes the page keeps beside the figure)."""
+    return {
+        "traces": [[_digest({k: v for k, v in t.items() if k not in ("x", "y")}),
+                    _digest(t.get("x")), _digest(t.get("y"))] for t in figure["data"]],
+        "layout": {k: _digest(v) for k, v in figure["layout"].items()},
+    }
+
+
+def changes(figure: dict, shown: dict | None):
+    """What to send so that the page's figure (fingerprint `shown`) becomes `figure`.
+
+    Parameters
+    ----------
+    figure : dict
+        The new figure (``data``, ``layout``).
+    shown : dict or None
+        :func:`fingerprint` of the figure on the page; None: nothing shown yet.
+
+    Returns
+    -------
+    ops : list of (tuple, object) or None
+        ``(path, value)`` assignments (``("data", 3, "y")``, ``("layout",
+        "title")``, ``("data",)``, …) that turn the shown figure into
+        `figure`; an empty list if nothing changed; None if the whole figure
+        must be sent.
+    new : dict
+        The fingerprint of `figure`.
+
+    Examples
+    --------
+    >>> old = {"data": [{"x": [0, 1], "y": [0, 1]}], "layout": {"title": "a"}}
+    >>> new = {"data": [{"x": [0, 1], "y": [0, 2]}], "layout": {"title": "a"}}
+    >>> changes(new, fingerprint(old))[0]
+    [(('data', 0, 'y'), [0, 2])]
+    >>> changes(old, fingerprint(old))[0], changes(old, None)[0]
+    ([], None)
+    """
+    new = fingerprint(figure)
+    if not shown:
+        return None, new
+    ops = []
+    if len(shown["traces"]) != len(new["traces"]):
+        ops.append((("data",), figure["data"]))
+    else:
+        for i, (trace, was, now) in enumerate(zip(figure["data"], shown["traces"],
+                                                  new["traces"], strict=True)):
+            if was[0] != now[0]:
+                ops.append((("data", i), trace))
+                continue
+            ops += [(("data", i, axis), trace[axis]) for axis, a, b in
+                    (("x", was[1], now[1]), ("y", was[2], now[2])) if a != b]
+    if set(shown["layout"]) != set(new["layout"]):
+        ops.append((("layout",), figure["layout"]))
+    else:
+        ops += [(("layout", k), figure["layout"][k]) for k, h in new["layout"].items()
+                if shown["layout"][k] != h]
+    return ops, new

@@ -133,7 +133,7 @@ def parse_overrides(values, number_of_gears: int) -> tuple:
     return tuple(out)
 
 
-def _run(inputs, file_tables, overrides):
+def _run(inputs, file_tables, overrides, full=True):
     from functools import partial
 
     from drivetrain.io.vehicle import project_from_inputs
@@ -142,7 +142,7 @@ def _run(inputs, file_tables, overrides):
     from drivetrain.workflows.project import DesignProject
 
     if not overrides:
-        project = project_from_inputs(inputs, SOURCE, full=True)
+        project = project_from_inputs(inputs, SOURCE, full=full)
     else:
         designed = project_from_inputs(inputs, SOURCE, full=False).run().results
         nf = designed.ratio_design.final_drive_ratio
@@ -159,11 +159,13 @@ def _run(inputs, file_tables, overrides):
             d.get("spacing", "geometric"),
             tuple((k, d[k]) for k in _SPACING_PARAMS if k in d), overrides, nf)
         design = {**d, "spacing": spacing, "final_drive_ratio": nf}
-        factory = partial(DesignProject, source=SOURCE, inputs=file_tables, full=True)
+        factory = partial(DesignProject, source=SOURCE, inputs=file_tables, full=full)
         project = build(factory, SOURCE, "design", None, vehicle=inputs.vehicle,
                         engine=inputs.engine, road=inputs.road, design=design)
     try:
         result = project.run().results
+        if not full:
+            result = replace(result, performance=_performance(project, result))
     except DrivetrainError as exc:
         msg = str(exc)
         raise type(exc)(msg if msg.startswith(f"{SOURCE}:") else f"{SOURCE}: {msg}") \
@@ -176,7 +178,19 @@ def _run(inputs, file_tables, overrides):
     return inputs, result
 
 
-def evaluate(values: dict, source_kind: str = "engine", overrides=()) -> Evaluation:
+def _performance(project, result):
+    """The full-throttle run of a project that ran with ``full=False``: the step
+    :meth:`DesignProject.run` takes first with ``full=True``, with its arguments."""
+    from drivetrain.components.powertrain import Powertrain
+    from drivetrain.workflows.project import performance_run
+
+    gearbox = result.ratio_design.gearbox()
+    return performance_run(project.vehicle, Powertrain(project.engine, gearbox),
+                           project.road)
+
+
+def evaluate(values: dict, source_kind: str = "engine", overrides=(),
+             full: bool = True) -> Evaluation:
     """Validate the form's `values` and run the design project (cached, one at a time).
 
     Parameters
@@ -187,6 +201,12 @@ def evaluate(values: dict, source_kind: str = "engine", overrides=()) -> Evaluat
         Torque-source table.
     overrides : sequence of float or None
         Gearbox ratio per gear that replaces the designed one. [-]
+    full : bool, default True
+        The whole project of ``drivetrain design`` (tooth numbers, clutch,
+        cycle fuel: the report's later sections). False runs the ratio design
+        and its full-throttle run only, the same steps with the same
+        arguments (what the tables and diagrams show), and leaves the later
+        sections None; a full evaluation in the cache serves it too.
 
     Raises
     ------
@@ -198,19 +218,22 @@ def evaluate(values: dict, source_kind: str = "engine", overrides=()) -> Evaluat
     from drivetrain.schemas.vehicle import inputs_from_dict
 
     tables = file_dict(values, source_kind)
-    key = json.dumps([tables, list(overrides or ())], sort_keys=True, default=str)
+    keys = [json.dumps([tables, list(overrides or ()), f], sort_keys=True, default=str)
+            for f in (True, False)][:1 if full else 2]
+    key = keys[-1]
     if not _LOCK.acquire(timeout=BUSY_TIMEOUT):
         raise ServerBusyError(f"{SOURCE}: the server is busy; try again")
     try:
-        if key in _CACHE:
-            _CACHE.move_to_end(key)
-            return _CACHE[key]
+        for k in keys:
+            if k in _CACHE:
+                _CACHE.move_to_end(k)
+                return _CACHE[k]
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always", RangeWarning)
             inputs = inputs_from_dict(tables, SOURCE)
             n = int(inputs.design.get("number_of_gears", 5))
             ov = parse_overrides(overrides, n)
-            inputs, project = _run(inputs, tables, ov)
+            inputs, project = _run(inputs, tables, ov, full)
         notes = [str(w.message) for w in caught if issubclass(w.category, RangeWarning)]
         notes += [w for w in project.ratio_design.warnings if w not in notes]
         ev = Evaluation(tables, inputs, project, ov, tuple(notes))
@@ -292,23 +315,27 @@ def summary_line(project) -> str:
             f"{r.gradeability_torque[0] / DEG:.1f}°)")
 
 
-def later_sections(project) -> dict[str, str]:
-    """HTML of the report's later sections (tooth numbers, dry clutch), by tab title.
+#: The report's later sections the page shows as tabs: key -> tab title.
+SECTIONS = {"tooth": "Tooth numbers (sec. 4.4)", "clutch": "Dry clutch (sec. 4.5.2)"}
 
-    The report's own section builders format them (tables and text, escaped);
-    a section the project has not computed is left out.
+
+def later_section(project, key: str) -> str | None:
+    """HTML of one of the report's later sections (:data:`SECTIONS`), or None.
+
+    The report's own section builders format it (tables and text, escaped);
+    None if the project has not computed it (no clutch for a motor).
     """
-    from drivetrain.report.clutch import clutch_section
-    from drivetrain.report.gears import tooth_section
+    if key == "tooth" and project.tooth_numbers is not None:
+        from drivetrain.report.gears import tooth_section
 
-    out = {}
-    if project.tooth_numbers is not None:
-        out["Tooth numbers (sec. 4.4)"] = "".join(tooth_section(project.tooth_numbers)
-                                                  .blocks)
-    if project.clutch_sizing is not None:
-        out["Dry clutch (sec. 4.5.2)"] = "".join(
-            clutch_section(project.clutch_sizing, figures=False).blocks)
-    return out
+        return "".join(tooth_section(project.tooth_numbers).blocks)
+    if key == "clutch" and project.clutch_sizing is not None:
+        from drivetrain.report.clutch import clutch_section
+
+        return "".join(clutch_section(project.clutch_sizing, figures=False).blocks)
+    if key not in SECTIONS:
+        raise KeyError(f"no later section {key!r}; known: {', '.join(SECTIONS)}")
+    return None
 
 
 def toml_text(ev: Evaluation) -> str:
