@@ -248,3 +248,31 @@ def test_html_report_download(browser, server, downloads):
                     "the report")
     wait_for(lambda: "</html>" in path.read_text(errors="replace"), "the whole report")
     assert "Gear-ratio design" in path.read_text()
+
+
+def shown_traces(driver, name):
+    """(name, x, y) of each trace plotly draws in the page's figure `name`."""
+    return driver.execute_script(
+        f"return document.getElementById('graph-{name}').querySelector('.js-plotly-plot')"
+        ".data.map(t => [t.name, t.x, t.y])")
+
+
+def test_patched_figures_are_the_servers_figures(browser, server):
+    """The figures the page patches (only what changed is sent) end up as the
+    figures the server draws for the same design, trace by trace."""
+    from drivetrain.io.vehicle import default_inputs, inputs_to_dict
+    from drivetrain.serve import figures, form, model
+
+    values, kind = form.form_values(inputs_to_dict(default_inputs()))
+    open_page(browser, server)
+    # a whole figure, then a patch of it, then a patch of the patch (and gear 6)
+    for change in ({"vehicle.mass_kg": 1300}, {"vehicle.mass_kg": 1250},
+                   {"design.number_of_gears": 6}):
+        (key, value), = change.items()
+        set_field(browser, key, str(value))
+        values = {**values, **change}
+        project = model.evaluate(values, kind, full=False).project
+        for name, make in figures.FIGURES.items():
+            want = [[t.get("name"), t["x"], t["y"]] for t in make(project)["data"]]
+            wait_for(lambda n=name, w=want: shown_traces(browser, n) == w,
+                     f"the {name} figure for {change}")
