@@ -239,7 +239,7 @@ def main(argv=None):
                 driver.set_window_size(1400, 1800)
                 height = driver.execute_script(
                     "return document.documentElement.scrollHeight")
-                driver.set_window_size(1400, max(900, int(height)))
+                driver.set_window_size(1400, max(1800, int(height)))
                 driver.save_screenshot(a.screenshot)
                 print(f"screenshot {a.screenshot} (1400 × {height} px)")
         finally:

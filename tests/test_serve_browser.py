@@ -276,3 +276,20 @@ def test_patched_figures_are_the_servers_figures(browser, server):
             want = [[t.get("name"), t["x"], t["y"]] for t in make(project)["data"]]
             wait_for(lambda n=name, w=want: shown_traces(browser, n) == w,
                      f"the {name} figure for {change}")
+
+
+def test_later_sections_open_on_demand_and_follow_the_design(browser, server):
+    open_page(browser, server)
+    later = browser.find_element("id", "later")
+    assert "Pick a tab" in later.text and not later.find_elements("tag name", "table")
+    browser.find_element(
+        "xpath", "//*[contains(@class, 'tab') and normalize-space()="
+        "'Tooth numbers (sec. 4.4)']").click()
+    rows = wait_for(lambda: later.find_elements("css selector", "table tbody tr"),
+                    "the tooth-number table")
+    first = rows[0].text
+    set_field(browser, "design.number_of_gears", "6")  # the open tab follows
+    wait_for(lambda: len(ratio_table(browser)) == 6, "six gears")
+    wait_for(lambda: "gear 6" in later.find_element("css selector", "table").text
+             and later.find_element("css selector", "table tbody tr").text != first,
+             "the tooth numbers of six gears")

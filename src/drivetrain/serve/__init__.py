@@ -18,7 +18,8 @@ model
     of the page, the TOML and HTML downloads. No Dash import.
 figures
     plotly figures of a project result (speed, traction, power diagrams),
-    with a pinned design overlaid.
+    with a pinned design overlaid; curves thinned for display and the parts
+    of a figure that changed (sent to the page as a ``dash.Patch``).
 app
     The Dash layout, its callbacks and the request guards of the server.
 

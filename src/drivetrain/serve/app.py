@@ -12,6 +12,17 @@ the file reader's schema and runs the design project through
 :func:`drivetrain.serve.model.evaluate`; the figures and tables only format
 the result. When the form is invalid the field is marked with the reader's
 one-line message and the last good result stays on the page.
+
+A change of the form is answered in two requests, so that the tables are
+painted within about 100 ms (``benchmarks/bench_serve.py``): the first
+returns only the status, the two tables and small stores (the good state,
+the error to mark, the ratio boxes); the second, fired by those stores,
+returns the ratio boxes, each figure in its own output as a ``dash.Patch``
+of the traces and layout keys that changed (:func:`figures.changes`; an
+unchanged figure is neither sent nor redrawn) and the later section of the
+open tab (a closed tab is neither computed nor sent). Marking an invalid
+field and hiding the rows a rule ignores are callbacks of their own that run
+only when the error or those rules change.
 """
 
 from __future__ import annotations
@@ -42,9 +53,9 @@ header { background: #243447; color: #fff; padding: 8px 16px; display: flex;
 header h1 { font-size: 18px; margin: 0; font-weight: 600; }
 header span { font-size: 12px; opacity: 0.85; }
 .page { display: flex; gap: 12px; padding: 10px; align-items: flex-start; }
-.form { width: 350px; flex: none; background: #fff; border: 1px solid #dde;
+.form { width: 366px; flex: none; background: #fff; border: 1px solid #dde;
         border-radius: 4px; padding: 6px 10px; max-height: calc(100vh - 70px);
-        overflow-y: auto; box-sizing: border-box; }
+        overflow-y: auto; box-sizing: border-box; scrollbar-gutter: stable; }
 .main { flex: 1; min-width: 0; }
 fieldset { border: 1px solid #dde; border-radius: 4px; margin: 6px 0; padding: 4px 8px; }
 legend { font-weight: 600; font-size: 13px; padding: 0 4px; }
