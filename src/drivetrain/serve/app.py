@@ -19,8 +19,10 @@ returns only the status, the two tables and small stores (the good state,
 the error to mark, the ratio boxes); the second, fired by those stores,
 returns the ratio boxes, each figure in its own output as a ``dash.Patch``
 of the traces and layout keys that changed (:func:`figures.changes`; an
-unchanged figure is neither sent nor redrawn) and the later section of the
-open tab (a closed tab is neither computed nor sent). Marking an invalid
+unchanged figure is neither sent nor redrawn). The later section of an open
+tab follows in a third request (a closed tab is neither computed nor sent:
+the tables and figures need only the ratio design and the full-throttle run,
+``model.evaluate(..., full=False)``). Marking an invalid
 field and hiding the rows a rule ignores are callbacks of their own that run
 only when the error or those rules change.
 """
@@ -274,6 +276,8 @@ def layout(values: dict, source_kind: str, source: str):
         # the error the form shows (field, message), the field marked, the
         # ratio boxes (count, placeholders)
         dcc.Store(id="marks"), dcc.Store(id="marked"), dcc.Store(id="hints"),
+        # the good state once the figures have it, while a later tab is open
+        dcc.Store(id="later-state"),
         # the fingerprint of each figure on the page (figures.fingerprint)
         *[dcc.Store(id=f"shown-{name}") for name in figures.FIGURES],
         dcc.Download(id="download"),
@@ -380,9 +384,10 @@ def create_app(inputs=None, source: str = "built-in default vehicle (Example 4.3
                   for t in ("engine", "motor")])
 
     # 4. what follows the tables, in one request once they are on the page: the
-    #    ratio boxes, the figures (only the parts that changed, as a Patch; an
-    #    unchanged figure is neither sent nor redrawn) and the open later section
-    #    (a closed tab is neither formatted nor sent)
+    #    ratio boxes and the figures (only the parts that changed, as a Patch; an
+    #    unchanged figure is neither sent nor redrawn). The renderer drops the
+    #    answer of a request that a newer one of the same callback supersedes,
+    #    so the `shown-*` fingerprints always describe the figures on the page.
     names_ = list(figures.FIGURES)
 
     @app.callback(
@@ -390,13 +395,14 @@ def create_app(inputs=None, source: str = "built-in default vehicle (Example 4.3
         Output({"type": "ratio", "index": ALL}, "placeholder"),
         *[Output(f"graph-{n}", "figure") for n in names_],
         *[Output(f"shown-{n}", "data") for n in names_],
-        Output("later", "children"),
-        Input("good", "data"), Input("hints", "data"), Input("later-tabs", "value"),
-        State("pinned", "data"), *[State(f"shown-{n}", "data") for n in names_])
-    def _views(good, hints, tab, pinned, *shown):
+        Output("later-state", "data"),
+        Input("good", "data"), Input("hints", "data"),
+        State("pinned", "data"), State("later-tabs", "value"),
+        *[State(f"shown-{n}", "data") for n in names_])
+    def _views(good, hints, pinned, tab, *shown):
         triggers = {t["prop_id"].split(".")[0] for t in ctx.triggered if t["prop_id"]}
         if not triggers:  # the first call
-            triggers = {"good", "hints", "later-tabs"}
+            triggers = {"good", "hints"}
         boxes = holders = [no_update] * MAX_GEARS
         if hints and "hints" in triggers:
             boxes = [None if i < hints["boxes"] else {"display": "none"}
@@ -411,15 +417,24 @@ def create_app(inputs=None, source: str = "built-in default vehicle (Example 4.3
                                                        shown[i])
                 except DrivetrainError:  # busy: keep the figure shown
                     pass
-        later = no_update
-        if tab not in model.SECTIONS:
-            later = CLOSED_TEXT if "later-tabs" in triggers else no_update
-        elif good and triggers & {"good", "later-tabs"}:
-            try:
-                later = dcc.Markdown(section(tab, good), dangerously_allow_html=True)
-            except DrivetrainError:
-                pass
+        # the open later section follows the design after the figures; a
+        # closed tab is neither computed nor sent
+        later = good if good and "good" in triggers and tab in model.SECTIONS \
+            else no_update
         return (boxes, holders, *figs, *marks, later)
+
+    # 5. the later section of the open tab
+    @app.callback(Output("later", "children"), Input("later-tabs", "value"),
+                  Input("later-state", "data"), State("good", "data"))
+    def _later(tab, _state, good):
+        if tab not in model.SECTIONS:
+            return CLOSED_TEXT
+        if not good:
+            return no_update
+        try:
+            return dcc.Markdown(section(tab, good), dangerously_allow_html=True)
+        except DrivetrainError:
+            return no_update
 
     @app.callback(Output("pinned", "data"), Input("pin", "n_clicks"),
                   Input("unpin", "n_clicks"), State("good", "data"),
