@@ -133,7 +133,8 @@ def _speed_traces(r, pinned: bool) -> list[dict]:
         xs += [v_end[i], v_end[i], None]
         ys += [w_max, r.shift_landing_engine_speed[i] / RPM, None]
     if xs:
-        out.append(dict(type="scatter", mode="lines+markers", x=xs, y=ys,
+        out.append(dict(type="scatter", mode="lines+markers", x=_display(xs),
+                        y=_display(ys),
                         name="pinned upshifts" if pinned else "upshift at ω_max",
                         line=dict(color=PINNED if pinned else "black", dash="dot",
                                   width=1),
