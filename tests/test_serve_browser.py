@@ -248,3 +248,48 @@ def test_html_report_download(browser, server, downloads):
                     "the report")
     wait_for(lambda: "</html>" in path.read_text(errors="replace"), "the whole report")
     assert "Gear-ratio design" in path.read_text()
+
+
+def shown_traces(driver, name):
+    """(name, x, y) of each trace plotly draws in the page's figure `name`."""
+    return driver.execute_script(
+        f"return document.getElementById('graph-{name}').querySelector('.js-plotly-plot')"
+        ".data.map(t => [t.name, t.x, t.y])")
+
+
+def test_patched_figures_are_the_servers_figures(browser, server):
+    """The figures the page patches (only what changed is sent) end up as the
+    figures the server draws for the same design, trace by trace."""
+    from drivetrain.io.vehicle import default_inputs, inputs_to_dict
+    from drivetrain.serve import figures, form, model
+
+    values, kind = form.form_values(inputs_to_dict(default_inputs()))
+    open_page(browser, server)
+    # a whole figure, then a patch of it, then a patch of the patch (and gear 6)
+    for change in ({"vehicle.mass_kg": 1300}, {"vehicle.mass_kg": 1250},
+                   {"design.number_of_gears": 6}):
+        (key, value), = change.items()
+        set_field(browser, key, str(value))
+        values = {**values, **change}
+        project = model.evaluate(values, kind, full=False).project
+        for name, make in figures.FIGURES.items():
+            want = [[t.get("name"), t["x"], t["y"]] for t in make(project)["data"]]
+            wait_for(lambda n=name, w=want: shown_traces(browser, n) == w,
+                     f"the {name} figure for {change}")
+
+
+def test_later_sections_open_on_demand_and_follow_the_design(browser, server):
+    open_page(browser, server)
+    later = browser.find_element("id", "later")
+    assert "Pick a tab" in later.text and not later.find_elements("tag name", "table")
+    browser.find_element(
+        "xpath", "//*[contains(@class, 'tab') and normalize-space()="
+        "'Tooth numbers (sec. 4.4)']").click()
+    rows = wait_for(lambda: later.find_elements("css selector", "table tbody tr"),
+                    "the tooth-number table")
+    first = rows[0].text
+    set_field(browser, "design.number_of_gears", "6")  # the open tab follows
+    wait_for(lambda: len(ratio_table(browser)) == 6, "six gears")
+    wait_for(lambda: "gear 6" in later.find_element("css selector", "table").text
+             and later.find_element("css selector", "table tbody tr").text != first,
+             "the tooth numbers of six gears")
