@@ -17,15 +17,21 @@ from drivetrain.exceptions import InputFileError
 from drivetrain.schemas._base import Schema as Schema
 from drivetrain.schemas._base import build as build
 from drivetrain.schemas._base import validate as validate
+from drivetrain.schemas._source import remember
 
 #: Largest input file read. [bytes]
 MAX_FILE_BYTES = 8 * 2**20
 
 
-def read_text(path, directory_note=None) -> str:
+def read_text(path, directory_note=None, kind=None) -> str:
     """The text of an input file: at most :data:`MAX_FILE_BYTES`, UTF-8, with
     one-line errors for a missing, unreadable or oversized file
-    (`directory_note`: what to say when `path` is a directory)."""
+    (`directory_note`: what to say when `path` is a directory).
+
+    The text is kept (:func:`drivetrain.schemas._source.remember`) so that an
+    error about a key or cell of the file shows the value as written; `kind`
+    ('toml', 'csv' or 'json') says how to find it, by default from the suffix.
+    """
     path = Path(path)
     try:
         with open(path, "rb") as fh:
@@ -42,7 +48,11 @@ def read_text(path, directory_note=None) -> str:
         raise InputFileError(
             f"{path}: larger than the {MAX_FILE_BYTES // 2**20} MiB an input file may "
             "have")
-    return decode_utf8(raw, str(path))
+    text = decode_utf8(raw, str(path))
+    if kind is None:
+        kind = {".csv": "csv", ".json": "json"}.get(path.suffix.lower(), "toml")
+    remember(str(path), text, kind)
+    return text
 
 
 def load_file(path) -> dict:
@@ -76,7 +86,11 @@ def decode_utf8(raw: bytes, source: str = "<input>") -> str:
 
 
 def loads(text: str, source: str = "<input>", json_format: bool = False) -> dict:
-    """Parse TOML (or JSON) text; `source` names it in error messages."""
+    """Parse TOML (or JSON) text; `source` names it in error messages.
+
+    The text is kept for the messages about its keys (values as written).
+    """
+    remember(source, text, "json" if json_format else "toml")
     try:
         if json_format:
             return json.loads(text)

@@ -11,7 +11,7 @@ __all__ = ["load_cycle", "load_fuel_map", "resolve_cycle"]
 
 
 def _read(path) -> str:
-    return read_text(path, directory_note="is a directory, not a CSV file")
+    return read_text(path, directory_note="is a directory, not a CSV file", kind="csv")
 
 
 def load_cycle(path):

@@ -38,4 +38,4 @@ def load_fleet(path=None, rules: FleetRules | None = None) -> FleetTable:
     """
     if path is None:
         return library.fleet(DEFAULT_FLEET, rules)
-    return parse_fleet(read_text(path), str(path), rules)
+    return parse_fleet(read_text(path, kind="csv"), str(path), rules)

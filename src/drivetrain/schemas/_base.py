@@ -14,6 +14,7 @@ from pydantic import BaseModel, ConfigDict, ValidationError
 
 from drivetrain.exceptions import InputFileError, ParameterError
 from drivetrain.schemas._limits import LIMITS, check_model
+from drivetrain.schemas._source import as_written
 
 #: pydantic error types of a number outside a Field bound.
 _RANGE_ERRORS = ("greater_than", "greater_than_equal", "less_than", "less_than_equal")
@@ -68,9 +69,7 @@ def validate(schema: type[Schema], data: dict, source: str = "<input>"):
         if isinstance(value, dict) or err["type"] == "value_error":
             # a rule across keys: name the table, not its whole content
             raise InputFileError(f"{source}: {field}: {msg}") from None
-        shown = repr(value)
-        if len(shown) > 80:
-            shown = shown[:60] + "…"
+        shown = as_written(source, field, value)
         raise InputFileError(f"{source}: {field} = {shown}: {msg}") from None
     check_model(model, source)
     return model
@@ -93,7 +92,8 @@ def build(factory, source: str, section: str = "", keys: dict | None = None, **k
             # a ``None`` entry names the key behind a rule without a field
             key, raw = keys[exc.field]
             raise InputFileError(
-                f"{source}: {prefix}{key} = {raw!r}: {exc.rule or exc}"
+                f"{source}: {prefix}{key} = "
+                f"{as_written(source, prefix + key, raw)}: {exc.rule or exc}"
             ) from None
         where = f"{source}: {section}: " if section else f"{source}: "
         raise InputFileError(f"{where}{exc}") from None

@@ -5,7 +5,8 @@ keys together (a dead zone shorter than the stroke, a slope the tyres can
 hold), reject keys that conflict or that the chosen option would silently
 ignore, and estimate the size of a run before it starts. Every failure is an
 :class:`~drivetrain.exceptions.InputFileError` of one line naming the file,
-the key, the value as read and the rule, in the key's own units.
+the key, the value as written (:func:`~drivetrain.schemas._source.as_written`)
+and the rule, in the key's own units.
 """
 
 from __future__ import annotations
@@ -14,13 +15,12 @@ import math
 
 from drivetrain.exceptions import InputFileError
 from drivetrain.schemas._limits import LIMITS, resource_limit
+from drivetrain.schemas._source import as_written
 
 
 def _bad(src, path, value, rule):
-    shown = repr(value)
-    if len(shown) > 80:
-        shown = shown[:60] + "…"
-    return InputFileError(f"{src}: {path} = {shown}: {rule}")
+    """The error of key `path` with `value` (shown as the file wrote it)."""
+    return InputFileError(f"{src}: {path} = {as_written(src, path, value)}: {rule}")
 
 
 def _names(names, most=12, width=20) -> str:

@@ -4,9 +4,10 @@ One table, :data:`LIMITS`, maps each key as it is written in a file
 (``table.key``; arrays of tables without their index, e.g.
 ``train.sets.sun_teeth``) to its admissible range **in the key's own units**
 (kg, mm, rpm, °, %). A value outside the range is an input error, reported as
-one line naming the file, the key, the value as read and the rule::
+one line naming the file, the key, the value as written (see
+:mod:`drivetrain.schemas._source`) and the rule::
 
-    car.toml: vehicle.mass_kg = 1000000.0: must be in [50, 100000] kg
+    car.toml: vehicle.mass_kg = 1e6: must be in [50, 100000] kg
 
 A value inside the range but outside the ``typical`` span is accepted with a
 one-line :class:`~drivetrain.exceptions.RangeWarning`. For a list-valued key
@@ -29,6 +30,7 @@ from contextvars import ContextVar
 from dataclasses import dataclass
 
 from drivetrain.exceptions import InputFileError, RangeWarning
+from drivetrain.schemas._source import as_written
 
 
 @dataclass(frozen=True)
@@ -472,14 +474,16 @@ def check_value(source: str, path: str, key: str, value) -> None:
 
 def _check_one(source, path, limit, x):
     if not math.isfinite(x):
-        raise InputFileError(f"{source}: {path} = {x!r}: must be finite")
+        raise InputFileError(
+            f"{source}: {path} = {as_written(source, path, x)}: must be finite")
     if not limit.contains(x):
-        raise InputFileError(f"{source}: {path} = {x!r}: {limit.rule()}")
+        raise InputFileError(
+            f"{source}: {path} = {as_written(source, path, x)}: {limit.rule()}")
     if limit.unusual(x):
         lo, hi = limit.typical
         u = f" {limit.unit}" if limit.unit else ""
         warnings.warn(
-            f"{source}: {path} = {x!r} is unusual (typically {_num(lo)}–{_num(hi)}{u})",
+            f"{source}: {path} = {as_written(source, path, x)} is unusual (typically {_num(lo)}–{_num(hi)}{u})",
             RangeWarning,
             stacklevel=2,
         )

@@ -30,6 +30,7 @@ import numpy as np
 
 from drivetrain.exceptions import ParameterError
 from drivetrain.schemas._limits import LIMITS
+from drivetrain.schemas._source import csv_cell
 
 __all__ = ["parse_cycle_csv", "parse_fuel_map_csv", "read_header"]
 
@@ -43,7 +44,7 @@ MAX_SAMPLES = 864_000
 
 def _fail(source, line, column, text, rule):
     where = f"{source}: row {line}" + (f", column {column!r}" if column else "")
-    shown = f" value {text!r}" if text is not None else ""
+    shown = f" value {csv_cell(source, line, column, text)}" if text is not None else ""
     raise ParameterError(f"{where}:{shown} {rule}".replace(":  ", ": "), column, text,
                          rule)
 

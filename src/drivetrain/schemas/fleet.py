@@ -41,6 +41,7 @@ from dataclasses import dataclass, field, fields
 import numpy as np
 
 from drivetrain.exceptions import InputFileError, ParameterError, RangeWarning
+from drivetrain.schemas._source import csv_cell
 from drivetrain.units import KPH, RPM
 
 __all__ = [
@@ -748,8 +749,9 @@ def parse_fleet(text: str, source: str = "<table>", rules: FleetRules | None = N
                             RangeWarning, stacklevel=2)
                     continue
                 except _RowError as exc:
-                    msg = (f"{source}: row {n} (line {line}, id {ident}): {exc}: "
-                           "row skipped")
+                    msg = (f"{source}: row {n} (line {line}, id {ident}): {exc.column}"
+                           f" = {csv_cell(source, line, exc.column, exc.value)}: "
+                           f"{exc.rule}: row skipped")
             skipped.append(msg)
             warnings.warn(msg, RangeWarning, stacklevel=2)
     except csv.Error as exc:
