@@ -32,6 +32,7 @@ def read_text(path, directory_note=None, kind=None) -> str:
     error about a key or cell of the file shows the value as written; `kind`
     ('toml', 'csv' or 'json') says how to find it, by default from the suffix.
     """
+    name = str(path)  # the callers' name of the file in their messages
     path = Path(path)
     try:
         with open(path, "rb") as fh:
@@ -51,7 +52,7 @@ def read_text(path, directory_note=None, kind=None) -> str:
     text = decode_utf8(raw, str(path))
     if kind is None:
         kind = {".csv": "csv", ".json": "json"}.get(path.suffix.lower(), "toml")
-    remember(str(path), text, kind)
+    remember(name, text, kind)
     return text
 
 

@@ -14,6 +14,7 @@ from drivetrain import library
 from drivetrain.components.cvt import ContinuousTransmission
 from drivetrain.exceptions import InputFileError
 from drivetrain.io._base import load_file
+from drivetrain.schemas._source import as_written
 from drivetrain.schemas.cvt import cvt_file_from_dict
 
 __all__ = ["DEFAULT_CVT", "cvt_inputs", "load_cvt", "resolve_cvt"]
@@ -47,6 +48,7 @@ def cvt_inputs(ref=None):
     name = library.DEFAULT_VEHICLE if vehicle is None else vehicle
     if name not in library.names("vehicles"):
         raise InputFileError(
-            f"{source}: vehicle = {name!r}: must be a library vehicle "
+            f"{source}: vehicle = {as_written(source, 'vehicle', name)}: must be a "
+            "library vehicle "
             f"({', '.join(library.names('vehicles'))})")
     return cvt, library.design_inputs(name), source

@@ -10,11 +10,13 @@ for a component's own checks.
 
 from __future__ import annotations
 
+import re
+
 from pydantic import BaseModel, ConfigDict, ValidationError
 
 from drivetrain.exceptions import InputFileError, ParameterError
 from drivetrain.schemas._limits import LIMITS, check_model
-from drivetrain.schemas._source import as_written
+from drivetrain.schemas._source import as_written, remember_data
 
 #: pydantic error types of a number outside a Field bound.
 _RANGE_ERRORS = ("greater_than", "greater_than_equal", "less_than", "less_than_equal")
@@ -37,12 +39,35 @@ def _loc(loc) -> str:
     return out
 
 
+#: Most keys a cross-key message lists with their values.
+_MOST_NAMED = 4
+
+
+def _named_keys(source, loc, table, msg: str) -> str:
+    """`` (t.a = 1, t.b = 2)``: the keys of `table` that `msg` names, as written."""
+    if not isinstance(table, dict):
+        return ""
+    prefix = _loc(loc)
+    found = []
+    for key, value in table.items():
+        if not isinstance(key, str) or isinstance(value, dict):
+            continue
+        m = re.search(rf"(?<![\w.]){re.escape(key)}(?![\w])", msg)
+        if m:
+            path = f"{prefix}.{key}" if prefix else key
+            found.append((m.start(), f"{path} = {as_written(source, path, value)}"))
+    if not found:
+        return ""
+    return " (" + ", ".join(s for _, s in sorted(found)[:_MOST_NAMED]) + ")"
+
+
 def validate(schema: type[Schema], data: dict, source: str = "<input>"):
     """Validate `data` against `schema`; the first error becomes an InputFileError.
 
     A valid file is then checked against the per-key ranges of
     :data:`drivetrain.schemas._limits.LIMITS` (in the file's own units).
     """
+    remember_data(source, data)
     try:
         model = schema.model_validate(data)
     except ValidationError as exc:
@@ -67,8 +92,11 @@ def validate(schema: type[Schema], data: dict, source: str = "<input>"):
         if limit is not None and err["type"] in _RANGE_ERRORS:
             msg = limit.rule()  # the documented range, in the key's units
         if isinstance(value, dict) or err["type"] == "value_error":
-            # a rule across keys: name the table, not its whole content
-            raise InputFileError(f"{source}: {field}: {msg}") from None
+            # a rule across keys: name the table, not its whole content, and
+            # the keys the rule names with their values as written
+            raise InputFileError(
+                f"{source}: {field}: {msg}{_named_keys(source, err['loc'], value, msg)}"
+            ) from None
         shown = as_written(source, field, value)
         raise InputFileError(f"{source}: {field} = {shown}: {msg}") from None
     check_model(model, source)

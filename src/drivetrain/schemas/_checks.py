@@ -23,6 +23,29 @@ def _bad(src, path, value, rule):
     return InputFileError(f"{src}: {path} = {as_written(src, path, value)}: {rule}")
 
 
+def _key(src, path, value) -> str:
+    """``path = value`` with the value as the file wrote it."""
+    return f"{path} = {as_written(src, path, value)}"
+
+
+def _relation(src, path, value, rule, other, other_value, why=""):
+    """The error of a rule between two keys, naming both with their values
+    as written: ``cvt.min_ratio = 2.5 must be below cvt.max_ratio = 2.0``."""
+    return InputFileError(f"{src}: {_key(src, path, value)} {rule} "
+                          f"{_key(src, other, other_value)}{why}")
+
+
+def check_order(src, low, low_value, high, high_value, why="", strict=True):
+    """Raise unless the key `low` is below (or with `strict` False, at most) `high`.
+
+    `low`/`high` are key paths, `why` an explanation appended to the rule.
+    """
+    if strict and not low_value < high_value:
+        raise _relation(src, low, low_value, "must be below", high, high_value, why)
+    if not strict and not low_value <= high_value:
+        raise _relation(src, low, low_value, "must not exceed", high, high_value, why)
+
+
 def _names(names, most=12, width=20) -> str:
     """A short list of names for a message (sorted, each and all truncated)."""
     items = sorted({str(n) for n in names})
@@ -94,14 +117,15 @@ def check_vehicle(s, src, table="vehicle", launch=False):
         _unused(src, table, s, LAUNCH_UNUSED_VEHICLE_KEYS, "by a launch simulation")
         return
     if s.drive != "awd":
-        _unused(src, table, s, ("front_torque_share",), f"with drive = {s.drive!r}")
+        _unused(src, table, s, ("front_torque_share",),
+                f"with {_key(src, f'{table}.drive', s.drive)}")
     if s.cg_height_m is not None and s.wheelbase_m:
         h_l = s.cg_height_m / s.wheelbase_m
         lim = LIMITS["vehicle.cg_height_ratio"]
         if not lim.contains(h_l):
             raise _bad(src, f"{table}.cg_height_m", s.cg_height_m,
-                       f"with wheelbase_m = {s.wheelbase_m!r} it gives h/l = "
-                       f"{h_l:.3g}, which {lim.rule()}")
+                       f"with {_key(src, f'{table}.wheelbase_m', s.wheelbase_m)} it "
+                       f"gives h/l = {h_l:.3g}, which {lim.rule()}")
 
 
 #: Most coefficients of a torque polynomial (degree 7).
@@ -131,22 +155,26 @@ def check_engine(s, src, table="engine"):
             raise _bad(src, f"{table}.torque_table_Nm", torques,
                        f"needs one torque per speed of torque_table_speed_rpm "
                        f"({len(speeds)}), got {len(torques)}")
+        speed_key = f"{table}.torque_table_speed_rpm"
         for i in range(1, len(speeds)):
-            if not speeds[i] > speeds[i - 1]:
-                raise _bad(src, f"{table}.torque_table_speed_rpm[{i}]", speeds[i],
-                           f"must strictly increase (it follows {speeds[i - 1]!r} rpm)")
+            check_order(src, f"{speed_key}[{i - 1}]", speeds[i - 1],
+                        f"{speed_key}[{i}]", speeds[i], " (the speeds strictly increase)")
+        first = _key(src, f"{speed_key}[0]", speeds[0])
+        last = _key(src, f"{speed_key}[{len(speeds) - 1}]", speeds[-1])
         for key in ("idle_speed_rpm", "max_speed_rpm"):
             x = getattr(s, key)
             if x is not None and not speeds[0] <= x <= speeds[-1]:
                 raise _bad(src, f"{table}.{key}", x,
-                           f"must lie within the torque table, {speeds[0]!r}–"
-                           f"{speeds[-1]!r} rpm")
-    lo = s.idle_speed_rpm if s.idle_speed_rpm is not None else (speeds or [None])[0]
-    hi = s.max_speed_rpm if s.max_speed_rpm is not None else (speeds or [None])[-1]
-    if lo is not None and hi is not None and not hi > lo:
-        key = "max_speed_rpm" if s.max_speed_rpm is not None else "idle_speed_rpm"
-        raise _bad(src, f"{table}.{key}", getattr(s, key),
-                   f"max_speed_rpm ({hi!r}) must exceed idle_speed_rpm ({lo!r})")
+                           f"must lie within the torque table, {first} to {last} rpm")
+    lo_key, lo = f"{table}.idle_speed_rpm", s.idle_speed_rpm
+    if lo is None and speeds:
+        lo_key, lo = f"{table}.torque_table_speed_rpm[0]", speeds[0]
+    hi_key, hi = f"{table}.max_speed_rpm", s.max_speed_rpm
+    if hi is None and speeds:
+        hi_key, hi = f"{table}.torque_table_speed_rpm[{len(speeds) - 1}]", speeds[-1]
+    if lo is not None and hi is not None:
+        check_order(src, lo_key, lo, hi_key, hi,
+                    " (the idle speed lies below the maximum speed)")
 
 
 #: Smallest peak full-throttle torque of an engine or motor (a kart). [N·m]
@@ -224,9 +252,8 @@ def check_top_speed(top_speed, src):
 
 def check_motor(s, src, table="motor"):
     """[motor]: base speed within the speed range."""
-    if s.base_speed_rpm > s.max_speed_rpm:
-        raise _bad(src, f"{table}.base_speed_rpm", s.base_speed_rpm,
-                   f"must not exceed max_speed_rpm ({s.max_speed_rpm!r})")
+    check_order(src, f"{table}.base_speed_rpm", s.base_speed_rpm,
+                f"{table}.max_speed_rpm", s.max_speed_rpm, strict=False)
 
 
 def check_road(s, src):
@@ -235,14 +262,16 @@ def check_road(s, src):
     if s.grade_percent is not None:
         if abs(s.grade_percent) >= 100 * mu:
             raise _bad(src, "road.grade_percent", s.grade_percent,
-                       f"|grade| must be below 100 × adhesion_coefficient = "
-                       f"{100 * mu:g} %: no tyre holds the vehicle on a steeper road")
+                       f"|grade| must be below 100 × "
+                       f"{_key(src, 'road.adhesion_coefficient', mu)} = {100 * mu:g} %: "
+                       "no tyre holds the vehicle on a steeper road")
     elif s.slope_deg is not None:
         limit = math.degrees(math.atan(mu))
         if abs(s.slope_deg) >= limit:
             raise _bad(src, "road.slope_deg", s.slope_deg,
-                       f"|slope| must be below atan(adhesion_coefficient) = "
-                       f"{limit:.1f}°: no tyre holds the vehicle on a steeper road")
+                       f"|slope| must be below atan("
+                       f"{_key(src, 'road.adhesion_coefficient', mu)}) = {limit:.1f}°: "
+                       "no tyre holds the vehicle on a steeper road")
 
 
 def check_traction(vehicle, road, src):
@@ -273,20 +302,24 @@ def check_design(s, src):
     for key, spacing in _SPACING_KEYS.items():
         if _given(s, key) and s.spacing != spacing:
             raise _bad(src, f"design.{key}", getattr(s, key),
-                       f"only used with spacing = {spacing!r}, not {s.spacing!r} "
-                       "(remove it)")
+                       f"only used with spacing = {spacing!r}, not "
+                       f"{_key(src, 'design.spacing', s.spacing)} (remove it)")
     for key, rule in _TOP_GEAR_KEYS.items():
         if _given(s, key) and s.top_gear != rule:
             raise _bad(src, f"design.{key}", getattr(s, key),
-                       f"only used with top_gear = {rule!r}, not {s.top_gear!r} "
-                       "(remove it)")
+                       f"only used with top_gear = {rule!r}, not "
+                       f"{_key(src, 'design.top_gear', s.top_gear)} (remove it)")
     if _given(s, "top_gearbox_ratio") and s.final_drive_ratio is not None:
         raise _bad(src, "design.top_gearbox_ratio", s.top_gearbox_ratio,
-                   "only used when final_drive_ratio is omitted (remove one)")
+                   "only used when final_drive_ratio is omitted, but "
+                   f"{_key(src, 'design.final_drive_ratio', s.final_drive_ratio)} "
+                   "(remove one)")
     if s.relative_low_speeds is not None and s.spacing == "shift_speeds" \
             and len(s.relative_low_speeds) != s.number_of_gears - 1:
         raise _bad(src, "design.relative_low_speeds", s.relative_low_speeds,
-                   f"needs number_of_gears - 1 = {s.number_of_gears - 1} values")
+                   f"needs {_key(src, 'design.number_of_gears', s.number_of_gears)}"
+                   f" - 1 = {s.number_of_gears - 1} values, got "
+                   f"{len(s.relative_low_speeds)}")
 
 
 def relevant_design_options(options: dict) -> dict:
@@ -313,9 +346,9 @@ def check_gearbox(s, src):
         if v is not None and len(v) != n:
             raise _bad(src, f"gearbox.{key}", v, f"needs one value per gear ({n})")
     for i in range(1, n):
-        if not s.gear_ratios[i] < s.gear_ratios[i - 1]:
-            raise _bad(src, f"gearbox.gear_ratios[{i}]", s.gear_ratios[i],
-                       f"must be below the gear before it ({s.gear_ratios[i - 1]!r})")
+        check_order(src, f"gearbox.gear_ratios[{i}]", s.gear_ratios[i],
+                    f"gearbox.gear_ratios[{i - 1}]", s.gear_ratios[i - 1],
+                    " (the gear before it)")
 
 
 def check_design_file(s, src):
@@ -404,7 +437,8 @@ def check_launch_file(s, src):
     for key, scenarios in _THROTTLE_KEYS.items():
         if _given(la, key) and la.throttle_scenario not in scenarios:
             raise _bad(src, f"launch.{key}", getattr(la, key),
-                       f"not used with throttle_scenario = {la.throttle_scenario!r} "
+                       "not used with "
+                       f"{_key(src, 'launch.throttle_scenario', la.throttle_scenario)} "
                        "(remove it)")
     if _given(la, "progression_speed_rad_per_s") and la.part_throttle_model != \
             "progressive":
@@ -415,14 +449,15 @@ def check_launch_file(s, src):
     if torque is not None and rel.max_torque_Nm is not None:
         cap = rel.max_torque_Nm * (rel.static_capacity_ratio or 1.0)
         if torque >= cap:
+            factor = ("" if rel.static_capacity_ratio is None else " × " + _key(
+                src, "release.static_capacity_ratio", rel.static_capacity_ratio))
             raise _bad(src, "constant_torque.torque_Nm", torque,
-                       f"must be below the clutch capacity, release.max_torque_Nm × "
-                       f"static_capacity_ratio = {cap:g} N·m: a constant torque above "
-                       "it races the engine without bound")
-    if la.stall_speed_rpm >= la.initial_engine_speed_rpm:
-        raise _bad(src, "launch.stall_speed_rpm", la.stall_speed_rpm,
-                   f"must be below initial_engine_speed_rpm "
-                   f"({la.initial_engine_speed_rpm!r})")
+                       "must be below the clutch capacity, "
+                       f"{_key(src, 'release.max_torque_Nm', rel.max_torque_Nm)}"
+                       f"{factor} = {cap:g} N·m: a constant torque above it races the "
+                       "engine without bound")
+    check_order(src, "launch.stall_speed_rpm", la.stall_speed_rpm,
+                "launch.initial_engine_speed_rpm", la.initial_engine_speed_rpm)
     if la.end_time_s is not None:
         t_end, key = la.end_time_s, "launch.end_time_s"
     else:
@@ -430,7 +465,7 @@ def check_launch_file(s, src):
     steps = t_end / LAUNCH_SAMPLE_STEP
     limit = resource_limit("launch_steps")
     if steps > limit:
-        value = la.end_time_s if la.end_time_s is not None else t_end - 1.0
+        value = la.end_time_s if la.end_time_s is not None else rel.release_time_s
         raise _bad(src, key, value,
                    f"a {t_end:g} s run takes {steps:.3g} steps of "
                    f"{LAUNCH_SAMPLE_STEP * 1e3:g} ms, above the limit {limit:.3g} "
@@ -480,26 +515,23 @@ def check_launch_result(result, src):
 def check_clutch_file(s, src):
     """Every cross-key rule of a clutch file (before the components are built)."""
     p, sp, a = s.plate, s.spring, s.actuation
-    if not p.inner_radius_mm < p.outer_radius_mm:
-        raise _bad(src, "plate.inner_radius_mm", p.inner_radius_mm,
-                   f"must be below outer_radius_mm ({p.outer_radius_mm!r} mm)")
-    if p.static_friction_coefficient is not None and \
-            p.static_friction_coefficient < p.friction_coefficient:
-        raise _bad(src, "plate.static_friction_coefficient",
-                   p.static_friction_coefficient,
-                   f"must not be below friction_coefficient ({p.friction_coefficient!r})")
+    check_order(src, "plate.inner_radius_mm", p.inner_radius_mm,
+                "plate.outer_radius_mm", p.outer_radius_mm)
+    if p.static_friction_coefficient is not None:
+        check_order(src, "plate.friction_coefficient", p.friction_coefficient,
+                    "plate.static_friction_coefficient", p.static_friction_coefficient,
+                    " (static friction is at least the kinetic)", strict=False)
     if not sp.inner_diameter_mm < sp.belleville_inner_diameter_mm < \
             sp.outer_diameter_mm:
         raise _bad(src, "spring.belleville_inner_diameter_mm",
                    sp.belleville_inner_diameter_mm,
-                   f"must lie between inner_diameter_mm ({sp.inner_diameter_mm!r}) and "
-                   f"outer_diameter_mm ({sp.outer_diameter_mm!r})")
-    if not sp.wear_in_travel_mm < sp.set_deflection_mm:
-        raise _bad(src, "spring.wear_in_travel_mm", sp.wear_in_travel_mm,
-                   f"must be below set_deflection_mm ({sp.set_deflection_mm!r} mm)")
-    if not a.dead_zone_mm < a.max_pedal_travel_mm:
-        raise _bad(src, "actuation.dead_zone_mm", a.dead_zone_mm,
-                   f"must be below max_pedal_travel_mm ({a.max_pedal_travel_mm!r} mm)")
+                   f"must lie between "
+                   f"{_key(src, 'spring.inner_diameter_mm', sp.inner_diameter_mm)} and "
+                   f"{_key(src, 'spring.outer_diameter_mm', sp.outer_diameter_mm)}")
+    check_order(src, "spring.wear_in_travel_mm", sp.wear_in_travel_mm,
+                "spring.set_deflection_mm", sp.set_deflection_mm)
+    check_order(src, "actuation.dead_zone_mm", a.dead_zone_mm,
+                "actuation.max_pedal_travel_mm", a.max_pedal_travel_mm)
     from drivetrain.clutch_linkage import linkage_ratio
 
     stroke_mm = a.max_pedal_travel_mm / float(linkage_ratio(
@@ -528,14 +560,11 @@ def check_box(b, src):
         raise _bad(src, "box.modules_mm", b.modules_mm,
                    "must hold at least one module (omit the key for the default "
                    "1–6 mm series)")
-    if b.max_teeth < b.min_teeth:
-        raise _bad(src, "box.max_teeth", b.max_teeth,
-                   f"must not be below min_teeth ({b.min_teeth!r})")
-    if b.max_centre_distance_mm is not None and \
-            b.max_centre_distance_mm < b.min_centre_distance_mm:
-        raise _bad(src, "box.max_centre_distance_mm", b.max_centre_distance_mm,
-                   f"must not be below min_centre_distance_mm "
-                   f"({b.min_centre_distance_mm!r})")
+    check_order(src, "box.min_teeth", b.min_teeth, "box.max_teeth", b.max_teeth,
+                strict=False)
+    if b.max_centre_distance_mm is not None:
+        check_order(src, "box.min_centre_distance_mm", b.min_centre_distance_mm,
+                    "box.max_centre_distance_mm", b.max_centre_distance_mm, strict=False)
 
 
 def check_train(t, src):

@@ -483,7 +483,8 @@ def _check_one(source, path, limit, x):
         lo, hi = limit.typical
         u = f" {limit.unit}" if limit.unit else ""
         warnings.warn(
-            f"{source}: {path} = {as_written(source, path, x)} is unusual (typically {_num(lo)}–{_num(hi)}{u})",
+            f"{source}: {path} = {as_written(source, path, x)} is unusual "
+            f"(typically {_num(lo)}–{_num(hi)}{u})",
             RangeWarning,
             stacklevel=2,
         )

@@ -15,9 +15,11 @@ the raw token in the kept text:
 * CSV: the text of the cell in its row (:func:`csv_cell`).
 
 A token is shown only when it parses to the value the check saw, so a stale
-or mislocated token never names a wrong value; otherwise (a dict from Python,
-a value computed from several keys, a JSON file) the parsed value's ``repr``
-is shown, as before.
+or mislocated token never names a wrong value. Without a token (a dict from
+Python, a JSON file) the value is shown as the validated dict gave it
+(:func:`remember_data`: ``-5``, not the ``-5.0`` the schema made of it), and
+failing that (a value computed from several keys) as the ``repr`` of the
+value the check saw.
 """
 
 from __future__ import annotations
@@ -28,7 +30,8 @@ import re
 import tomllib
 from collections import OrderedDict
 
-__all__ = ["as_written", "csv_cell", "forget", "remember", "toml_tokens"]
+__all__ = ["as_written", "csv_cell", "forget", "remember", "remember_data",
+           "toml_tokens"]
 
 #: Most file texts kept at once (the newest; a message follows its read).
 MAX_KEPT = 16
@@ -37,6 +40,7 @@ MAX_SHOWN = 80
 
 _KEPT: OrderedDict[str, tuple[str, str]] = OrderedDict()  # source → (kind, text)
 _TOKENS: dict[str, dict] = {}  # source → {path tuple: token}, built on first use
+_DATA: OrderedDict[str, object] = OrderedDict()  # source → the dict validated
 
 
 def remember(source, text: str, kind: str = "toml") -> None:
@@ -50,10 +54,42 @@ def remember(source, text: str, kind: str = "toml") -> None:
         _TOKENS.pop(old, None)
 
 
+def remember_data(source, data) -> None:
+    """Keep the parsed `data` (a dict) of `source`, the values before validation."""
+    source = str(source)
+    _DATA.pop(source, None)
+    _DATA[source] = data
+    while len(_DATA) > MAX_KEPT:
+        _DATA.popitem(last=False)
+
+
 def forget(source) -> None:
-    """Drop the kept text of `source` (nothing happens if none is kept)."""
+    """Drop the kept text and data of `source` (nothing happens if none is kept)."""
     _KEPT.pop(str(source), None)
     _TOKENS.pop(str(source), None)
+    _DATA.pop(str(source), None)
+
+
+_MISSING = object()
+
+
+def _data_value(source: str, path: str, value):
+    """The value at `path` of the kept data of `source` if it is `value`."""
+    node = _DATA.get(source, _MISSING)
+    for part in _split(path):
+        if isinstance(part, int) and isinstance(node, (list, tuple)) and \
+                -len(node) <= part < len(node):
+            node = node[part]
+        elif isinstance(part, str) and isinstance(node, dict) and part in node:
+            node = node[part]
+        else:
+            return _MISSING
+    try:
+        if _same(_plain(node), _plain(value)):
+            return node
+    except Exception:
+        pass
+    return _MISSING
 
 
 def _cut(shown: str) -> str:
@@ -130,7 +166,10 @@ def as_written(source, path: str, value) -> str:
     '1000000000000.0'
     """
     token = _toml_token(str(source), path, value)
-    return _cut(repr(value) if token is None else token)
+    if token is None:
+        given = _data_value(str(source), path, value)
+        token = repr(value if given is _MISSING else given)
+    return _cut(token)
 
 
 def _toml_token(source: str, path: str, value) -> str | None:
@@ -141,7 +180,7 @@ def _toml_token(source: str, path: str, value) -> str | None:
     if tokens is None:
         try:
             tokens = toml_tokens(kept[1])
-        except Exception:  # noqa: BLE001 - a file the scanner misreads: no tokens
+        except Exception:
             tokens = {}
         _TOKENS[source] = tokens
     token = tokens.get(_split(path))
@@ -163,7 +202,7 @@ def _one_line(token: str) -> str:
     if token.startswith("["):
         try:
             inner = toml_tokens(f"v = {token}")
-        except Exception:  # noqa: BLE001
+        except Exception:
             inner = {}
         items = [inner[k] for k in sorted(k for k in inner if len(k) == 2)]
         if items or inner.get(("v",)) is not None:
@@ -270,7 +309,7 @@ class _Scanner:
                 if self.s[self.i] == "]":
                     self.i += 1
                     break
-                self.value(path + (index,))
+                self.value((*path, index))
                 index += 1
                 self.ws_nl_comments()
                 if self.s[self.i] == ",":
@@ -320,9 +359,9 @@ class _Scanner:
                 self.i += 2
                 keys = self.key()
                 self.i += 2  # ']]'
-                head = resolve(keys[:-1]) + (keys[-1],)
+                head = (*resolve(keys[:-1]), keys[-1])
                 arrays[head] = arrays.get(head, -1) + 1
-                table = head + (arrays[head],)
+                table = (*head, arrays[head])
             elif self.s[self.i] == "[":
                 self.i += 1
                 keys = self.key()

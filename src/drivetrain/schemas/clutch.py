@@ -20,6 +20,7 @@ from drivetrain.components.clutch import (
 from drivetrain.exceptions import InputFileError
 from drivetrain.schemas._base import Schema, build, validate
 from drivetrain.schemas._checks import check_clutch_file, check_clutch_system
+from drivetrain.schemas._source import as_written
 from drivetrain.units import DEG, KGF, MM
 
 
@@ -144,7 +145,8 @@ def _spring(s: SpringSchema, src: str) -> DiaphragmSpring:
     if s.set_load_kgf is not None:
         if not s.set_load_kgf > 0:
             raise InputFileError(
-                f"{src}: spring.set_load_kgf = {s.set_load_kgf!r}: must be > 0")
+                f"{src}: spring.set_load_kgf = "
+                f"{as_written(src, 'spring.set_load_kgf', s.set_load_kgf)}: must be > 0")
         kw["force_factor"] = s.set_load_kgf * KGF / spring.set_load
         keys["force_factor"] = ("set_load_kgf", s.set_load_kgf)
         spring = build(DiaphragmSpring, src, "spring", keys, **kw)

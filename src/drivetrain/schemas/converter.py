@@ -36,7 +36,7 @@ from drivetrain.components.converter import TorqueConverter
 from drivetrain.components.gearbox import Gearbox
 from drivetrain.exceptions import InputFileError
 from drivetrain.schemas._base import Schema, build, validate
-from drivetrain.schemas._checks import _bad, check_gearbox
+from drivetrain.schemas._checks import _bad, _key, check_gearbox, check_order
 from drivetrain.schemas.vehicle import GearboxSchema, Number, _gearbox
 from drivetrain.units import KPH, RPM
 
@@ -95,10 +95,8 @@ def check_converter(s: ConverterSchema, src: str) -> None:
     if nu[0] != 0:
         raise _bad(src, "converter.speed_ratio[0]", nu[0], "must be 0 (stall)")
     for i in range(1, n):
-        if not nu[i] > nu[i - 1]:
-            raise _bad(src, f"converter.speed_ratio[{i}]", nu[i],
-                       f"must be above the entry before it ({nu[i - 1]!r}); ν strictly "
-                       "increases")
+        check_order(src, f"converter.speed_ratio[{i - 1}]", nu[i - 1],
+                    f"converter.speed_ratio[{i}]", nu[i], " (ν strictly increases)")
     for key in ("torque_ratio", "capacity_factor_rad_s_per_sqrtNm",
                 "pump_torque_at_reference_speed_Nm"):
         v = getattr(s, key)
@@ -129,13 +127,17 @@ def converter_file_from_dict(data: dict, source: str = "<input>"):
         if lk.vehicle_speeds_kph is not None and len(lk.vehicle_speeds_kph) != len(
                 f.gearbox.gear_ratios):
             raise _bad(source, "lockup.vehicle_speeds_kph", lk.vehicle_speeds_kph,
-                       f"needs one speed per gear ({len(f.gearbox.gear_ratios)})")
+                       f"needs one speed per gear of gearbox.gear_ratios "
+                       f"({len(f.gearbox.gear_ratios)}), got {len(lk.vehicle_speeds_kph)}")
     ref = s.reference_speed_rpm
     if s.pump_torque_at_reference_speed_Nm is not None and ref is None:
         ref = 1000.0
     if lk.speed_ratio is not None and not 0 < lk.speed_ratio <= min(1.0, s.speed_ratio[-1]):
+        last = _key(source, f"converter.speed_ratio[{len(s.speed_ratio) - 1}]",
+                    s.speed_ratio[-1])
         raise _bad(source, "lockup.speed_ratio", lk.speed_ratio,
-                   f"must be in (0, {min(1.0, s.speed_ratio[-1]):g}] (inside the table)")
+                   f"must be in (0, {min(1.0, s.speed_ratio[-1]):g}] (inside the table: "
+                   f"at most 1 and {last})")
     conv = build(
         functools.partial(TorqueConverter, source=source), source, "converter",
         {"speed_ratio": ("speed_ratio", s.speed_ratio),

@@ -62,6 +62,7 @@ from drivetrain.components.cvt import (
 )
 from drivetrain.exceptions import InputFileError
 from drivetrain.schemas._base import Schema, build, validate
+from drivetrain.schemas._checks import _key, check_order
 from drivetrain.units import DEG, MM, RPM
 
 __all__ = ["CVTFileSchema", "cvt_file_from_dict", "cvt_from_dict"]
@@ -171,12 +172,17 @@ def _keys(table, **fields):
     return {f: (k, getattr(table, k)) for f, k in fields.items()}
 
 
+_INVERTED = " (ratio range inverted)"
+
+
 def _belt(t, source):
+    check_order(source, "belt.inner_radius_mm", t.inner_radius_mm,
+                "belt.outer_radius_mm", t.outer_radius_mm, _INVERTED)
     if not t.centre_distance_mm > 2 * t.outer_radius_mm:
         raise InputFileError(
-            f"{source}: belt.centre_distance_mm = {t.centre_distance_mm!r}: must exceed "
-            f"2 × outer_radius_mm = {2 * t.outer_radius_mm:g} mm (the pulleys would "
-            "overlap)")
+            f"{source}: {_key(source, 'belt.centre_distance_mm', t.centre_distance_mm)}"
+            f" must exceed 2 × {_key(source, 'belt.outer_radius_mm', t.outer_radius_mm)}"
+            f" = {2 * t.outer_radius_mm:g} mm (the pulleys would overlap)")
     return build(BeltVariator, source, "belt", _keys(
         t, inner_radius="inner_radius_mm", outer_radius="outer_radius_mm",
         centre_distance="centre_distance_mm", belt_width="belt_width_mm",
@@ -191,6 +197,8 @@ def _belt(t, source):
 
 
 def _cone(t, source):
+    check_order(source, "cone.small_radius_mm", t.small_radius_mm,
+                "cone.large_radius_mm", t.large_radius_mm, _INVERTED)
     return build(ConeVariator, source, "cone", _keys(
         t, large_radius="large_radius_mm", small_radius="small_radius_mm"),
         cone_length=t.cone_length_mm * MM, small_radius=t.small_radius_mm * MM,
@@ -210,6 +218,9 @@ def _toroidal(t, source):
 
 
 def _ratchet(t, source):
+    if t.min_crank_mm is not None:
+        check_order(source, "ratchet.min_crank_mm", t.min_crank_mm, "ratchet.crank_mm",
+                    t.crank_mm, _INVERTED)
     lo = None if t.min_crank_mm is None else t.min_crank_mm * MM
     return build(RatchetVariator, source, "ratchet", _keys(
         t, crank="crank_mm", min_crank="min_crank_mm", mechanisms="mechanisms"),
@@ -230,6 +241,8 @@ def _hydrostatic(t, source):
 
 
 def _electric(t, source):
+    check_order(source, "electric.min_ratio", t.min_ratio, "electric.max_ratio",
+                t.max_ratio, _INVERTED)
     return build(ElectricVariator, source, "electric", _keys(t, max_ratio="max_ratio"),
                  min_ratio=t.min_ratio, max_ratio=t.max_ratio,
                  generator_efficiency=t.generator_efficiency,
@@ -238,6 +251,8 @@ def _electric(t, source):
 
 
 def _power_split(t, source):
+    check_order(source, "power_split.variator_min_ratio", t.variator_min_ratio,
+                "power_split.variator_max_ratio", t.variator_max_ratio, _INVERTED)
     return build(PowerSplitIVT, source, "power_split", _keys(
         t, variator_max_ratio="variator_max_ratio",
         variator_min_ratio="variator_min_ratio", basic_ratio="basic_ratio"),
@@ -271,16 +286,16 @@ def cvt_file_from_dict(data: dict, source: str = "<input>"):
     f = validate(CVTFileSchema, data, source)
     kind = f.cvt.type
     if kind not in VARIATORS:
-        raise InputFileError(f"{source}: cvt.type = {kind!r}: must be one of "
-                             f"{list(VARIATORS)}")
+        raise InputFileError(f"{source}: {_key(source, 'cvt.type', kind)}: must be one "
+                             f"of {list(VARIATORS)}")
     table = getattr(f, kind)
     if table is None:
-        raise InputFileError(f"{source}: [{kind}] is missing (required by cvt.type = "
-                             f"{kind!r})")
+        raise InputFileError(f"{source}: [{kind}] is missing (required by "
+                             f"{_key(source, 'cvt.type', kind)})")
     extra = [k for k in _BUILDERS if k != kind and getattr(f, k) is not None]
     if extra:
-        raise InputFileError(f"{source}: [{extra[0]}]: ignored by cvt.type = {kind!r}: "
-                             "give one variator table")
+        raise InputFileError(f"{source}: [{extra[0]}]: ignored by "
+                             f"{_key(source, 'cvt.type', kind)}: give one variator table")
     variator = _BUILDERS[kind](table, source)
     control = _control(f.control, source)
     cvt = build(ContinuousTransmission, source, "cvt", _keys(
