@@ -69,7 +69,8 @@ def _write(tmp_path, example, table, key, value):
 
 @pytest.mark.parametrize("example, table, key, value, parts", [
     ("cvt_belt.toml", "belt", "centre_distance_mm", 140.0,
-     ["belt.centre_distance_mm = 140.0", "must exceed 2 × outer_radius_mm = 150 mm"]),
+     ["belt.centre_distance_mm = 140.0",
+      "must exceed twice belt.outer_radius_mm = 75, 150 mm"]),
     ("cvt_belt.toml", "belt", "outer_radius_mm", 25.0,
      ["belt.outer_radius_mm = 25.0", "ratio range inverted"]),
     ("cvt_ratchet.toml", "ratchet", "crank_mm", 50.0,
@@ -81,7 +82,7 @@ def _write(tmp_path, example, table, key, value):
     ("cvt_belt.toml", "belt", "sheave_angle_deg", 60.0,
      ["belt.sheave_angle_deg = 60.0", "must be in (0, 45) °"]),
     ("cvt_belt.toml", "cvt", "type", "cone", ["[cone] is missing"]),
-    ("cvt_belt.toml", "cvt", "type", "gearbox", ["cvt.type = 'gearbox'", "one of"]),
+    ("cvt_belt.toml", "cvt", "type", "gearbox", ['cvt.type = "gearbox"', "one of"]),
     ("cvt_belt.toml", "belt", "inner_radius_m", 0.03, ["belt.inner_radius_m",
                                                        "not a known key"]),
 ])

@@ -83,9 +83,9 @@ BAD = {
         "adhesion_coefficient = 0",
         "road.adhesion_coefficient = 0",
     ),
-    "layout": ('drive = "fwd"', 'drive = "front"', "vehicle.drive = 'front'"),
+    "layout": ('drive = "fwd"', 'drive = "front"', 'vehicle.drive = "front"'),
     "malformed": ("mass_kg = 1200", "mass_kg = 12 00", "malformed TOML"),
-    "non-numeric": ("mass_kg = 1200", 'mass_kg = "1.2 t"', "vehicle.mass_kg = '1.2 t'"),
+    "non-numeric": ("mass_kg = 1200", 'mass_kg = "1.2 t"', 'vehicle.mass_kg = "1.2 t"'),
     "table order": (
         "torque_polynomial_rpm = [-4.45e-6, 0.0317, 55.24]",
         "torque_table_speed_rpm = [1000, 3000, 2000, 6000]\n"

@@ -86,7 +86,7 @@ def test_non_utf8_byte_names_the_offset(tmp_path, capsys, template, example):
 @pytest.mark.parametrize("command", [["design", "--no-report"], ["simulate", "accel"]])
 @pytest.mark.parametrize("key, value, rule", [
     ("slope_deg", 55.0, "must be in [-45, 45] °"),
-    ("slope_deg", 42.0, "atan(adhesion_coefficient) = 42.0°"),
+    ("slope_deg", 42.0, "atan(road.adhesion_coefficient = 0.9) = 42.0°"),
     ("grade_percent", 1e6, "must be in [-100, 100] %"),
 ])
 def test_steep_road_is_refused_in_its_units(tmp_path, capsys, command, key, value,
@@ -269,7 +269,7 @@ def test_drag_keys_beside_the_lumped_coefficient(tmp_path, capsys, key, value):
 @pytest.mark.parametrize("table, key, value, part", [
     ("design", "target_top_speed_kph", 150.0, "only used with top_gear = 'target_speed'"),
     ("design", "progression_factor", 0.85, "only used with spacing = 'progressive'"),
-    ("vehicle", "front_torque_share", 0.4, "not used with drive = 'fwd'"),
+    ("vehicle", "front_torque_share", 0.4, 'not used with vehicle.drive = "fwd"'),
 ])
 def test_ignored_design_keys(tmp_path, capsys, table, key, value, part):
     path = mutate(tmp_path, "vehicle_fwd_example_4_3.toml", {(table, key): value})
@@ -288,7 +288,7 @@ def _train(tmp_path, edit):
 def test_train_member_typo_is_an_error(tmp_path, capsys):
     path = _train(tmp_path, lambda t: t["elements"][3].update(members=["C2x"]))
     code, out, err = run(["planetary", path], capsys)
-    assert_input_error(code, out, err, path, "train.elements[3].members[0] = 'C2x'",
+    assert_input_error(code, out, err, path, 'train.elements[3].members[0] = "C2x"',
                        "is not a member")
 
 
@@ -343,7 +343,7 @@ def test_accel_names_the_file_and_the_key_in_its_units(tmp_path, capsys):
     ("box_layshaft_5speed.toml", "box", "pressure_angle_deg", 50.0, "[10, 35] °"),
     ("clutch_example_4_5_8.toml", "spring", "thickness_mm", 50.0, "[0.2, 20] mm"),
     ("clutch_example_4_5_8.toml", "plate", "inner_radius_mm", 200.0,
-     "must be below outer_radius_mm (170.0 mm)"),
+     "must be below plate.outer_radius_mm = 170.0"),
 ])
 def test_rules_in_the_keys_units(tmp_path, capsys, example, table, key, value, rule):
     path = mutate(tmp_path, example, {(table, key): value})
@@ -357,7 +357,7 @@ def test_launch_errors_use_file_keys(tmp_path, capsys):
                   {("plate", "inner_radius_mm"): 200.0})
     code, out, err = run(["simulate", "launch", path], capsys)
     assert_input_error(code, out, err, path, "plate.inner_radius_mm = 200.0",
-                       "outer_radius_mm (170.0 mm)")
+                       "must be below plate.outer_radius_mm = 170.0")
 
 
 def test_cross_key_errors_do_not_dump_the_table(tmp_path, capsys):
@@ -365,7 +365,7 @@ def test_cross_key_errors_do_not_dump_the_table(tmp_path, capsys):
                   {("spring", "set_load_kgf"): 400.0})
     code, out, err = run(["clutch", path], capsys)
     msg = assert_input_error(code, out, err, path, "force_factor or set_load_kgf")
-    assert "{" not in msg and len(msg) < 200
+    assert "{" not in msg and len(msg) - len(str(path)) < 200
 
 
 @pytest.mark.parametrize("example, command, table, key, value", [
@@ -613,7 +613,7 @@ def test_pathological_files(tmp_path, capsys, text, part):
 def test_shaft_member_typo(tmp_path, capsys):
     path = _train(tmp_path, lambda t: t["shafts"][0].__setitem__(2, "outptu"))
     code, out, err = run(["planetary", path], capsys)
-    assert_input_error(code, out, err, path, "train.shafts[0][2] = 'outptu'",
+    assert_input_error(code, out, err, path, 'train.shafts[0][2] = "outptu"',
                        "output_member ('output')")
 
 

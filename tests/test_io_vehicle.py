@@ -57,7 +57,7 @@ def test_default_is_example_4_3_1_car():
         ),
         (
             GOOD.replace("mass_kg = 1200", 'mass_kg = "heavy"'),
-            r"vehicle\.mass_kg = 'heavy'",
+            r'vehicle\.mass_kg = "heavy"',
         ),
         (
             GOOD + "[road]\nadhesion_coefficient = 0\n",
@@ -65,7 +65,7 @@ def test_default_is_example_4_3_1_car():
         ),
         (
             GOOD.replace("[vehicle]", '[vehicle]\ndrive = "6wd"'),
-            r"vehicle\.drive = '6wd'",
+            r'vehicle\.drive = "6wd"',
         ),
         (GOOD.replace("mass_kg = 1200", "mass_kg = = 1200"), r"malformed TOML.*line 3"),
         (GOOD.replace("mass_kg", "weight_kg"), r"weight_kg is not a known key"),

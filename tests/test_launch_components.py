@@ -200,7 +200,7 @@ def test_example_4_5_9_file_is_the_book_clutch():
          ("plate.outer_radius_mmm is not a known key",)),
         ("plate", "inner_radius_mm", 200.0, ("plate", "inner_radius")),
         ("plate", "friction_coefficient", "high",
-         ("plate.friction_coefficient = 'high'",)),
+         ('plate.friction_coefficient = "high"',)),
         ("spring", "thickness_mm", -2.0, ("spring", "thickness")),
         ("spring", "set_load_kgf", 406.0, ("force_factor or set_load_kgf",)),
         ("actuation", "dead_zone_mm", 50.0, ("actuation", "dead_zone")),

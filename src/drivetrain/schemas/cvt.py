@@ -181,8 +181,8 @@ def _belt(t, source):
     if not t.centre_distance_mm > 2 * t.outer_radius_mm:
         raise InputFileError(
             f"{source}: {_key(source, 'belt.centre_distance_mm', t.centre_distance_mm)}"
-            f" must exceed 2 × {_key(source, 'belt.outer_radius_mm', t.outer_radius_mm)}"
-            f" = {2 * t.outer_radius_mm:g} mm (the pulleys would overlap)")
+            f" must exceed twice {_key(source, 'belt.outer_radius_mm', t.outer_radius_mm)}"
+            f", {2 * t.outer_radius_mm:g} mm (the pulleys would overlap)")
     return build(BeltVariator, source, "belt", _keys(
         t, inner_radius="inner_radius_mm", outer_radius="outer_radius_mm",
         centre_distance="centre_distance_mm", belt_width="belt_width_mm",
