@@ -76,7 +76,8 @@ def test_set_load_calibration_key():
 
 @pytest.mark.parametrize(
     "section, key, value, match",
-    [("plate", "inner_radius_mm", 120.0, "inner_radius_mm = 120.0 must be below plate.outer_radius_mm = "),
+    [("plate", "inner_radius_mm", 120.0,
+      "inner_radius_mm = 120.0 must be below plate.outer_radius_mm = "),
      ("plate", "friction_coefficient", 1.5, "friction_coefficient"),
      ("spring", "height_mm", 7.0, "h/t"),
      ("spring", "thickness_mm", -1.0, "thickness"),
