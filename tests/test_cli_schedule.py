@@ -54,8 +54,8 @@ def _mutate(tmp_path, edit):
 
 @pytest.mark.parametrize(("edit", "match"), [
     (lambda d: d["schedule"]["pairs"][1]["downshift_kph"].__setitem__(2, 100),
-     "schedule.pairs[1].downshift_kph: downshift[3-2] at throttle 1 = 100 km/h must "
-     "lie below"),
+     "schedule.pairs[1].downshift_kph[2] = 100 must be below "
+     "schedule.pairs[1].upshift_kph[2] = 95 at schedule.throttle[2] = 1.0 (hysteresis"),
     (lambda d: d["schedule"]["pairs"][1]["upshift_kph"].__setitem__(1, 20),
      "must not decrease with throttle"),
     (lambda d: d["schedule"]["pairs"].__setitem__(
@@ -64,7 +64,8 @@ def _mutate(tmp_path, edit):
     (lambda d: d["automatic"]["elements"].__setitem__("3", ["A", "F"]),
      "automatic.elements.3 = ['A', 'F']: shift element 'F' is not in train zf_6hp26"),
     (lambda d: d["schedule"].__setitem__("throttle", [0.0, 0.7, 0.5]),
-     "must increase strictly from 0 to 1"),
+     "schedule.throttle[1] = 0.7 must be below schedule.throttle[2] = 0.5 (the "
+     "throttle points increase strictly from 0 to 1)"),
     (lambda d: d["schedule"]["pairs"][0].__setitem__("upshift_kph", [15, 30]),
      "needs 3 speeds"),
 ])

@@ -199,6 +199,40 @@ def test_converter_table_names_both_entries(tmp_path):
         "converter.speed_ratio[17] = 0.400 (ν strictly increases)")
 
 
+def _schedule_error(tmp_path, old, new):
+    text = (EXAMPLES / "schedule_zf6hp26.toml").read_text()
+    assert old in text
+    path = tmp_path / "s.toml"
+    path.write_text(text.replace(old, new, 1))
+    from drivetrain import library
+    from drivetrain.schemas.schedule import schedule_from_dict
+
+    data = tomllib.loads(path.read_text())
+    remember(str(path), path.read_text())
+    with pytest.raises(InputFileError) as exc:
+        schedule_from_dict(data, str(path), library.train)
+    return str(exc.value).removeprefix(f"{path}: ")
+
+
+def test_schedule_relations_name_both_entries(tmp_path):
+    msg = _schedule_error(tmp_path, "downshift_kph = [10, 20, 40]",
+                          "downshift_kph = [10, 3.5e1, 40]")
+    assert msg == ("schedule.pairs[0].downshift_kph[1] = 3.5e1 must be below "
+                   "schedule.pairs[0].upshift_kph[1] = 30 at schedule.throttle[1] = 0.5 "
+                   "(hysteresis: the downshift line is left of the upshift line)")
+    msg = _schedule_error(tmp_path, "unlock_kph = [35, 52, 95]",
+                          "unlock_kph = [35, 60.0, 95]")
+    assert msg == ("schedule.lockup[0].unlock_kph[1] = 60.0 must be below "
+                   "schedule.lockup[0].lock_kph[1] = 60 at schedule.throttle[1] = 0.5 "
+                   "(hysteresis)")
+    msg = _schedule_error(tmp_path, "upshift_kph = [35, 70, 135]\ndownshift_kph = [25, 50",
+                          "upshift_kph = [35, 5e1, 135]\ndownshift_kph = [25, 40")
+    assert msg == ("schedule.pairs[1].upshift_kph[1] = 50 must be below "
+                   "schedule.pairs[2].upshift_kph[1] = 5e1 at schedule.throttle[1] = 0.5 "
+                   "(the lines increase from gear to gear, otherwise a gear is skipped "
+                   "unintentionally)")
+
+
 def test_a_model_rule_lists_its_keys_with_their_values(tmp_path):
     msg = _design_error(tmp_path, "slope_deg = 0", "slope_deg = 0\ngrade_percent = 1.0")
     assert msg == ("road: give slope_deg or grade_percent, not both "

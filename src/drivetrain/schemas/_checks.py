@@ -629,3 +629,85 @@ def check_train(t, src):
         if len(set(g.engaged)) != len(g.engaged):
             raise _bad(src, f"train.gears[{i}].engaged", g.engaged,
                        "names an element twice")
+
+
+# -- schedule files -------------------------------------------------------------------
+def check_schedule_lines(s, src):
+    """[schedule]: the relations of the shift and lock-up lines, naming both keys.
+
+    The rules of :func:`drivetrain.shifting.schedule.check_schedule` that tie
+    two entries together (throttle points increasing from 0 to 1, each line
+    non-decreasing in throttle, each downshift line below its upshift line,
+    the lines increasing from gear to gear, unlock below lock), checked on the
+    same speeds the schedule is built from (km/h × KPH, so exactly what the
+    component accepts is accepted) and reported with both entries as written.
+    Call it after the line lengths are checked.
+    """
+    from drivetrain.shifting.schedule import _HYSTERESIS_MIN
+    from drivetrain.units import KPH
+
+    x = s.throttle
+    t = "schedule.throttle"
+    if x[0] != 0.0:
+        raise _bad(src, f"{t}[0]", x[0], "must be 0 (the throttle points run from 0 "
+                   "to 1)")
+    for j in range(1, len(x)):
+        check_order(src, f"{t}[{j - 1}]", x[j - 1], f"{t}[{j}]", x[j],
+                    " (the throttle points increase strictly from 0 to 1)")
+    if x[-1] != 1.0:
+        raise _bad(src, f"{t}[{len(x) - 1}]", x[-1], "must be 1 (the throttle points "
+                   "run from 0 to 1)")
+
+    def at(j):
+        return f" at {_key(src, f'{t}[{j}]', x[j])}"
+
+    lines = {key: [[v * KPH for v in getattr(p, key)] for p in s.pairs]
+             for key in ("upshift_kph", "downshift_kph")}
+    if not all(math.isfinite(v) and v > 0 for ln in lines.values() for line in ln
+               for v in line):
+        return  # the component names a speed that is not finite and > 0
+    for key in ("upshift_kph", "downshift_kph"):
+        for i, p in enumerate(s.pairs):
+            v, raw = lines[key][i], getattr(p, key)
+            for j in range(1, len(x)):
+                if v[j] - v[j - 1] < 0:
+                    raise _relation(src, f"schedule.pairs[{i}].{key}[{j}]", raw[j],
+                                    "must not be below",
+                                    f"schedule.pairs[{i}].{key}[{j - 1}]", raw[j - 1],
+                                    " (a shift line must not decrease with throttle)")
+    for i, p in enumerate(s.pairs):
+        up, dn = lines["upshift_kph"][i], lines["downshift_kph"][i]
+        for j in range(len(x)):
+            if dn[j] >= up[j] * (1 - _HYSTERESIS_MIN):
+                raise _relation(src, f"schedule.pairs[{i}].downshift_kph[{j}]",
+                                p.downshift_kph[j], "must be below",
+                                f"schedule.pairs[{i}].upshift_kph[{j}]", p.upshift_kph[j],
+                                f"{at(j)} (hysteresis: the downshift line is left of "
+                                "the upshift line)")
+    for key in ("upshift_kph", "downshift_kph"):
+        for i in range(1, len(s.pairs)):
+            for j in range(len(x)):
+                if lines[key][i][j] - lines[key][i - 1][j] <= 0:
+                    raise _relation(src, f"schedule.pairs[{i - 1}].{key}[{j}]",
+                                    getattr(s.pairs[i - 1], key)[j], "must be below",
+                                    f"schedule.pairs[{i}].{key}[{j}]",
+                                    getattr(s.pairs[i], key)[j],
+                                    f"{at(j)} (the lines increase from gear to gear, "
+                                    "otherwise a gear is skipped unintentionally)")
+    for m, lu in sorted(enumerate(s.lockup), key=lambda e: e[1].gear):
+        lock = [v * KPH for v in lu.lock_kph]
+        unlock = [v * KPH for v in lu.unlock_kph]
+        if not (all(math.isfinite(v) for v in lock + unlock) and min(lock) > 0):
+            return  # the component names a non-finite or non-positive lock-up line
+        for j in range(len(x)):
+            if unlock[j] >= lock[j]:
+                raise _relation(src, f"schedule.lockup[{m}].unlock_kph[{j}]",
+                                lu.unlock_kph[j], "must be below",
+                                f"schedule.lockup[{m}].lock_kph[{j}]", lu.lock_kph[j],
+                                f"{at(j)} (hysteresis)")
+        for j in range(1, len(x)):
+            if lock[j] - lock[j - 1] < 0:
+                raise _relation(src, f"schedule.lockup[{m}].lock_kph[{j}]", lu.lock_kph[j],
+                                "must not be below", f"schedule.lockup[{m}].lock_kph[{j - 1}]",
+                                lu.lock_kph[j - 1], " (a lock-up line must not fall with "
+                                "throttle)")

@@ -44,6 +44,7 @@ from drivetrain.components.gear_train import GearTrain
 from drivetrain.components.shift_schedule import ShiftSchedule
 from drivetrain.exceptions import InputFileError, ParameterError
 from drivetrain.schemas._base import Schema, build, validate
+from drivetrain.schemas._checks import check_schedule_lines
 from drivetrain.units import KPH
 
 Number = float | int
@@ -144,6 +145,7 @@ def schedule_from_dict(data: dict, source: str = "<input>", train_lookup=None):
     f = validate(ScheduleFile, data, source)
     s = f.schedule
     _lengths(s, source)
+    check_schedule_lines(s, source)
     gears = len(s.pairs) + 1
     k = len(s.throttle)
     lock = [[math.inf] * k for _ in range(gears)]
