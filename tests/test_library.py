@@ -135,7 +135,7 @@ def test_engine_reference_in_a_user_file(tmp_path, capsys):
     assert load_design_text(text, "car.toml") == library.design_inputs("example_4_3_1")
     bad = tmp_path / "car.toml"
     bad.write_text(text.replace('engine = "example_4_3_3"', 'engine = "v12"'))
-    with pytest.raises(InputFileError, match=r"car\.toml: engine = 'v12': not a library"):
+    with pytest.raises(InputFileError, match=r'car\.toml: engine = "v12": not a library'):
         load_design(bad)
     code, _, err = run(["simulate", "accel", str(bad), "--json"], capsys)
     assert code == 2 and len(err.strip().splitlines()) == 1

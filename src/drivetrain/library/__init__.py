@@ -234,9 +234,11 @@ def resolve(data: dict, source: str = "<input>") -> dict:
     ref = data["engine"]
     known = names("engines")
     if ref not in known:
+        from drivetrain.schemas._source import as_written
+
         raise InputFileError(
-            f"{source}: engine = {ref!r}: not a library engine; known: {list(known)}"
-        )
+            f"{source}: engine = {as_written(source, 'engine', ref)}: not a library "
+            f"engine; known: {list(known)}")
     out = {k: v for k, v in data.items() if k != "engine"}
     out.update(tomllib.loads(_text("engines", ref)))
     return out

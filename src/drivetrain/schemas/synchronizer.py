@@ -36,7 +36,7 @@ from pydantic import Field
 
 from drivetrain.components.synchronizer import FreeSide, Synchronizer
 from drivetrain.schemas._base import Schema, build, validate
-from drivetrain.schemas._checks import _bad
+from drivetrain.schemas._checks import _bad, check_order
 from drivetrain.synchronizer import gear_disc_inertia
 from drivetrain.units import DEG, MM, RPM
 
@@ -88,9 +88,8 @@ def synchronizer_box_from_dict(data: dict, source: str = "<input>"):
     f = validate(SynchronizerFile, data, source)
     ratios = f.gearbox.gear_ratios
     for i in range(1, len(ratios)):
-        if not ratios[i] < ratios[i - 1]:
-            raise _bad(source, f"gearbox.gear_ratios[{i}]", ratios[i],
-                       f"must be below the gear before it ({ratios[i - 1]!r})")
+        check_order(source, f"gearbox.gear_ratios[{i}]", ratios[i],
+                    f"gearbox.gear_ratios[{i - 1}]", ratios[i - 1], " (the gear before it)")
     s = f.synchronizer
     keys = {
         "cone_angle": ("cone_angle_deg", s.cone_angle_deg),
