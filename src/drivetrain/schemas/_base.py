@@ -109,7 +109,9 @@ def build(factory, source: str, section: str = "", keys: dict | None = None, **k
     `keys` maps a component field to ``(file_key, file_value)``, so that a
     failed check on, say, ``idle_speed`` is reported as
     ``engine.idle_speed_rpm = -5: must be > 0`` in the file's own terms; the
-    entry for ``None`` names the key of a failed check that has no field.
+    entry for ``None`` names the key of a failed check that has no field. A
+    rule that names another field of `keys` (``must exceed min_ratio``) names
+    its file key and value instead (``must exceed electric.min_ratio = 0.5``).
     """
     try:
         return factory(**kwargs)
@@ -119,9 +121,17 @@ def build(factory, source: str, section: str = "", keys: dict | None = None, **k
         if exc.field in keys and (exc.rule or exc.field is None):
             # a ``None`` entry names the key behind a rule without a field
             key, raw = keys[exc.field]
+            rule = str(exc.rule or exc)
+            for other, (other_key, other_raw) in keys.items():
+                if isinstance(other, str) and other != exc.field:
+                    path = prefix + other_key
+                    rule = re.sub(
+                        rf"(?<![\w.]){re.escape(other)}(?![\w])",
+                        lambda _m, p=path, v=other_raw: f"{p} = {as_written(source, p, v)}",
+                        rule)
             raise InputFileError(
                 f"{source}: {prefix}{key} = "
-                f"{as_written(source, prefix + key, raw)}: {exc.rule or exc}"
+                f"{as_written(source, prefix + key, raw)}: {rule}"
             ) from None
         where = f"{source}: {section}: " if section else f"{source}: "
         raise InputFileError(f"{where}{exc}") from None
