@@ -20,7 +20,13 @@ from drivetrain.exceptions import InputFileError, ParameterError, RangeWarning
 from drivetrain.io.converter import load_converter
 from drivetrain.io.cvt import load_cvt
 from drivetrain.io.vehicle import load_design, load_design_text
-from drivetrain.schemas._source import as_written, csv_cell, remember, toml_tokens
+from drivetrain.schemas._source import (
+    as_written,
+    csv_cell,
+    json_tokens,
+    remember,
+    toml_tokens,
+)
 
 ROOT = Path(__file__).resolve().parents[1]
 EXAMPLES = ROOT / "examples"
@@ -365,3 +371,31 @@ def test_tricky_tokens():
     assert as_written("tricky.toml", "ml", "two\nlines") == '"""two\\nlines"""'
     assert as_written("tricky.toml", "t[1].v", float("inf")) == "+inf"
     assert as_written("tricky.toml", "t[1].v", 5.0) == "5.0"  # not the file's value
+
+
+def test_a_json_file_shows_its_values_as_written(tmp_path):
+    import json
+
+    text = json.dumps(tomllib.loads(DESIGN), indent=2)
+    path = tmp_path / "car.json"
+    path.write_text(text.replace('"mass_kg": 1200', '"mass_kg": 1.2e12'))
+    with pytest.raises(InputFileError, match=re.escape(
+            "vehicle.mass_kg = 1.2e12: must be in [50, 100000] kg")):
+        load_design(path)
+    path.write_text(text.replace('"drive": "fwd"', '"drive": "front"'))
+    with pytest.raises(InputFileError, match=re.escape('vehicle.drive = "front": ')):
+        load_design(path)
+
+
+@pytest.mark.parametrize("path", sorted(EXAMPLES.glob("*.toml")), ids=lambda p: p.name)
+def test_every_json_token_parses_to_the_value_json_reads(path):
+    import json
+
+    data = tomllib.loads(path.read_text(encoding="utf-8"))
+    for indent in (None, 2):
+        text = json.dumps(data, indent=indent, default=str)
+        values = dict(_walk(json.loads(text)))
+        tokens = json_tokens(text)
+        assert set(tokens) == set(values) - {()}
+        for key, token in tokens.items():
+            assert json.loads(token) == values[key], (key, token)

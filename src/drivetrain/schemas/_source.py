@@ -12,11 +12,12 @@ the raw token in the kept text:
   tables, arrays, array elements, arrays of tables ``[[...]]``), strings with
   their quotes, numbers with their spelling (``1_000``, ``0x10``, ``1.50``,
   ``-0.0``, ``inf``);
+* JSON: the value's text (numbers as written, strings in their quotes);
 * CSV: the text of the cell in its row (:func:`csv_cell`).
 
 A token is shown only when it parses to the value the check saw, so a stale
 or mislocated token never names a wrong value. Without a token (a dict from
-Python, a JSON file) the value is shown as the validated dict gave it
+Python) the value is shown as the validated dict gave it
 (:func:`remember_data`: ``-5``, not the ``-5.0`` the schema made of it), and
 failing that (a value computed from several keys) as the ``repr`` of the
 value the check saw.
@@ -25,13 +26,14 @@ value the check saw.
 from __future__ import annotations
 
 import csv
+import json
 import math
 import re
 import tomllib
 from collections import OrderedDict
 
-__all__ = ["as_written", "csv_cell", "forget", "remember", "remember_data",
-           "toml_tokens"]
+__all__ = ["as_written", "csv_cell", "forget", "json_tokens", "remember",
+           "remember_data", "toml_tokens"]
 
 #: Most file texts kept at once (the newest; a message follows its read).
 MAX_KEPT = 16
@@ -174,24 +176,27 @@ def as_written(source, path: str, value) -> str:
 
 def _toml_token(source: str, path: str, value) -> str | None:
     kept = _KEPT.get(source)
-    if kept is None or kept[0] != "toml":
+    if kept is None or kept[0] not in ("toml", "json"):
         return None
+    kind = kept[0]
     tokens = _TOKENS.get(source)
     if tokens is None:
         try:
-            tokens = toml_tokens(kept[1])
-        except Exception:
+            tokens = (toml_tokens if kind == "toml" else json_tokens)(kept[1])
+        except Exception:  # a text the scanner misreads: no tokens, the repr
             tokens = {}
         _TOKENS[source] = tokens
     token = tokens.get(_split(path))
     if token is None:
         return None
     try:
-        parsed = _parse_toml_value(token)
-    except (tomllib.TOMLDecodeError, RecursionError, ValueError):
+        parsed = _parse_toml_value(token) if kind == "toml" else json.loads(token)
+    except (ValueError, RecursionError):  # TOMLDecodeError is a ValueError
         return None
     if not _same(parsed, _plain(value)):
         return None
+    if kind == "json":
+        return token if "\n" not in token else " ".join(token.split())
     return _one_line(token)
 
 
@@ -395,6 +400,66 @@ def toml_tokens(text: str) -> dict[tuple, str]:
     {('x',): '0x10', ('t', 'r', 0): '1.50', ('t', 'r', 1): '-0.0', ('t', 'r'): '[1.50, -0.0]'}
     """
     return _Scanner(text).document()
+
+
+# -- JSON ------------------------------------------------------------------------------
+class _JsonScanner:
+    def __init__(self, text: str):
+        self.s, self.i, self.n = text, 0, len(text)
+        self.tokens: dict[tuple, str] = {}
+
+    def ws(self):
+        while self.i < self.n and self.s[self.i] in " \t\r\n":
+            self.i += 1
+
+    def string(self) -> int:
+        j = self.i + 1
+        while self.s[j] != '"':
+            j += 2 if self.s[j] == "\\" else 1
+        return j + 1
+
+    def value(self, path: tuple) -> None:
+        self.ws()
+        start, c = self.i, self.s[self.i]
+        if c == '"':
+            self.i = self.string()
+        elif c in "[{":
+            self.i += 1
+            index = 0
+            while True:
+                self.ws()
+                if self.s[self.i] in "]}":
+                    self.i += 1
+                    break
+                if c == "{":
+                    end = self.string()
+                    key = json.loads(self.s[self.i:end])
+                    self.i = end
+                    self.ws()
+                    self.i += 1  # ':'
+                    self.value((*path, key))
+                else:
+                    self.value((*path, index))
+                    index += 1
+                self.ws()
+                if self.s[self.i] == ",":
+                    self.i += 1
+        else:
+            while self.i < self.n and self.s[self.i] not in ",]} \t\r\n":
+                self.i += 1
+        self.tokens[path] = self.s[start:self.i]
+
+
+def json_tokens(text: str) -> dict[tuple, str]:
+    """Every value of a JSON document as written: ``{key path: raw token}``.
+
+    >>> json_tokens('{"a": {"b": [1.50, "x"]}}')[("a", "b", 0)]
+    '1.50'
+    """
+    scanner = _JsonScanner(text.lstrip("\ufeff"))
+    scanner.value(())
+    scanner.tokens.pop((), None)
+    return scanner.tokens
 
 
 # -- CSV ------------------------------------------------------------------------------
