@@ -110,8 +110,9 @@ def build(factory, source: str, section: str = "", keys: dict | None = None, **k
     failed check on, say, ``idle_speed`` is reported as
     ``engine.idle_speed_rpm = -5: must be > 0`` in the file's own terms; the
     entry for ``None`` names the key of a failed check that has no field. A
-    rule that names another field of `keys` (``must exceed min_ratio``) names
-    its file key and value instead (``must exceed electric.min_ratio = 0.5``).
+    rule that names another field of `keys` with an underscore in its name
+    (``must exceed min_ratio``) names its file key and value instead
+    (``must exceed electric.min_ratio = 0.5``).
     """
     try:
         return factory(**kwargs)
@@ -123,7 +124,8 @@ def build(factory, source: str, section: str = "", keys: dict | None = None, **k
             key, raw = keys[exc.field]
             rule = str(exc.rule or exc)
             for other, (other_key, other_raw) in keys.items():
-                if isinstance(other, str) and other != exc.field:
+                # identifiers only (``min_ratio``): a plain word may be prose
+                if isinstance(other, str) and "_" in other and other != exc.field:
                     path = prefix + other_key
                     rule = re.sub(
                         rf"(?<![\w.]){re.escape(other)}(?![\w])",
