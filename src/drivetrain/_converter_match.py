@@ -8,7 +8,9 @@ that hold one (:func:`match_root`): a bisection over the table's knots to the
 cubic piece of :math:`c(\nu)` that holds the root (a Newton iteration across
 the pieces of a table with a steep step in :math:`K`, as at the coupling
 point, can cycle), then safeguarded Newton steps on that piece
-(:func:`drivetrain._roots.newton_bracketed`).
+(:func:`drivetrain._roots.newton_bracketed`). Small calls first narrow
+each bracket on an even grid of speeds (:func:`narrow_brackets`: one
+vectorized evaluation in place of the first, bisecting, Newton steps).
 """
 
 from __future__ import annotations
@@ -28,7 +30,40 @@ FAST_MIN_POINTS = 20_000
 
 _KERNELS: dict = {"tried": False, "module": None}
 
-__all__ = ["EngineSide", "PieceTable", "match_root"]
+#: interior speeds of the grid that narrows each bracket before the root
+#: search (one vectorized evaluation in place of the first, bisecting, steps)
+NARROW_POINTS = 15
+#: ... in calls of at most this many points (where the per-step overhead, not
+#: the arithmetic, sets the time)
+NARROW_MAX_POINTS = 4096
+
+__all__ = ["EngineSide", "PieceTable", "match_root", "narrow_brackets"]
+
+
+def narrow_brackets(f, lo, hi, f_lo, f_hi, points=NARROW_POINTS):
+    """Brackets narrowed to the first sign change of `f` on an even grid.
+
+    `f(w, rows)` evaluates the balance at speeds `w` (k, points) of the
+    entries `rows` (broadcasting per row). Where ``f(lo) >= 0 >= f(hi)``
+    the bracket becomes the first grid interval, counted from `lo`, whose
+    end has ``f <= 0``; other entries keep theirs. Returns new copies of
+    ``lo, hi, f_lo, f_hi``.
+    """
+    lo, hi, f_lo, f_hi = lo.copy(), hi.copy(), f_lo.copy(), f_hi.copy()
+    rows = np.nonzero((f_lo > 0) & (f_hi <= 0))[0]
+    if not rows.size:
+        return lo, hi, f_lo, f_hi
+    frac = np.arange(1, points + 1) / (points + 1)
+    a, b = lo[rows, None], hi[rows, None]
+    w = a + (b - a) * frac
+    fw = f(w, rows)
+    w = np.hstack([a, w, b])
+    fw = np.hstack([f_lo[rows, None], fw, f_hi[rows, None]])
+    j = np.argmax(fw[:, 1:] <= 0, axis=1)        # the first end with f <= 0
+    i = np.arange(rows.size)
+    lo[rows], f_lo[rows] = w[i, j], fw[i, j]
+    hi[rows], f_hi[rows] = w[i, j + 1], fw[i, j + 1]
+    return lo, hi, f_lo, f_hi
 
 
 def match_root(grid, nu_max, c_knots, c_coef, engine, w_t, theta, var, lo, hi, f_lo,

@@ -2,9 +2,8 @@ r"""The quasi-static launch through a torque converter, for the batch engine.
 
 The launch of a torque-converter automatic from stall to lock-up in first
 gear (sections 4.6.1.1 and 4.7.5 of [1]_), for many designs at once and
-without time stepping: the full-throttle engine–converter matching
-(:func:`drivetrain.converter.match_engine`, here with per-design engine and
-converter scales) at every Gauss node of the speed-domain integrals
+without time stepping: the full-throttle engine–converter matching at every
+Gauss node of the speed-domain integrals
 
 .. math::
 
@@ -17,11 +16,20 @@ with the turbine speed :math:`\omega_T = n_1 v/r_w`, the pump speed
 (Eq. (4.227) and the absorption :math:`c = 1/K^2`), the road load
 :math:`F_R` of Eq. (4.28) and :math:`m_{open}` the vehicle mass with the
 turbine, gearbox and wheels (the engine and impeller are not accelerated by
-the road side). The adhesion limit caps the acceleration at
+the road side). Every matching point is solved by the package's one matcher,
+:class:`drivetrain.converter.EngineMatch` (the torque scale :math:`s` and the
+absorption scale :math:`a` per design enter as the absorption :math:`a/s`,
+the same root, and :math:`s` on the torques; the engine's speed limits per
+design). The adhesion limit caps the acceleration at
 :math:`(F_{T,\max} - F_R)/m` as in the manual's launch; the interval is split
-where the converter's force meets it. The launch ends at the lock-up speed
-:math:`v_L = \nu_L\omega_{P,L} r_w/n_1`, where :math:`\omega_{P,L}` is the
-converged root of the matching at the lock-up speed ratio :math:`\nu_L`.
+where the converter's force meets it, found on the full-throttle curve
+parametrized by the speed ratio (fixed-ν matchings on grids refined to
+1/16384 of :math:`[0, \nu_L]`, then a secant). The launch ends at the
+lock-up speed :math:`v_L = \nu_L\omega_{P,L} r_w/n_1`, where
+:math:`\omega_{P,L}` is the converged matching at the lock-up speed ratio
+:math:`\nu_L`. A launch is a few vectorized matching calls whatever the
+number of designs (two without an adhesion kink; one design with a kink,
+three).
 
 Quasi-static assumption
 -----------------------
@@ -46,71 +54,18 @@ from __future__ import annotations
 import numpy as np
 
 from drivetrain import converter as tc
-from drivetrain._roots import illinois
 from drivetrain.exceptions import ParameterError
-from drivetrain.monotone import monotone_interpolate
-from drivetrain.performance.car import _gear_factors, _grip, _per_design, build_car
+from drivetrain.performance.car import (
+    _gear_factors,
+    _grip,
+    _per_design,
+    _rows,
+    build_car,
+)
 from drivetrain.performance.quadrature import _leggauss
 from drivetrain.performance.results import LaunchResult
 
 __all__ = ["converter_launch"]
-
-
-class _Match:
-    """Per-design full-throttle matching: engine torque `s T(w)` against the
-    absorption `a c(nu) w**2` (arrays (N, 1) broadcast over trailing nodes)."""
-
-    def __init__(self, ch, torque, scale, absorption_scale, w_idle, w_max):
-        self.ch, self.torque = ch, torque
-        self.s, self.a = scale, absorption_scale
-        self.w_idle, self.w_max = w_idle, w_max
-        self.nu_max = min(ch.max_speed_ratio, 1.0)
-
-    def c(self, nu):
-        ch = self.ch
-        return np.asarray(monotone_interpolate(ch.speed_ratio, ch.absorption,
-                                               ch.absorption_slopes, nu))
-
-    def k_t(self, nu):
-        ch = self.ch
-        return np.asarray(monotone_interpolate(ch.speed_ratio, ch.torque_ratio,
-                                               ch.torque_ratio_slopes, nu))
-
-    def engine(self, w):
-        return self.s * np.asarray(self.torque(w), dtype=float)
-
-    def at_ratio(self, nu):
-        """Pump speed at a fixed speed ratio `nu` (N, 1), converged; NaN where
-        the engine cannot be matched in [idle, max]."""
-        c = self.a * self.c(nu)
-        lo, hi = self.w_idle, self.w_max
-
-        def f(w):
-            return self.engine(w) - c * w * w
-
-        f_lo, f_hi = f(lo), f(hi)
-        w = illinois(f, lo, hi, f_lo, f_hi, xtol=1e-10)
-        return np.where((f_lo >= 0) & (f_hi <= 0), w, np.nan)
-
-    def pump_speed(self, w_t):
-        """Pump speed at turbine speeds `w_t` (N, M), converged (1e-10 rad/s)."""
-        lo = np.maximum(self.w_idle, w_t / self.nu_max)
-        hi = np.broadcast_to(self.w_max, w_t.shape)
-        lo = np.minimum(lo, hi)
-
-        def f(w):
-            nu = np.clip(w_t / w, 0.0, self.nu_max)
-            return self.engine(w) - self.a * self.c(nu) * w * w
-
-        f_lo, f_hi = f(lo), f(hi)
-        w = illinois(f, lo, hi, f_lo, f_hi, xtol=1e-10)
-        return np.where((f_lo >= 0) & (f_hi <= 0), w, np.nan)
-
-    def turbine_torque(self, w_t):
-        """Turbine torque k_T T_P at turbine speeds `w_t` (NaN: no match)."""
-        w_p = self.pump_speed(w_t)
-        nu = np.clip(np.nan_to_num(w_t / w_p), 0.0, self.nu_max)
-        return self.k_t(nu) * self.engine(np.nan_to_num(w_p, nan=1.0)) + 0.0 * w_p
 
 
 def converter_launch(characteristic, overall_ratios, torque_curve, idle_speed,
@@ -251,68 +206,135 @@ def converter_launch(characteristic, overall_ratios, torque_curve, idle_speed,
     if np.any(s <= 0) or np.any(a <= 0):
         raise ParameterError("torque_scale and absorption_scale must be > 0",
                              "absorption_scale", float(np.min(a)), "must be > 0")
-    # the torque scale enters through the matching (the turbine torque)
     gear = _gear_factors(car, car.n[:, :1], car.eta[:, :1], car.m_slip)
-    match = _Match(ch, car.torque, s, a, car.w_idle, car.w_max)
-    w_lock = match.at_ratio(np.full((nd, 1), nu_l))
-    v_lock = nu_l * w_lock / gear.ws
-    w_stall = match.at_ratio(np.zeros((nd, 1)))
-    ok = np.isfinite(w_lock) & np.isfinite(w_stall)
-    v_lock = np.where(ok, v_lock, 0.0)
-
-    def force(v):
-        """Converter tractive force at vehicle speeds v (N, M) [N]."""
-        return gear.kf * match.turbine_torque(gear.ws * v)
-
-    def net(v):
-        f = np.minimum(force(v), _grip(car, v, gear))
-        return f - car.a0 - car.c * v * v
-
+    match = _DesignMatch(ch, car, s, a)
     zero = np.zeros((nd, 1))
+
+    def along(nu, rows=None):
+        """Vehicle speed and converter force minus the adhesion limit on the
+        full-throttle curve at speed ratios `nu` (N, K); NaN: no match."""
+        g, sub = (gear, car) if rows is None else (gear.rows(rows), _rows(car, rows))
+        m = match.at_ratio(nu, rows)
+        v = m.turbine_speed / g.ws
+        return v, g.kf * m.turbine_torque - _grip(sub, np.nan_to_num(v), g)
+
+    # stall (ν = 0), lock-up (ν_L) and the grid of the adhesion kink in one call
+    k_kink, rounds = _kink_grid(nd)
+    nu_grid = nu_l * np.linspace(0.0, 1.0, k_kink + 1)
+    v_grid, h_grid = along(np.broadcast_to(nu_grid, (nd, nu_grid.size)))
+    v_lock = v_grid[:, -1:]
+    ok = np.isfinite(v_grid[:, :1]) & np.isfinite(v_lock)
+    v_lock = np.where(ok, v_lock, 0.0)
     # split where the converter force meets the adhesion limit
-    h_lo = force(zero) - _grip(car, zero, gear)
-    h_hi = force(v_lock) - _grip(car, v_lock, gear)
+    h_lo, h_hi = h_grid[:, :1], h_grid[:, -1:]
     kink = ok & (h_lo * h_hi < 0)
     v_k = v_lock.copy()
     if np.any(kink):
         ki = np.flatnonzero(kink[:, 0])
+        v_k[ki] = _kink_speed(along, ki, np.broadcast_to(nu_grid, (ki.size, nu_grid.size)),
+                              v_grid[ki], h_grid[ki], k_kink, rounds)
 
-        def h(v):
-            sub = _rows_gear(car, gear, match, ki)
-            return sub(v)
+    def net(v):
+        f = np.minimum(gear.kf * match.turbine_torque(gear.ws * v), _grip(car, v, gear))
+        return f - car.a0 - car.c * v * v
 
-        lo, hi = zero[ki], v_lock[ki]
-        v_k[ki] = illinois(h, lo, hi, h_lo[ki], h_hi[ki], xtol=1e-12)
     x_g, w_g = _leggauss(int(quadrature_order))
     u = (np.arange(panels)[:, None] + 0.5 * (x_g[None, :] + 1.0)).ravel() / panels
     w_u = np.tile(w_g, panels) / (2.0 * panels)
-    t = np.zeros((nd, 1))
-    x = np.zeros((nd, 1))
-    blocked = ~ok | (net(zero) <= 0)
-    for lo, hi in ((zero, v_k), (v_k, v_lock)):
-        span = hi - lo
-        v = lo + span * u[None, :]
-        d = net(v)
-        blocked |= np.any(~(d > 0) & (span > 0), axis=1, keepdims=True)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            inv = np.where(d > 0, 1.0 / d, 0.0)
-        t += span * gear.mass * (inv @ w_u)[:, None]
-        x += span * gear.mass * ((inv * v) @ w_u)[:, None]
+    # the nodes of both pieces, [0, v_k] and [v_k, v_L], in one matching call
+    spans = np.hstack([v_k, v_lock - v_k])
+    v = np.hstack([spans[:, :1] * u[None, :], v_k + spans[:, 1:] * u[None, :]])
+    d = net(v).reshape(nd, 2, u.size)
+    v = v.reshape(nd, 2, u.size)
+    f0 = gear.kf * np.where(ok, h_lo + _grip(car, zero, gear), np.nan)
+    blocked = ~ok | ~(np.minimum(f0, _grip(car, zero, gear)) - car.a0 > 0)
+    blocked |= np.any(~(d > 0) & (spans[:, :, None] > 0), axis=(1, 2))[:, None]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        inv = np.where(d > 0, 1.0 / d, 0.0)
+    t = gear.mass * np.sum(spans * (inv @ w_u), axis=1, keepdims=True)
+    x = gear.mass * np.sum(spans * ((inv * v) @ w_u), axis=1, keepdims=True)
     t = np.where(blocked, np.inf, t)
     x = np.where(blocked, np.inf, x)
     return LaunchResult(t[:, 0], x[:, 0], v_lock[:, 0], ~blocked[:, 0])
 
 
-def _rows_gear(car, gear, match, idx):
-    """h(v) = converter force − adhesion limit of the designs `idx` only."""
-    from drivetrain.performance.car import _rows
+#: the adhesion kink is bracketed on the speed-ratio axis to 1/16384 of
+#: [0, ν_L] before the last secant: rounds of ``k`` intervals, k from 128 (one
+#: design: two rounds) down to 8 (large batches: five rounds, the work per
+#: round bounded by :data:`_KINK_POINTS`)
+_KINK_RESOLUTION = 16384
+_KINK_POINTS = 4096
 
-    sub = _rows(car, idx)
-    g = gear.rows(idx)
-    m = _Match(match.ch, match.torque, match.s[idx], match.a[idx], match.w_idle[idx],
-               match.w_max[idx])
 
-    def h(v):
-        return g.kf * m.turbine_torque(g.ws * v) - _grip(sub, v, g)
+def _kink_grid(n_designs):
+    """Intervals per round and rounds of the kink search for `n_designs`."""
+    k = int(np.clip(_KINK_POINTS // max(n_designs, 1), 8, 128))
+    return k, int(np.ceil(np.log(_KINK_RESOLUTION) / np.log(k) - 1e-9))
 
-    return h
+
+def _kink_speed(along, rows, nu, v, h, k, rounds):
+    """Vehicle speed where the converter force meets the adhesion limit.
+
+    On the full-throttle curve (parametrized by the speed ratio, each point
+    one fixed-ν matching) the first sign change of `h` on the grid `nu` is
+    bracketed, the bracket refined on grids of `k` intervals until `rounds`
+    grids are done, and the root taken by a secant on the last bracket
+    (linear in ν and in v)."""
+    idx = np.arange(rows.size)
+    for r in range(rounds):
+        same = (h > 0) == (h[:, :1] > 0)
+        j = np.maximum(np.argmin(same, axis=1), 1)   # the first change of sign
+        a, b = nu[idx, j - 1], nu[idx, j]
+        h_a, h_b, v_a, v_b = h[idx, j - 1], h[idx, j], v[idx, j - 1], v[idx, j]
+        if r == rounds - 1:
+            with np.errstate(divide="ignore", invalid="ignore"):
+                t = np.clip(np.nan_to_num(h_a / (h_a - h_b), nan=0.5), 0.0, 1.0)
+            return (v_a + t * (v_b - v_a))[:, None]
+        nu = a[:, None] + (b - a)[:, None] * np.linspace(0.0, 1.0, k + 1)
+        v, h = along(nu, rows)
+        v[:, 0], v[:, -1], h[:, 0], h[:, -1] = v_a, v_b, h_a, h_b
+    raise AssertionError("unreachable")
+
+
+class _DesignMatch:
+    """The full-throttle matching of each design (rows): the engine torque
+    `s T(w)` against the absorption `a c(nu) w**2`, by
+    :class:`drivetrain.converter.EngineMatch` with the ratio `a/s` of the two
+    scales in the absorption (the same root) and `s` on the torques."""
+
+    def __init__(self, ch, car, torque_scale, absorption_scale):
+        q = absorption_scale / torque_scale
+        self.s, self.w_idle, self.w_max = torque_scale, car.w_idle, car.w_max
+        if np.all(q == q.flat[0]):
+            self.var = np.zeros(q.shape, dtype=np.intp)
+            q = float(q.flat[0])
+        else:
+            # one absorption row per design, k_T shared
+            self.var = np.arange(q.size).reshape(q.shape)
+            shape = (q.size, ch.speed_ratio.size)
+            ch = ch._replace(torque_ratio=np.broadcast_to(ch.torque_ratio, shape),
+                             torque_ratio_slopes=np.broadcast_to(
+                                 ch.torque_ratio_slopes, shape))
+            q = q.reshape(-1, 1)
+        if np.ndim(q) or q != 1.0:
+            ch = ch._replace(absorption=ch.absorption * q,
+                             absorption_slopes=ch.absorption_slopes * q)
+        self.matcher = tc.EngineMatch(ch, car.torque)
+
+    def _rows(self, rows):
+        if rows is None:
+            return self.var, self.w_idle, self.w_max, self.s
+        return self.var[rows], self.w_idle[rows], self.w_max[rows], self.s[rows]
+
+    def at_ratio(self, nu, rows=None):
+        """Operating points at fixed speed ratios `nu` (N, K), converged
+        (1e-10 rad/s), torques with the engine's scale; NaN where the engine
+        cannot be matched in [idle, max]."""
+        var, lo, hi, s = self._rows(rows)
+        m = self.matcher.at_speed_ratio(nu, 1.0, lo, hi, 1e-10, var)
+        return m._replace(pump_torque=s * m.pump_torque, turbine_torque=s * m.turbine_torque)
+
+    def turbine_torque(self, w_t, rows=None):
+        """Turbine torque k_T T_P at turbine speeds `w_t` (N, M) (NaN: no match)."""
+        var, lo, hi, s = self._rows(rows)
+        return s * self.matcher(w_t, 1.0, lo, hi, 1e-10, var).turbine_torque
