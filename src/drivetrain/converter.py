@@ -49,7 +49,11 @@ torque balance (:func:`drivetrain._roots.newton_bracketed`), the
 characteristic evaluated in power form
 (:func:`drivetrain.monotone.monotone_coefficients`; helpers in
 :mod:`drivetrain._converter_match`, with an optional numba kernel for large
-batches).
+batches). It is :class:`EngineMatch` prepared and called once; the prepared
+matcher also solves at fixed speed ratios (:meth:`EngineMatch.at_speed_ratio`,
+the stall and lock-up points) and takes the engine's speed limits per point,
+so the batch engine's converter launch
+(:mod:`drivetrain.performance.converter_launch`) runs on the same definition.
 It is the quasi-static step of a simulation in which the turbine speed is
 the state; :func:`drivetrain.dynamics.converter.quasi_static_speed_ratio` is
 the other quasi-static step,
@@ -71,18 +75,12 @@ from typing import NamedTuple
 
 import numpy as np
 
-from drivetrain._converter_match import (
-    NARROW_MAX_POINTS,
-    EngineSide,
-    PieceTable,
-    match_root,
-    narrow_brackets,
-)
-from drivetrain._roots import illinois, newton_bracketed
+from drivetrain._converter_match import EngineMatch, MatchPoint
+from drivetrain._roots import illinois
 from drivetrain._validation import as_float_array, scalar_or_array
 from drivetrain.exceptions import ParameterError
 from drivetrain.monotone import monotone_interpolate, monotone_slopes
-from drivetrain.throttle import DEFAULT_PROGRESSION_SPEED, PART_THROTTLE_MODELS
+from drivetrain.throttle import DEFAULT_PROGRESSION_SPEED
 from drivetrain.units import g
 
 __all__ = [
@@ -825,238 +823,6 @@ def lockup_engaged(speed_ratio, vehicle_speed, gear, lockup_speed_ratio=None,
 # ---------------------------------------------------------------------------
 # engine-converter matching
 # ---------------------------------------------------------------------------
-class MatchPoint(NamedTuple):
-    """Engine–converter operating point (arrays of the broadcast shape).
-
-    Attributes: ``pump_speed`` (engine speed) [rad/s], ``turbine_speed``
-    [rad/s], ``speed_ratio`` [-], ``torque_ratio`` [-], ``pump_torque`` (=
-    engine torque) [N·m], ``turbine_torque`` [N·m], ``efficiency`` [-],
-    ``status`` (int, index into :data:`MATCH_STATUS`; 0 = found; other rows
-    hold NaN).
-    """
-
-    pump_speed: np.ndarray
-    turbine_speed: np.ndarray
-    speed_ratio: np.ndarray
-    torque_ratio: np.ndarray
-    pump_torque: np.ndarray
-    turbine_torque: np.ndarray
-    efficiency: np.ndarray
-    status: np.ndarray
-
-    @property
-    def feasible(self) -> np.ndarray:
-        """Rows with an operating point."""
-        return np.asarray(self.status) == 0
-
-
-class EngineMatch:
-    r"""
-    The engine–converter torque balance, prepared once for many solves.
-
-    Holds the characteristic in power form (the PCHIP pieces of :math:`k_T`
-    and :math:`c = 1/K^2` on its ν grid) and the full-load curve with its
-    part-throttle law, and solves the balance
-    :math:`T_e(\omega_P, \theta) = c(\nu)\,\omega_P^2` (section 4.6.1.1 of
-    [1]_) at given turbine speeds (``__call__``, the definition behind
-    :func:`match_engine`) or at given speed ratios
-    (:meth:`at_speed_ratio`). The engine's speed limits may differ per point
-    (arrays broadcast), so many designs share one call.
-
-    Parameters
-    ----------
-    characteristic : Characteristic
-        The converter or a batch of variants. [-]
-    full_throttle_torque : callable
-        ``T(speed) -> torque`` full-load curve, speeds [rad/s], N·m.
-    part_throttle_model : {'linear', 'progressive'}, default 'linear'
-        Part-load law of :mod:`drivetrain.throttle`.
-    progression_speed : float, default 230
-        :math:`\omega_p` of the 'progressive' model. [rad/s]
-
-    Examples
-    --------
-    >>> ch = characteristic([0, 1.0], [2.0, 1.0], capacity_factor=[10.0, 10.0])
-    >>> m = EngineMatch(ch, lambda w: 0 * w + 100.0)
-    >>> m(0.0, 1.0, [50.0, 120.0], 600.0).pump_speed.tolist()
-    [100.0, nan]
-    >>> round(float(m.at_speed_ratio(0.5, 1.0, 50.0, 600.0).turbine_speed), 9)
-    50.0
-
-    References
-    ----------
-    .. [1] B. Mashadi and D. Crolla, "Transmissions," in *Vehicle Powertrain
-       Systems*. Chichester, U.K.: Wiley, 2012, ch. 4, sec. 4.6.1.1.
-    """
-
-    def __init__(self, characteristic, full_throttle_torque, part_throttle_model="linear",
-                 progression_speed=DEFAULT_PROGRESSION_SPEED):
-        ch = characteristic
-        self.characteristic = ch
-        self.full_throttle_torque = full_throttle_torque
-        self.law = PART_THROTTLE_MODELS.get(part_throttle_model)
-        self.progression_speed = progression_speed
-        self.nu_max = min(ch.max_speed_ratio, 1.0)
-        grid = self.grid = ch.speed_ratio
-        self.n_pieces = grid.size - 1
-        self.n_variants = int(np.prod(ch.batch_shape, dtype=int))
-        kt_coef = PieceTable.coefficients_of(grid, ch.torque_ratio, ch.torque_ratio_slopes)
-        if kt_coef.shape[1] != self.n_variants * self.n_pieces:
-            # one k_T table shared by variants of the absorption
-            kt_coef = np.ascontiguousarray(np.tile(kt_coef, (1, self.n_variants)))
-        self.c_coef = PieceTable.coefficients_of(grid, ch.absorption, ch.absorption_slopes)
-        self.kt_table = PieceTable(grid, kt_coef)
-        self.c_table = PieceTable(grid, self.c_coef)
-        self.c_knots = ch.absorption.reshape(-1)
-
-    def _inputs(self, values, variant):
-        """Flat arrays of the broadcast inputs and the variant row of each point."""
-        arrays = [np.asarray(v, dtype=float) for v in values]
-        batch = () if variant is not None else self.characteristic.batch_shape
-        shapes = [a.shape for a in arrays]
-        if variant is not None:
-            shapes.append(np.shape(variant))
-        try:
-            shape = np.broadcast_shapes(*shapes, batch)
-        except ValueError:
-            raise ParameterError(
-                f"the speeds, throttle, speed limits and converter batch do not "
-                f"broadcast: shapes {[*shapes, batch]}", "idle_speed", shapes,
-                "must broadcast") from None
-        if variant is None:
-            variant = np.arange(self.n_variants).reshape(batch)
-        var = np.broadcast_to(np.asarray(variant, dtype=np.intp), shape).ravel()
-        if var.size and (var.min() < 0 or var.max() >= self.n_variants):
-            raise ParameterError(
-                f"variant must index the {self.n_variants} converter variants",
-                "variant", int(var.max()), f"in [0, {self.n_variants})")
-        return shape, var, [np.broadcast_to(a, shape).ravel() for a in arrays]
-
-    def _engine(self, idle, top):
-        middle = 0.5 * (float(np.min(idle, initial=np.inf))
-                        + float(np.max(top, initial=-np.inf))) if idle.size else 0.0
-        return EngineSide(self.full_throttle_torque, self.law, self.progression_speed,
-                          middle)
-
-    def _point(self, shape, w_p, w_t, theta, var, ok, stall, over, nu=None):
-        """MatchPoint of the converged pump speeds (NaN where not `ok`)."""
-        w, row = w_p[ok], var[ok] * self.n_pieces
-        nu_ok = (np.clip(w_t[ok] / w, 0.0, self.nu_max) if nu is None else nu[ok])
-        out_nu = np.full(w_p.shape, np.nan)
-        k = np.full(w_p.shape, np.nan)
-        t_p = np.full(w_p.shape, np.nan)
-        out_nu[ok] = nu_ok
-        k[ok] = self.kt_table(nu_ok, row)
-        t_p[ok] = self.c_table(nu_ok, row) * w * w
-        w_t_out = np.where(ok, w_t, np.nan) if nu is None else out_nu * w_p
-        status = np.where(stall, 1, np.where(over, 2, 0))
-        out = (w_p, w_t_out, out_nu, k, t_p, k * t_p, out_nu * k, status)
-        return MatchPoint(*(v.reshape(shape) for v in out))
-
-    def __call__(self, turbine_speed, throttle, idle_speed, max_speed,
-                 speed_tolerance=1e-9, variant=None):
-        r"""Operating points at turbine speeds (the pump speed in
-        :math:`[\max(\omega_{idle}, \omega_T/\nu_{max}), \omega_{max}]`).
-
-        Parameters
-        ----------
-        turbine_speed : array_like
-            :math:`\omega_T`, >= 0. [rad/s]
-        throttle : array_like
-            Throttle position :math:`\theta` in [0, 1]. [-]
-        idle_speed, max_speed : array_like
-            Lowest and highest engine speed, broadcasting (one per design). [rad/s]
-        speed_tolerance : float, default 1e-9
-            Absolute tolerance on the pump speed. [rad/s]
-        variant : array_like of int, optional
-            Row of the characteristic's (flattened) batch for each point,
-            instead of broadcasting the batch axes. [-]
-
-        Returns
-        -------
-        point : MatchPoint
-            Arrays of the broadcast shape. [-]
-        """
-        shape, var, (w_t, theta, idle, top) = self._inputs(
-            (turbine_speed, throttle, idle_speed, max_speed), variant)
-        if np.any(w_t < 0) or np.any((theta < 0) | (theta > 1)):
-            raise ParameterError("turbine_speed must be >= 0 and throttle in [0, 1]",
-                                 "throttle", throttle, "must be in [0, 1]")
-        nu_max, grid, n_pieces = self.nu_max, self.grid, self.n_pieces
-        engine = self._engine(idle, top)
-
-        def balance(w):
-            # f = T_e(ω, θ) - c(ν) ω², ν = ω_T/ω, at the bracket ends
-            nu = np.minimum(w_t / w, nu_max)
-            return engine.torque(w, theta) - self.c_table(nu, var * n_pieces) * w * w
-
-        lo = np.maximum(idle, w_t / nu_max)
-        hi = np.array(top, dtype=float)
-        over = lo > hi
-        lo = np.minimum(lo, hi)
-        f_lo, f_hi = balance(lo), balance(hi)
-        stall = (f_lo < 0) & ~over
-        over |= f_hi > 0
-        ok = ~stall & ~over
-        if ok.sum() <= NARROW_MAX_POINTS:
-            def grid_balance(w, rows):
-                nu = np.minimum(w_t[rows, None] / w, nu_max)
-                c = self.c_table(nu, var[rows, None] * n_pieces)
-                return engine.torque(w, theta[rows, None]) - c * w * w
-
-            lo, hi, f_lo, f_hi = narrow_brackets(grid_balance, lo, hi, f_lo, f_hi)
-        w_p = np.full(lo.shape, np.nan)
-        if np.any(ok):
-            w_p[ok] = match_root(grid, nu_max, self.c_knots, self.c_coef, engine, w_t[ok],
-                                 theta[ok], var[ok], lo[ok], hi[ok], f_lo[ok], f_hi[ok],
-                                 speed_tolerance)
-        return self._point(shape, w_p, w_t, theta, var, ok, stall, over)
-
-    def at_speed_ratio(self, speed_ratio, throttle, idle_speed, max_speed,
-                       speed_tolerance=1e-9, variant=None):
-        r"""Operating points at fixed speed ratios: the engine curve against
-        one absorption parabola, :math:`T_e(\omega, \theta) = c(\nu)\,\omega^2`
-        for :math:`\omega` in :math:`[\omega_{idle}, \omega_{max}]`.
-
-        Parameters are those of ``__call__`` with `speed_ratio` ν in
-        [0, min(1, ν_max)] [-] in place of the turbine speed; the turbine
-        speed returned is :math:`\nu\,\omega_P`. ν = 0 is the stall point.
-        """
-        shape, var, (nu, theta, idle, top) = self._inputs(
-            (speed_ratio, throttle, idle_speed, max_speed), variant)
-        if np.any((nu < 0) | (nu > self.nu_max)) or np.any((theta < 0) | (theta > 1)):
-            raise ParameterError(
-                f"speed_ratio must be in [0, {self.nu_max:g}] and throttle in [0, 1]",
-                "speed_ratio", speed_ratio, f"must be in [0, {self.nu_max:g}]")
-        engine = self._engine(idle, top)
-        c = self.c_table(nu, var * self.n_pieces)
-        lo = np.minimum(idle, top)
-        hi = np.array(top, dtype=float)
-        f_lo = engine.torque(lo, theta) - c * lo * lo
-        f_hi = engine.torque(hi, theta) - c * hi * hi
-        stall = f_lo < 0
-        over = (f_hi > 0) & ~stall
-        ok = ~stall & ~over
-        w_p = np.full(lo.shape, np.nan)
-        if np.any(ok):
-            if ok.sum() <= NARROW_MAX_POINTS:
-                lo, hi, f_lo, f_hi = narrow_brackets(
-                    lambda w, rows: engine.torque(w, theta[rows, None])
-                    - c[rows, None] * w * w, lo, hi, f_lo, f_hi)
-
-            def fdf(w, theta, c):
-                t_e, dt_e = engine(w, theta)
-                return t_e - c * w * w, dt_e - 2.0 * c * w
-
-            a, b, fa, fb = lo[ok], hi[ok], f_lo[ok], f_hi[ok]
-            with np.errstate(divide="ignore", invalid="ignore"):
-                x0 = (a * fb - b * fa) / (fb - fa)
-            x0 = np.where(np.isfinite(x0), np.clip(x0, a, b), 0.5 * (a + b))
-            w_p[ok] = newton_bracketed(fdf, a, b, fa, x0, speed_tolerance,
-                                       (theta[ok], c[ok]))
-        return self._point(shape, w_p, None, theta, var, ok, stall, over, nu=nu)
-
-
 def match_engine(characteristic, turbine_speed, throttle, full_throttle_torque,
                  idle_speed, max_speed, part_throttle_model="linear",
                  progression_speed=DEFAULT_PROGRESSION_SPEED, speed_tolerance=1e-9):

@@ -8,7 +8,11 @@ and delegates the decisions to :mod:`drivetrain.shifting.schedule`.
 user picks (full throttle: crossing of successive tractive-force curves, given
 as a callable ``F(gear, v)`` — e.g. through a torque converter — or, by
 default, the rigid coupling's engine curves; part throttle: an engine-speed
-line rising with throttle).
+line rising with throttle, or the economy lines of a fuel map, rule
+``part_throttle_rule='economy'``:
+:func:`drivetrain.shifting.schedule.economy_upshift_speeds` with the fuel
+rate of each gear at the same wheel power, through the torque converter's
+operating point where the lock-up lines leave it open).
 """
 
 from __future__ import annotations
@@ -21,7 +25,7 @@ from drivetrain.exceptions import ParameterError
 from drivetrain.shifting import schedule as _sch
 from drivetrain.shifting.rules import ShiftContext
 
-__all__ = ["DEFAULT_KICKDOWN_THROTTLE", "ShiftSchedule"]
+__all__ = ["DEFAULT_KICKDOWN_THROTTLE", "ShiftSchedule", "economy_fuel_model"]
 
 #: throttle above which the full-load downshift lines apply (kick-down switch
 #: at the end of the pedal travel)
@@ -185,7 +189,7 @@ class ShiftSchedule:
                  hysteresis=0.25, throttle=(0.0, 0.25, 0.5, 0.75, 1.0),
                  lockup_from_gear=None, lockup_engine_speed=None,
                  lockup_hysteresis=0.1, kickdown_throttle=DEFAULT_KICKDOWN_THROTTLE,
-                 name="generated"):
+                 name="generated", part_throttle_rule="engine_speed", fuel=None):
         """A schedule generated from the powertrain's traction curves.
 
         Parameters
@@ -208,6 +212,15 @@ class ShiftSchedule:
             [-]
         name : str
             Label.
+        part_throttle_rule : str, default 'engine_speed'
+            A name of :data:`drivetrain.shifting.schedule.PART_THROTTLE_RULES`:
+            'engine_speed' (an engine-speed line rising with throttle) or
+            'economy' (upshift where the next gear burns less fuel for the
+            same wheel power, :func:`economy_fuel_model`).
+        fuel : FuelMap or WillansFuel, optional
+            The engine's fuel model for 'economy' (required there), scaled to
+            the engine by its maximum torque and speed
+            (:meth:`~drivetrain.components.cycle.FuelMap.scaled_to`).
         """
         src = powertrain.source
         n = powertrain.overall_ratios
@@ -222,11 +235,83 @@ class ShiftSchedule:
                 f = ctx.tractive_force(v.reshape(-1), int(gear) - 1)
                 return np.asarray(f).reshape(v.shape)
         limits = np.stack([src.idle_speed * r / n, src.max_speed * r / n], axis=1)
+        rule = _sch.PART_THROTTLE_RULES.get(part_throttle_rule)
+        fuel_rate = wheel_power = None
+        if rule is _sch.PART_THROTTLE_RULES.get("economy"):
+            if fuel is None:
+                raise ParameterError(
+                    "the economy part-throttle rule needs a fuel model (fuel=FuelMap)",
+                    "fuel", None, "a FuelMap or WillansFuel")
+            fuel_rate, wheel_power = economy_fuel_model(powertrain, vehicle, fuel)
         s = _sch.generate_schedule(tractive_force, limits, n, r, src.idle_speed,
                                    part_load_speed, hysteresis, throttle,
                                    lockup_from_gear, lockup_engine_speed,
-                                   lockup_hysteresis)
+                                   lockup_hysteresis, rule, fuel_rate, wheel_power)
         out = cls(tuple(s["throttle"]), s["upshift"], s["downshift"], s["lockup"],
                   s["unlock"], kickdown_throttle, name)
         out.check_powertrain(powertrain, vehicle)
         return out
+
+
+def economy_fuel_model(powertrain, vehicle, fuel):
+    r"""The two callables of the economy rule for a powertrain and fuel model.
+
+    ``wheel_power(gear, v, throttle)``: :math:`P = \eta_g\,\theta\,
+    T_{max}(\omega)\,\omega` with :math:`\omega = n_g v/r_w` held in
+    [idle, max] (the throttle of the cycles' schedule gear choice: demanded
+    over full-load power at the engine speed). ``fuel_rate(gear, v, power,
+    throttle, locked)``: the gearbox input torque :math:`T_T = P/(\eta_g
+    \omega_T)` at :math:`\omega_T = n_g v/r_w`; locked (or a rigid
+    coupling) the engine runs at :math:`(\max(\omega_T, \omega_{idle}),
+    T_T)`, open it runs at the converter's operating point for that turbine
+    demand (:func:`drivetrain.cycles.automatic.turbine_match`); the fuel
+    rate of `fuel` (scaled to the engine) there, +inf where the engine
+    cannot give the torque or the speed.
+
+    Parameters
+    ----------
+    powertrain : Powertrain
+        Engine, gearbox and coupling (a torque converter or rigid).
+    vehicle : Vehicle
+        Wheel radius and driveline efficiency.
+    fuel : FuelMap or WillansFuel
+        Fuel model of the engine (or of a reference engine: scaled here).
+
+    Returns
+    -------
+    fuel_rate, wheel_power : callable
+    """
+    from drivetrain.cycles.automatic import turbine_match
+
+    src = powertrain.source
+    n = np.asarray(powertrain.overall_ratios, dtype=float)
+    r = float(vehicle.wheel_radius)
+    eta = powertrain.efficiencies(vehicle.driveline_efficiency)
+    model = fuel.scaled_to(src.max_torque, src.max_speed)
+    coupling = powertrain.coupling
+    ch = (coupling.characteristic if getattr(coupling, "kind", "") == "torque_converter"
+          else None)
+    idle, top = float(src.idle_speed), float(src.max_speed)
+
+    def wheel_power(gear, v, throttle):
+        w = np.clip(n[gear - 1] * np.asarray(v, dtype=float) / r, idle, top)
+        return eta[gear - 1] * np.asarray(throttle) * np.asarray(src.torque(w)) * w
+
+    def fuel_rate(gear, v, power, throttle, locked):
+        w_t = n[gear - 1] * np.asarray(v, dtype=float) / r
+        w_t, p, locked = np.broadcast_arrays(w_t, np.asarray(power, dtype=float),
+                                             np.asarray(locked, dtype=bool))
+        with np.errstate(divide="ignore", invalid="ignore"):
+            t_t = np.where(w_t > 0, p / (eta[gear - 1] * w_t), np.inf)
+        w_e = np.maximum(w_t, idle)
+        t_e = t_t.copy()
+        open_ = ~locked & (ch is not None) & (t_t > 0) & np.isfinite(t_t)
+        if np.any(open_):
+            w_p, t_p, _, _ = turbine_match(ch, w_t[open_], t_t[open_], idle)
+            w_e[open_], t_e[open_] = w_p, t_p
+        t_max = np.asarray(src.torque(np.clip(w_e, idle, top)), dtype=float)
+        ok = np.isfinite(t_e) & (t_e <= t_max * (1 + 1e-12)) & (w_e <= top * (1 + 1e-12))
+        rate = np.asarray(model.fuel_rate(w_e, np.where(ok, t_e, 0.0)), dtype=float)
+        return np.where(ok, rate, np.inf)
+
+    return fuel_rate, wheel_power

@@ -50,9 +50,13 @@ def schedule_section(results, source: str = "") -> Section:
     from drivetrain.plotting.schedule import plot_shift_map
 
     sec = Section("Shift schedule (Fig. 4.85)")
+    part = ("part throttle on economy lines (upshift where the next gear burns "
+            "less fuel for the same wheel power, by the engine's fuel map and the "
+            "converter's operating point)"
+            if getattr(results, "part_throttle_rule", None) == "economy" else
+            "part throttle along an engine-speed line rising with throttle")
     how = ("generated: full throttle at the crossing of successive tractive-force "
-           "curves, part throttle along an engine-speed line rising with throttle, "
-           "downshift by a hysteresis fraction" if results.generated
+           f"curves, {part}, downshift by a hysteresis fraction" if results.generated
            else f"read from {source}")
     sec.text(f"Up- and downshift lines over throttle per gear pair, {how}.")
     sec.figure(plot_shift_map(results.schedule), "Shift map")

@@ -21,8 +21,11 @@ curves of successive gears cross (the rule of
 :func:`drivetrain.shifting.rules.optimal_crossing`, here for any curves
 ``F(gear, v)``: a rigid coupling or the curves through a torque converter);
 at part throttle along an engine-speed line rising linearly with throttle
-from a part-load engine speed to the full-throttle upshift speed; downshift
-lines by a hysteresis fraction.
+from a part-load engine speed to the full-throttle upshift speed (rule
+``'engine_speed'``), or on economy lines (rule ``'economy'``,
+:func:`economy_upshift_speeds`: upshift where the next gear burns less fuel
+for the same wheel power); downshift lines by a hysteresis fraction. The
+part-throttle rules are the registry :data:`PART_THROTTLE_RULES`.
 
 References
 ----------
@@ -34,15 +37,21 @@ References
 
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numpy as np
 
+from drivetrain._registry import Registry
 from drivetrain._validation import as_float_array
 from drivetrain.exceptions import ParameterError
 from drivetrain.shifting.rules import TIE, bracketed_root
 
 __all__ = [
+    "PART_THROTTLE_RULES",
+    "PartThrottleInputs",
     "check_schedule",
     "downshift_from_upshift",
+    "economy_upshift_speeds",
     "full_throttle_upshift_speeds",
     "generate_schedule",
     "line_speed",
@@ -53,6 +62,9 @@ __all__ = [
 
 #: default part-load upshift speed: this factor × idle × the largest step
 _PART_LOAD_MARGIN = 1.1
+
+#: economy lines: the factor on the gear step that spaces successive pairs
+_STEP_MARGIN = 1.0
 
 #: margin (relative) by which a downshift line must stay left of its upshift line
 _HYSTERESIS_MIN = 1e-9
@@ -507,6 +519,174 @@ def part_throttle_upshift_speeds(full_throttle_engine_speeds, part_load_speed,
     return w * float(wheel_radius) / n[:-1, None]
 
 
+def economy_upshift_speeds(fuel_rate, wheel_power, lowest_speeds,
+                           full_throttle_speeds, throttle_points, lockup=None,
+                           samples=96, xtol=1e-9):
+    r"""
+    Upshift lines on the economy rule: where the next gear burns less fuel.
+
+    For the pair :math:`i \to i+1` at throttle :math:`\theta`: at vehicle
+    speed :math:`v` the lower gear delivers the wheel power
+    :math:`P(\theta, v)`; the upper gear, asked for the same power, burns
+    :math:`\dot m_{i+1}(v, P)` against the lower gear's :math:`\dot m_i(v,
+    P)` (a stated rule, the "economy lines" of the issue beside Fig. 4.85 of
+    [1]_; cf. [2]_ sec. 8.3). The upshift speed is the speed from which the
+    upper gear burns less: the first crossing on
+    :math:`[v_{low,i}, v_{ft,i}]` (searched on a grid of `samples` speeds,
+    refined by bisection; the first, not the last, so that the ripple of an
+    interpolated map beyond it does not move the line); :math:`v_{low,i}`
+    where the upper gear is cheaper already there, :math:`v_{ft,i}` (the
+    full-throttle upshift speed) where it is never cheaper below it or
+    cannot deliver the power. At :math:`\theta = 1`
+    the line is the full-throttle one. Each line is then made non-decreasing
+    in throttle (a running maximum), so it never lies right of the
+    full-throttle line. Each gear's converter counts as locked where the
+    speed is at or above its lock-up line at that throttle (`lockup`; the
+    unlock hysteresis is left out), else open.
+
+    Parameters
+    ----------
+    fuel_rate : callable
+        ``fuel_rate(gear, v, power, throttle, locked) -> kg/s``: the fuel mass
+        rate of 1-based `gear` delivering the wheel power `power` [W] at the
+        vehicle speeds `v` [m/s] (arrays), the converter locked where
+        `locked` (bool array); NaN or inf where the gear cannot.
+    wheel_power : callable
+        ``wheel_power(gear, v, throttle) -> W``: the wheel power of 1-based
+        `gear` at throttle `throttle` [-] and speeds `v`.
+    lowest_speeds : array_like
+        :math:`v_{low,i}`, the lowest upshift speed of each pair, shape (G-1,). [m/s]
+    full_throttle_speeds : array_like
+        :math:`v_{ft,i}`, shape (G-1,), each above its lowest speed. [m/s]
+    throttle_points : array_like
+        Breakpoints from 0 to 1, shape (K,). [-]
+    lockup : array_like, optional
+        Lock-up lines of the gears, shape (G, K), +inf where a gear never
+        locks; None: every gear locked (a rigid coupling). [m/s]
+    samples : int, default 96
+        Speeds of the search grid per pair and throttle. [-]
+    xtol : float, default 1e-9
+        Tolerance of the bisection relative to :math:`v_{ft,i}`. [-]
+
+    Returns
+    -------
+    upshift : ndarray, shape (G-1, K)
+        [m/s]
+
+    Examples
+    --------
+    A fuel rate that falls with the gear only above 10 m/s (same power):
+
+    >>> rate = lambda g, v, p, th, locked: np.where(v > 10.0, 2.0 - g, 1.0) + 0 * p
+    >>> power = lambda g, v, th: th * v
+    >>> economy_upshift_speeds(rate, power, [5.0], [20.0], [0.0, 0.5, 1.0]).round(6)
+    array([[10., 10., 20.]])
+    """
+    lo = as_float_array(lowest_speeds, "lowest_speeds")
+    hi = as_float_array(full_throttle_speeds, "full_throttle_speeds")
+    th = as_float_array(throttle_points, "throttle_points")
+    if lo.shape != hi.shape or np.any(hi <= lo):
+        raise ParameterError(
+            f"full_throttle_speeds {hi.tolist()} m/s must each lie above "
+            f"lowest_speeds {lo.tolist()} m/s (one per gear pair)",
+            "full_throttle_speeds", hi.tolist(), "above lowest_speeds")
+    lk = (np.full((lo.size + 1, th.size), -np.inf) if lockup is None
+          else np.atleast_2d(np.asarray(lockup, dtype=float)))
+
+    def locked(gear, v, theta):
+        line = lk[gear - 1]
+        if not np.all(np.isfinite(line)):
+            return np.full(np.shape(v), bool(np.all(line == -np.inf)))
+        return v >= line_speed(th, line, theta)
+
+    out = np.empty((lo.size, th.size))
+    frac = np.linspace(0.0, 1.0, int(samples))
+    for i in range(lo.size):
+        def gap(v, theta, i=i):
+            # upper minus lower gear's fuel rate for the lower gear's power;
+            # +inf where the upper gear cannot deliver it
+            p = wheel_power(i + 1, v, theta)
+            with np.errstate(invalid="ignore"):   # inf - inf: neither gear can
+                d = (np.asarray(fuel_rate(i + 2, v, p, theta, locked(i + 2, v, theta)),
+                                dtype=float)
+                     - np.asarray(fuel_rate(i + 1, v, p, theta,
+                                            locked(i + 1, v, theta)), dtype=float))
+            return np.where(np.isfinite(d), d, np.inf)
+
+        v = lo[i] + (hi[i] - lo[i]) * frac[None, :]
+        theta = th[:, None] * np.ones_like(v)
+        cheaper = gap(v, theta) < 0                           # (K, samples)
+        first = np.argmax(cheaper, axis=1)        # the first grid speed cheaper
+        never = ~cheaper.any(axis=1)
+        always = cheaper[:, 0]
+        a = v[0, np.maximum(first - 1, 0)]
+        b = v[0, first]
+        for _ in range(int(np.ceil(np.log2(max((hi[i] - lo[i]) / (xtol * hi[i]), 2.0))))):
+            mid = 0.5 * (a + b)
+            below = gap(mid, th) < 0
+            b = np.where(below, mid, b)
+            a = np.where(below, a, mid)
+        line = np.where(always, lo[i], np.where(never, hi[i], b))
+        line[th >= 1.0] = hi[i]
+        out[i] = np.maximum.accumulate(np.minimum(line, hi[i]))
+    return out
+
+
+class PartThrottleInputs(NamedTuple):
+    """What a part-throttle rule of :data:`PART_THROTTLE_RULES` gets.
+
+    ``full_throttle_engine_speeds`` (G-1,) and ``part_load_speed`` [rad/s],
+    ``overall_ratios`` (G,), ``wheel_radius`` [m], ``throttle_points`` (K,),
+    for the economy rule ``fuel_rate`` and ``wheel_power`` (callables of
+    :func:`economy_upshift_speeds`; None otherwise) and the schedule's
+    ``lockup`` lines (G, K) [m/s].
+    """
+
+    full_throttle_engine_speeds: np.ndarray
+    part_load_speed: float
+    overall_ratios: np.ndarray
+    wheel_radius: float
+    throttle_points: np.ndarray
+    fuel_rate: object = None
+    wheel_power: object = None
+    lockup: np.ndarray | None = None
+
+
+#: part-throttle upshift rules of :func:`generate_schedule`: name -> fn(inputs)
+PART_THROTTLE_RULES = Registry("part-throttle shift rule", "part_throttle_rule")
+
+
+@PART_THROTTLE_RULES.register(
+    "engine_speed", summary="upshift along an engine-speed line rising with throttle "
+    "from the part-load speed to the full-throttle upshift speed")
+def _engine_speed_rule(x: PartThrottleInputs):
+    return part_throttle_upshift_speeds(x.full_throttle_engine_speeds, x.part_load_speed,
+                                        x.overall_ratios, x.wheel_radius,
+                                        x.throttle_points)
+
+
+@PART_THROTTLE_RULES.register(
+    "economy", summary="upshift where the next gear burns less fuel for the same "
+    "wheel power (fuel map), from the part-load speed up to the full-throttle line")
+def _economy_rule(x: PartThrottleInputs):
+    if x.fuel_rate is None or x.wheel_power is None:
+        raise ParameterError("the economy part-throttle rule needs a fuel model "
+                             "(fuel_rate and wheel_power)", "part_throttle_rule",
+                             "economy", "give a fuel map")
+    n, r = x.overall_ratios, x.wheel_radius
+    v_ft = x.full_throttle_engine_speeds * r / n[:-1]
+    v_lo = x.part_load_speed * r / n[:-1]
+    up = economy_upshift_speeds(x.fuel_rate, x.wheel_power, v_lo, v_ft,
+                                x.throttle_points, x.lockup)
+    # no gear skipped: after an upshift the next one waits until the engine is
+    # back at the speed of the last (v_i >= v_(i-1) n_i / n_(i+1)), at most the
+    # full-throttle line
+    for i in range(1, up.shape[0]):
+        up[i] = np.minimum(np.maximum(up[i], up[i - 1] * n[i] / n[i + 1] * _STEP_MARGIN),
+                           v_ft[i])
+    return up
+
+
 def downshift_from_upshift(upshift, hysteresis=0.25):
     r"""
     Downshift lines from the upshift lines by a hysteresis fraction.
@@ -544,12 +724,15 @@ def generate_schedule(tractive_force, speed_limits, overall_ratios, wheel_radius
                       idle_speed, part_load_speed=None, hysteresis=0.25,
                       throttle_points=(0.0, 0.25, 0.5, 0.75, 1.0),
                       lockup_from_gear=None, lockup_engine_speed=None,
-                      lockup_hysteresis=0.1):
+                      lockup_hysteresis=0.1, part_throttle_rule="engine_speed",
+                      fuel_rate=None, wheel_power=None):
     r"""
     A complete schedule from the traction curves and the engine speed range.
 
-    Full throttle: :func:`full_throttle_upshift_speeds`; part throttle:
-    :func:`part_throttle_upshift_speeds`; downshift:
+    Full throttle: :func:`full_throttle_upshift_speeds`; part throttle: the
+    rule `part_throttle_rule` of :data:`PART_THROTTLE_RULES`
+    (:func:`part_throttle_upshift_speeds` or :func:`economy_upshift_speeds`);
+    downshift:
     :func:`downshift_from_upshift`; lock-up in gears from `lockup_from_gear`
     up where the engine speed in that gear reaches
     :math:`\omega_{lu}(\theta) = \omega_{lu} + \theta(\omega_{ft} -
@@ -581,6 +764,14 @@ def generate_schedule(tractive_force, speed_limits, overall_ratios, wheel_radius
         Lock-up engine speed at zero throttle; default 1.6 × idle. [rad/s]
     lockup_hysteresis : float, default 0.1
         Unlock fraction below the lock-up line. [-]
+    part_throttle_rule : str or callable, default 'engine_speed'
+        A name of :data:`PART_THROTTLE_RULES` or ``fn(PartThrottleInputs) ->
+        (G-1, K)`` upshift lines [m/s].
+    fuel_rate, wheel_power : callable, optional
+        For the 'economy' rule: ``fuel_rate(gear, v, power, throttle,
+        locked)`` [kg/s] and ``wheel_power(gear, v, throttle)`` [W]
+        (:func:`economy_upshift_speeds`; the converter locked by the lock-up
+        lines generated here).
 
     Returns
     -------
@@ -603,8 +794,6 @@ def generate_schedule(tractive_force, speed_limits, overall_ratios, wheel_radius
             f"the full-throttle upshift {i + 1}-{i + 2} at {w_ft[i] * 30 / np.pi:.0f} "
             f"rpm is not above the part-load upshift speed {w_p * 30 / np.pi:.0f} rpm",
             "part_load_speed", w_p, "below every full-throttle upshift speed")
-    up = part_throttle_upshift_speeds(w_ft, w_p, n, r, th)
-    dn = downshift_from_upshift(up, hysteresis)
     g = n.size
     lk = np.full((g, th.size), np.inf)
     ul = np.full((g, th.size), np.inf)
@@ -616,5 +805,9 @@ def generate_schedule(tractive_force, speed_limits, overall_ratios, wheel_radius
             w = w_l + th * max(top[min(gi, top.size - 1)] - w_l, 0.0) / 2.0
             lk[gi] = w * r / n[gi]
             ul[gi] = (1.0 - float(lockup_hysteresis)) * lk[gi]
+    rule = PART_THROTTLE_RULES.resolve(part_throttle_rule)
+    up = np.asarray(rule(PartThrottleInputs(w_ft, w_p, n, r, th, fuel_rate,
+                                            wheel_power, lk)), dtype=float)
+    dn = downshift_from_upshift(up, hysteresis)
     return {"throttle": th, "upshift": up, "downshift": dn, "lockup": lk,
             "unlock": ul, "full_throttle_engine_speeds": w_ft}

@@ -41,6 +41,11 @@ class ShiftScheduleResults:
         The checks passed.
     generated : bool
         Whether the lines were generated from the powertrain.
+    overall_ratios : tuple of float
+        The gears' overall ratios where a powertrain was given. [-]
+    part_throttle_rule : str or None
+        The part-throttle rule of generated lines ('engine_speed',
+        'economy'); None for a schedule read from a file.
     """
 
     schedule: ShiftSchedule
@@ -48,13 +53,15 @@ class ShiftScheduleResults:
     checks: tuple
     generated: bool = False
     overall_ratios: tuple = field(default=())
+    part_throttle_rule: str | None = None
 
     def to_dict(self) -> dict:
         """JSON-ready dict."""
         return {"schedule": self.schedule.to_dict(),
                 "automatic": None if self.automatic is None else self.automatic.to_dict(),
                 "checks": list(self.checks), "generated": self.generated,
-                "overall_ratios": list(self.overall_ratios)}
+                "overall_ratios": list(self.overall_ratios),
+                "part_throttle_rule": self.part_throttle_rule}
 
 
 @dataclass(frozen=True)
@@ -72,7 +79,9 @@ class ShiftScheduleStudy:
     vehicle : Vehicle, optional
         Wheel radius and driveline efficiency (with `powertrain`).
     generate_options : dict
-        Keyword arguments of :meth:`ShiftSchedule.generate`.
+        Keyword arguments of :meth:`ShiftSchedule.generate`; with
+        ``part_throttle_rule='economy'`` and no ``fuel`` the library's default
+        fuel map (:func:`drivetrain.library.fuel_map`, scaled to the engine).
     """
 
     schedule: ShiftSchedule | None = None
@@ -86,12 +95,18 @@ class ShiftScheduleStudy:
         pt = self.powertrain
         if self.automatic is not None and pt is not None:
             pt = pt.with_gearbox(self.automatic)
-        schedule, generated = self.schedule, False
+        schedule, generated, rule = self.schedule, False, None
         if schedule is None:
             if pt is None or self.vehicle is None:
                 raise ParameterError("generating a schedule needs a powertrain and a "
                                      "vehicle", "schedule", None)
-            schedule = ShiftSchedule.generate(pt, self.vehicle, **self.generate_options)
+            opts = dict(self.generate_options)
+            rule = opts.setdefault("part_throttle_rule", "engine_speed")
+            if rule == "economy" and opts.get("fuel") is None:
+                from drivetrain import library
+
+                opts["fuel"] = library.fuel_map()
+            schedule = ShiftSchedule.generate(pt, self.vehicle, **opts)
             generated = True
         checks = list(LINE_CHECKS)
         ratios = ()
@@ -108,4 +123,4 @@ class ShiftScheduleStudy:
             if self.automatic.gears:
                 checks.append("every shift element is one of the train's")
         return ShiftScheduleResults(schedule, self.automatic, tuple(checks), generated,
-                                    ratios)
+                                    ratios, rule)
