@@ -88,3 +88,20 @@ def test_narrowed_brackets_hold_the_first_root():
     assert np.all((a <= roots) & (roots <= b))
     assert np.all(fa >= 0) and np.all(fb <= 0)
     np.testing.assert_allclose(b - a, (hi - lo) / 8)
+
+
+def test_slopes_along_the_speed_ratio_curve_match_differences(setup):
+    ch, eng = setup
+    m = tc.EngineMatch(ch, eng.torque)
+    nu, h = np.linspace(0.05, 0.8, 9), 1e-6
+    at = [m.at_speed_ratio(x, 1.0, eng.idle_speed, eng.max_speed, 1e-12)
+          for x in (nu - h, nu, nu + h)]
+    dw, dt = m.speed_ratio_slopes(at[1].speed_ratio, at[1].pump_speed, 1.0,
+                                  eng.idle_speed, eng.max_speed)
+    np.testing.assert_allclose(dw, (at[2].pump_speed - at[0].pump_speed) / (2 * h),
+                               rtol=1e-4)
+    np.testing.assert_allclose(dt, (at[2].turbine_torque - at[0].turbine_torque)
+                               / (2 * h), rtol=1e-4)
+    # no match: NaN slopes
+    held = m.speed_ratio_slopes([0.3], [np.nan], 1.0, eng.idle_speed, eng.max_speed)
+    assert np.isnan(held[0]).all() and np.isnan(held[1]).all()

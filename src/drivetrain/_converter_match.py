@@ -494,3 +494,45 @@ class EngineMatch:
             w_p[ok] = newton_bracketed(fdf, a, b, fa, x0, speed_tolerance,
                                        (theta[ok], c[ok]))
         return self._point(shape, w_p, None, theta, var, ok, stall, over, nu=nu)
+
+    def speed_ratio_slopes(self, speed_ratio, pump_speed, throttle, idle_speed,
+                           max_speed, variant=None):
+        r"""Slopes along a fixed-throttle curve of :meth:`at_speed_ratio` points.
+
+        With :math:`T_e(\omega, \theta) = c(\nu)\,\omega^2` held along the
+        curve, :math:`d\omega/d\nu = c'(\nu)\,\omega^2/(\partial T_e/\partial
+        \omega - 2c\,\omega)`, and the turbine torque :math:`T_T = k_T c\,
+        \omega^2` has :math:`dT_T/d\nu = k_T' c\,\omega^2 + k_T(c'\omega^2 +
+        2c\,\omega\,d\omega/d\nu)`.
+
+        Parameters
+        ----------
+        speed_ratio, pump_speed : array_like
+            ``speed_ratio`` [-] and ``pump_speed`` [rad/s] of points of
+            :meth:`at_speed_ratio` (NaN: no match).
+        throttle, idle_speed, max_speed, variant
+            As for :meth:`at_speed_ratio`.
+
+        Returns
+        -------
+        pump_speed_slope, turbine_torque_slope : ndarray
+            :math:`d\omega_P/d\nu` [rad/s] and :math:`dT_T/d\nu` [N·m] (NaN
+            where the point has no match).
+        """
+        shape, var, (nu_f, w_f, theta, idle, top) = self._inputs(
+            (speed_ratio, pump_speed, throttle, idle_speed, max_speed), variant)
+        ok = np.isfinite(w_f)
+        dw = np.full(w_f.shape, np.nan)
+        dt = np.full(w_f.shape, np.nan)
+        if np.any(ok):
+            row = var[ok] * self.n_pieces
+            x, wo = nu_f[ok], w_f[ok]
+            c, dc = self.c_table(x, row, slope=True)
+            k, dk = self.kt_table(x, row, slope=True)
+            _, dt_e = self._engine(idle, top)(wo, theta[ok])
+            with np.errstate(divide="ignore", invalid="ignore"):
+                slope = dc * wo * wo / (dt_e - 2.0 * c * wo)
+            dw[ok] = slope
+            dt[ok] = dk * c * wo * wo + k * (dc * wo * wo + 2.0 * c * wo * slope)
+        return dw.reshape(shape), dt.reshape(shape)
+

@@ -24,12 +24,12 @@ design). The adhesion limit caps the acceleration at
 :math:`(F_{T,\max} - F_R)/m` as in the manual's launch; the interval is split
 where the converter's force meets it, found on the full-throttle curve
 parametrized by the speed ratio (fixed-ν matchings on grids refined to
-1/16384 of :math:`[0, \nu_L]`, then a secant). The launch ends at the
+1/128 of :math:`[0, \nu_L]`, then the root of the cubic Hermite interpolant
+with the slopes along the curve). The launch ends at the
 lock-up speed :math:`v_L = \nu_L\omega_{P,L} r_w/n_1`, where
 :math:`\omega_{P,L}` is the converged matching at the lock-up speed ratio
 :math:`\nu_L`. A launch is a few vectorized matching calls whatever the
-number of designs (two without an adhesion kink; one design with a kink,
-three).
+number of designs (two for one design).
 
 Quasi-static assumption
 -----------------------
@@ -212,16 +212,30 @@ def converter_launch(characteristic, overall_ratios, torque_curve, idle_speed,
 
     def along(nu, rows=None):
         """Vehicle speed and converter force minus the adhesion limit on the
-        full-throttle curve at speed ratios `nu` (N, K); NaN: no match."""
+        full-throttle curve at speed ratios `nu` (N, K), and the matching
+        points; NaN: no match."""
         g, sub = (gear, car) if rows is None else (gear.rows(rows), _rows(car, rows))
         m = match.at_ratio(nu, rows)
         v = m.turbine_speed / g.ws
-        return v, g.kf * m.turbine_torque - _grip(sub, np.nan_to_num(v), g)
+        return v, g.kf * m.turbine_torque - _grip(sub, np.nan_to_num(v), g), m
+
+    def slopes(m, ends, rows):
+        """d v/d ν and d h/d ν at the entries `ends` of the points `m`."""
+        g, sub = gear.rows(rows), _rows(car, rows)
+        nu, w = m.speed_ratio[ends], m.pump_speed[ends]
+        dw, dt = match.slopes(nu, w, rows)
+        dv = (w + nu * dw) / g.ws
+        v = nu * w / g.ws
+        e = 1e-6 * np.maximum(v, 1.0)
+        d_grip = (_grip(sub, v + e, g) - _grip(sub, v - e, g)) / (2.0 * e)
+        return dv, g.kf * dt - d_grip * dv
 
     # stall (ν = 0), lock-up (ν_L) and the grid of the adhesion kink in one call
     k_kink, rounds = _kink_grid(nd)
-    nu_grid = nu_l * np.linspace(0.0, 1.0, k_kink + 1)
-    v_grid, h_grid = along(np.broadcast_to(nu_grid, (nd, nu_grid.size)))
+    knots = ch.speed_ratio[(ch.speed_ratio > 0) & (ch.speed_ratio < nu_l)]
+    # the table's knots are grid points: each interval lies on one cubic piece
+    nu_grid = np.union1d(nu_l * np.linspace(0.0, 1.0, k_kink + 1), knots)
+    v_grid, h_grid, m_grid = along(np.broadcast_to(nu_grid, (nd, nu_grid.size)))
     v_lock = v_grid[:, -1:]
     ok = np.isfinite(v_grid[:, :1]) & np.isfinite(v_lock)
     v_lock = np.where(ok, v_lock, 0.0)
@@ -231,8 +245,10 @@ def converter_launch(characteristic, overall_ratios, torque_curve, idle_speed,
     v_k = v_lock.copy()
     if np.any(kink):
         ki = np.flatnonzero(kink[:, 0])
-        v_k[ki] = _kink_speed(along, ki, np.broadcast_to(nu_grid, (ki.size, nu_grid.size)),
-                              v_grid[ki], h_grid[ki], k_kink, rounds)
+        v_k[ki] = _kink_speed(along, slopes, ki,
+                              np.broadcast_to(nu_grid, (ki.size, nu_grid.size)),
+                              v_grid[ki], h_grid[ki],
+                              tc.MatchPoint(*(x[ki] for x in m_grid)), k_kink, rounds)
 
     def net(v):
         f = np.minimum(gear.kf * match.turbine_torque(gear.ws * v), _grip(car, v, gear))
@@ -258,11 +274,15 @@ def converter_launch(characteristic, overall_ratios, torque_curve, idle_speed,
     return LaunchResult(t[:, 0], x[:, 0], v_lock[:, 0], ~blocked[:, 0])
 
 
-#: the adhesion kink is bracketed on the speed-ratio axis to 1/16384 of
-#: [0, ν_L] before the last secant: rounds of ``k`` intervals, k from 128 (one
-#: design: two rounds) down to 8 (large batches: five rounds, the work per
-#: round bounded by :data:`_KINK_POINTS`)
-_KINK_RESOLUTION = 16384
+#: the adhesion kink is bracketed on the speed-ratio axis to 1/128 of
+#: [0, ν_L], the characteristic's knots among the grid points (rounds of
+#: ``k`` intervals: one design one round of 128, large batches rounds of 8
+#: so that the work per round stays near :data:`_KINK_POINTS`), then solved
+#: on the cubic Hermite interpolant of the last bracket (values and slopes
+#: along the curve): its error, of the fourth order in the bracket (second
+#: across a knot of the engine curve), enters the launch time squared, being
+#: the distance from the split to the kink
+_KINK_RESOLUTION = 128
 _KINK_POINTS = 4096
 
 
@@ -272,27 +292,46 @@ def _kink_grid(n_designs):
     return k, int(np.ceil(np.log(_KINK_RESOLUTION) / np.log(k) - 1e-9))
 
 
-def _kink_speed(along, rows, nu, v, h, k, rounds):
+def _hermite(t, y_a, y_b, d_a, d_b):
+    """Cubic Hermite on [0, 1] (slopes per unit t) and its t-slope."""
+    t2 = t * t
+    h00, h10, h01, h11 = (2 * t - 3) * t2 + 1, (t - 2) * t2 + t, (3 - 2 * t) * t2, \
+        (t - 1) * t2
+    dh00, dh10, dh11 = 6 * t2 - 6 * t, 3 * t2 - 4 * t + 1, 3 * t2 - 2 * t
+    return (h00 * y_a + h10 * d_a + h01 * y_b + h11 * d_b,
+            dh00 * (y_a - y_b) + dh10 * d_a + dh11 * d_b)
+
+
+def _kink_speed(along, slopes, rows, nu, v, h, m, k, rounds):
     """Vehicle speed where the converter force meets the adhesion limit.
 
     On the full-throttle curve (parametrized by the speed ratio, each point
     one fixed-ν matching) the first sign change of `h` on the grid `nu` is
     bracketed, the bracket refined on grids of `k` intervals until `rounds`
-    grids are done, and the root taken by a secant on the last bracket
-    (linear in ν and in v)."""
+    grids are done, and the root taken on the cubic Hermite interpolants of
+    `h` and `v` over the last bracket (Newton steps from the secant point)."""
     idx = np.arange(rows.size)
     for r in range(rounds):
         same = (h > 0) == (h[:, :1] > 0)
         j = np.maximum(np.argmin(same, axis=1), 1)   # the first change of sign
         a, b = nu[idx, j - 1], nu[idx, j]
-        h_a, h_b, v_a, v_b = h[idx, j - 1], h[idx, j], v[idx, j - 1], v[idx, j]
+        ends = (idx[:, None], np.stack([j - 1, j], axis=1))
         if r == rounds - 1:
+            (v_a, v_b), (h_a, h_b) = v[ends].T, h[ends].T
+            dv, dh = slopes(m, ends, rows)
+            span = b - a
+            dv_a, dv_b, dh_a, dh_b = (span * x for x in (*dv.T, *dh.T))
             with np.errstate(divide="ignore", invalid="ignore"):
                 t = np.clip(np.nan_to_num(h_a / (h_a - h_b), nan=0.5), 0.0, 1.0)
-            return (v_a + t * (v_b - v_a))[:, None]
+                for _ in range(4):   # quadratic from the secant point
+                    f, df = _hermite(t, h_a, h_b, dh_a, dh_b)
+                    step = np.where(df != 0, f / df, 0.0)
+                    t = np.clip(t - np.nan_to_num(step), 0.0, 1.0)
+            return _hermite(t, v_a, v_b, dv_a, dv_b)[0][:, None]
         nu = a[:, None] + (b - a)[:, None] * np.linspace(0.0, 1.0, k + 1)
-        v, h = along(nu, rows)
-        v[:, 0], v[:, -1], h[:, 0], h[:, -1] = v_a, v_b, h_a, h_b
+        v_e, h_e = v[ends], h[ends]
+        v, h, m = along(nu, rows)
+        v[:, 0], v[:, -1], h[:, 0], h[:, -1] = v_e[:, 0], v_e[:, 1], h_e[:, 0], h_e[:, 1]
     raise AssertionError("unreachable")
 
 
@@ -333,6 +372,12 @@ class _DesignMatch:
         var, lo, hi, s = self._rows(rows)
         m = self.matcher.at_speed_ratio(nu, 1.0, lo, hi, 1e-10, var)
         return m._replace(pump_torque=s * m.pump_torque, turbine_torque=s * m.turbine_torque)
+
+    def slopes(self, nu, pump_speed, rows):
+        """dω_P/dν and the scaled dT_T/dν along the curve at (ν, ω_P) (k, 2)."""
+        var, lo, hi, s = self._rows(rows)
+        dw, dt = self.matcher.speed_ratio_slopes(nu, pump_speed, 1.0, lo, hi, var)
+        return dw, s * dt
 
     def turbine_torque(self, w_t, rows=None):
         """Turbine torque k_T T_P at turbine speeds `w_t` (N, M) (NaN: no match)."""
