@@ -105,3 +105,24 @@ def test_slopes_along_the_speed_ratio_curve_match_differences(setup):
     # no match: NaN slopes
     held = m.speed_ratio_slopes([0.3], [np.nan], 1.0, eng.idle_speed, eng.max_speed)
     assert np.isnan(held[0]).all() and np.isnan(held[1]).all()
+
+
+@pytest.mark.skipif(cm._kernels() is None, reason="numba not installed")
+@pytest.mark.parametrize("model", ["linear", "progressive"])
+def test_compiled_solves_agree_with_numpy(setup, model):
+    ch, eng = setup
+    m = tc.EngineMatch(ch, eng.torque, model)
+    side = cm.EngineSide(eng.torque, m.law, m.progression_speed, 300.0)
+    assert cm._fixed_ratio_kernel(side, 1, True) is not None   # the kernel applies
+    assert cm._fixed_ratio_kernel(side, 1, None) is None       # small: numpy
+    rng = np.random.default_rng(11)
+    nu = rng.uniform(0.0, 0.9, 300)
+    theta = rng.uniform(0.2, 1.0, 300)
+    w_t = rng.uniform(0.0, 500.0, 300)
+    for solve, x in ((m.at_speed_ratio, nu), (m, w_t)):
+        ref = solve(x, theta, eng.idle_speed, eng.max_speed, compiled=False)
+        got = solve(x, theta, eng.idle_speed, eng.max_speed, compiled=True)
+        np.testing.assert_array_equal(got.status, ref.status)
+        ok = ref.feasible
+        assert ok.sum() > 100
+        assert np.max(np.abs(got.pump_speed[ok] - ref.pump_speed[ok])) <= 1e-9

@@ -1,5 +1,11 @@
-"""numba kernel of the engine–converter matching (imported only by
+"""numba kernels of the engine–converter matching (imported only by
 :mod:`drivetrain._converter_match`, lazily; this module needs numba).
+
+:func:`fixed_ratio_roots` is the fixed-speed-ratio solve of
+:meth:`~drivetrain._converter_match.EngineMatch.at_speed_ratio` (the
+safeguarded Newton iteration of :func:`drivetrain._roots.newton_bracketed`
+on :math:`T_e(\omega) - c\,\omega^2`); :func:`match_roots` the turbine-speed
+solve:
 
 One loop over the points with brackets: the bisection over the table's knots
 to the root's cubic piece, then the safeguarded Newton iteration on it, step
@@ -97,6 +103,55 @@ def match_roots(w_t, theta, var, lo, hi, f_lo, f_hi, grid, c_knots, c_coef, nu_m
             t_e, dt_e = _engine(x, th, law, w_p, ex, ec)
             f = t_e - cc * x * x
             df = ((dc * nu - 2.0 * cc) * x) + dt_e
+            if (f > 0) == pos:
+                a = x
+            else:
+                b = x
+            if f == 0:
+                root = x
+                break
+            step = f / df
+            newton = x - step
+            if abs(step) <= tol:
+                root = min(max(newton, min(a, b)), max(a, b))
+                break
+            if (newton - a) * (newton - b) < 0 and abs(2.0 * f) <= abs(dx_old * df):
+                x_new = newton
+            else:
+                x_new = 0.5 * (a + b)
+            dx = x_new - x
+            root = x_new
+            if abs(dx) <= tol or abs(b - a) <= tol:
+                break
+            x, dx_old = x_new, dx
+        out[i] = root
+
+
+@numba.njit(cache=True, error_model="numpy")
+def fixed_ratio_roots(c, theta, lo, hi, f_lo, tol, law, w_p, ex, ec, out):
+    """out[i] = the pump speed where T_e(w, theta[i]) = c[i] w**2 on [lo[i], hi[i]]
+    (the safeguarded Newton of :func:`drivetrain._roots.newton_bracketed` on
+    the fixed-speed-ratio balance of
+    :meth:`drivetrain._converter_match.EngineMatch.at_speed_ratio`)."""
+    for i in range(c.size):
+        a, b, fa = lo[i], hi[i], f_lo[i]
+        if fa == 0:
+            out[i] = a
+            continue
+        ci, th = c[i], theta[i]
+        t_a = _engine(a, th, law, w_p, ex, ec)[0] - ci * a * a
+        t_b = _engine(b, th, law, w_p, ex, ec)[0] - ci * b * b
+        x = (a * t_b - b * t_a) / (t_b - t_a)
+        if not math.isfinite(x):
+            x = 0.5 * (a + b)
+        x = min(max(x, min(a, b)), max(a, b))
+        pos = fa > 0
+        dx_old = abs(b - a)
+        root = x
+        for _ in range(100):
+            t_e, dt_e = _engine(x, th, law, w_p, ex, ec)
+            f = t_e - ci * x * x
+            df = dt_e - 2.0 * ci * x
             if (f > 0) == pos:
                 a = x
             else:

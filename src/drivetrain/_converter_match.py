@@ -70,7 +70,7 @@ def narrow_brackets(f, lo, hi, f_lo, f_hi, points=NARROW_POINTS):
 
 
 def match_root(grid, nu_max, c_knots, c_coef, engine, w_t, theta, var, lo, hi, f_lo,
-               f_hi, tol):
+               f_hi, tol, compiled=None):
     r"""Pump speeds of the torque balance on brackets with a sign change (1-D).
 
     First the table interval of the root: a bisection over the table's knots
@@ -78,10 +78,12 @@ def match_root(grid, nu_max, c_knots, c_coef, engine, w_t, theta, var, lo, hi, f
     narrows the bracket to one cubic piece of :math:`c(\nu)`; then
     safeguarded Newton steps on that piece, where the balance is smooth.
     Large batches run the same steps in the compiled kernel of
-    :mod:`drivetrain._converter_kernels` where numba is installed.
+    :mod:`drivetrain._converter_kernels` where numba is installed (`compiled`:
+    None by the batch size, :data:`FAST_MIN_POINTS`; True whenever it
+    applies; False never).
     """
     fast = _fast_roots(grid, nu_max, c_knots, c_coef, engine, w_t, theta, var, lo, hi,
-                       f_lo, f_hi, tol)
+                       f_lo, f_hi, tol, compiled)
     if fast is not None:
         return fast
     n = grid.size
@@ -244,10 +246,19 @@ def _kernels():
     return _KERNELS["module"]
 
 
+def _fixed_ratio_kernel(engine, points, compiled):
+    """The kernel module for a fixed-speed-ratio solve of `points` points, or None."""
+    small = points < FAST_MIN_POINTS if compiled is None else not compiled
+    if small or engine.pieces is None or engine.law_id is None:
+        return None
+    return _kernels()
+
+
 def _fast_roots(grid, nu_max, c_knots, c_coef, engine, w_t, theta, var, lo, hi, f_lo,
-                f_hi, tol):
+                f_hi, tol, compiled=None):
     """:func:`match_root` by the compiled kernel, or None where it does not apply."""
-    if w_t.size < FAST_MIN_POINTS or engine.pieces is None or engine.law_id is None:
+    small = w_t.size < FAST_MIN_POINTS if compiled is None else not compiled
+    if small or engine.pieces is None or engine.law_id is None:
         return None
     k = _kernels()
     if k is None:
@@ -393,7 +404,7 @@ class EngineMatch:
         return MatchPoint(*(v.reshape(shape) for v in out))
 
     def __call__(self, turbine_speed, throttle, idle_speed, max_speed,
-                 speed_tolerance=1e-9, variant=None):
+                 speed_tolerance=1e-9, variant=None, compiled=None):
         r"""Operating points at turbine speeds (the pump speed in
         :math:`[\max(\omega_{idle}, \omega_T/\nu_{max}), \omega_{max}]`).
 
@@ -410,6 +421,11 @@ class EngineMatch:
         variant : array_like of int, optional
             Row of the characteristic's (flattened) batch for each point,
             instead of broadcasting the batch axes. [-]
+        compiled : bool or None, default None
+            The compiled kernel (numba, where installed and the full-load
+            curve is a :class:`~drivetrain.engine.PiecewiseCubic`): None from
+            :data:`FAST_MIN_POINTS` points on, True for any size (a caller
+            that runs compiled code anyway, as the batch engine), False never.
 
         Returns
         -------
@@ -437,7 +453,7 @@ class EngineMatch:
         stall = (f_lo < 0) & ~over
         over |= f_hi > 0
         ok = ~stall & ~over
-        if ok.sum() <= NARROW_MAX_POINTS:
+        if ok.sum() <= NARROW_MAX_POINTS and not compiled:
             def grid_balance(w, rows):
                 nu = np.minimum(w_t[rows, None] / w, nu_max)
                 c = self.c_table(nu, var[rows, None] * n_pieces)
@@ -448,11 +464,11 @@ class EngineMatch:
         if np.any(ok):
             w_p[ok] = match_root(grid, nu_max, self.c_knots, self.c_coef, engine, w_t[ok],
                                  theta[ok], var[ok], lo[ok], hi[ok], f_lo[ok], f_hi[ok],
-                                 speed_tolerance)
+                                 speed_tolerance, compiled)
         return self._point(shape, w_p, w_t, theta, var, ok, stall, over)
 
     def at_speed_ratio(self, speed_ratio, throttle, idle_speed, max_speed,
-                       speed_tolerance=1e-9, variant=None):
+                       speed_tolerance=1e-9, variant=None, compiled=None):
         r"""Operating points at fixed speed ratios: the engine curve against
         one absorption parabola, :math:`T_e(\omega, \theta) = c(\nu)\,\omega^2`
         for :math:`\omega` in :math:`[\omega_{idle}, \omega_{max}]`.
@@ -460,6 +476,10 @@ class EngineMatch:
         Parameters are those of ``__call__`` with `speed_ratio` ν in
         [0, min(1, ν_max)] [-] in place of the turbine speed; the turbine
         speed returned is :math:`\nu\,\omega_P`. ν = 0 is the stall point.
+        The root is the safeguarded Newton iteration of
+        :func:`drivetrain._roots.newton_bracketed` (numpy) or the same steps
+        compiled (:func:`drivetrain._converter_kernels.fixed_ratio_roots`, by
+        `compiled` as for ``__call__``).
         """
         shape, var, (nu, theta, idle, top) = self._inputs(
             (speed_ratio, throttle, idle_speed, max_speed), variant)
@@ -477,7 +497,16 @@ class EngineMatch:
         over = (f_hi > 0) & ~stall
         ok = ~stall & ~over
         w_p = np.full(lo.shape, np.nan)
-        if np.any(ok):
+        fast = _fixed_ratio_kernel(engine, int(ok.sum()), compiled) if ok.any() else None
+        if fast is not None:
+            out = np.empty(int(ok.sum()))
+            f = np.ascontiguousarray
+            fast.fixed_ratio_roots(f(c[ok]), f(theta[ok]), f(lo[ok]), f(hi[ok]),
+                                   f(f_lo[ok]), float(speed_tolerance),
+                                   int(engine.law_id), float(engine.w_p),
+                                   engine.pieces.breaks, engine.pieces.coefficients, out)
+            w_p[ok] = out
+        elif np.any(ok):
             if ok.sum() <= NARROW_MAX_POINTS:
                 lo, hi, f_lo, f_hi = narrow_brackets(
                     lambda w, rows: engine.torque(w, theta[rows, None])

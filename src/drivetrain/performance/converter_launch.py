@@ -370,7 +370,7 @@ class _DesignMatch:
         (1e-10 rad/s), torques with the engine's scale; NaN where the engine
         cannot be matched in [idle, max]."""
         var, lo, hi, s = self._rows(rows)
-        m = self.matcher.at_speed_ratio(nu, 1.0, lo, hi, 1e-10, var)
+        m = self.matcher.at_speed_ratio(nu, 1.0, lo, hi, 1e-10, var, compiled=True)
         return m._replace(pump_torque=s * m.pump_torque, turbine_torque=s * m.turbine_torque)
 
     def slopes(self, nu, pump_speed, rows):
@@ -382,4 +382,6 @@ class _DesignMatch:
     def turbine_torque(self, w_t, rows=None):
         """Turbine torque k_T T_P at turbine speeds `w_t` (N, M) (NaN: no match)."""
         var, lo, hi, s = self._rows(rows)
-        return s * self.matcher(w_t, 1.0, lo, hi, 1e-10, var).turbine_torque
+        # the batch engine runs compiled code anyway: the kernel at any size
+        return s * self.matcher(w_t, 1.0, lo, hi, 1e-10, var,
+                                compiled=True).turbine_torque
