@@ -1,4 +1,4 @@
-"""numba kernels of the engine–converter matching (imported only by
+r"""numba kernels of the engine–converter matching (imported only by
 :mod:`drivetrain._converter_match`, lazily; this module needs numba).
 
 :func:`fixed_ratio_roots` is the fixed-speed-ratio solve of
