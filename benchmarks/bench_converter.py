@@ -27,10 +27,23 @@ Every figure is the median of the stated repeats after a warm-up. Run:
 
 from __future__ import annotations
 
+import statistics
+import time
 from importlib.resources import files
 
 import _bench
 import numpy as np
+
+
+def _cpu_ms(fn, repeat=31):
+    """Median CPU time of `fn()` in this process [ms] (beside the wall-clock
+    median: on a shared machine it shows what waiting for a core adds)."""
+    times = []
+    for _ in range(repeat):
+        t0 = time.process_time()
+        fn()
+        times.append(time.process_time() - t0)
+    return statistics.median(times) * 1e3
 
 
 def main():
@@ -71,7 +84,7 @@ def main():
     r = one_run()
     s.add("one full-throttle automatic run", t.median * 1e3, "ms", "<= 5 ms",
           t.median <= 0.005, f"{t.ms()}; batch path, 1 design: 0-100 km/h "
-          f"{float(r.time_0_100[0]):.3f} s")
+          f"{float(r.time_0_100[0]):.3f} s; CPU time {_cpu_ms(one_run):.2f} ms")
 
     ref = PerformanceStudy(car.vehicle, pt, car.road)
     t = _bench.measure(lambda: PerformanceStudy(car.vehicle, pt, car.road).run(),
