@@ -281,9 +281,15 @@ def economy_fuel_model(powertrain, vehicle, fuel):
     -------
     fuel_rate, wheel_power : callable
     """
+    from drivetrain.components.engine import Engine
     from drivetrain.cycles.automatic import turbine_match
 
     src = powertrain.source
+    if not isinstance(src, Engine):
+        raise ParameterError(
+            f"the economy part-throttle rule needs an engine with a fuel map, got "
+            f"{type(src).__name__}", "part_throttle_rule", "economy",
+            "an Engine source")
     n = np.asarray(powertrain.overall_ratios, dtype=float)
     r = float(vehicle.wheel_radius)
     eta = powertrain.efficiencies(vehicle.driveline_efficiency)
