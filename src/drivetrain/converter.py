@@ -49,7 +49,11 @@ torque balance (:func:`drivetrain._roots.newton_bracketed`), the
 characteristic evaluated in power form
 (:func:`drivetrain.monotone.monotone_coefficients`; helpers in
 :mod:`drivetrain._converter_match`, with an optional numba kernel for large
-batches).
+batches). It is :class:`EngineMatch` prepared and called once; the prepared
+matcher also solves at fixed speed ratios (:meth:`EngineMatch.at_speed_ratio`,
+the stall and lock-up points) and takes the engine's speed limits per point,
+so the batch engine's converter launch
+(:mod:`drivetrain.performance.converter_launch`) runs on the same definition.
 It is the quasi-static step of a simulation in which the turbine speed is
 the state; :func:`drivetrain.dynamics.converter.quasi_static_speed_ratio` is
 the other quasi-static step,
@@ -71,12 +75,12 @@ from typing import NamedTuple
 
 import numpy as np
 
-from drivetrain._converter_match import EngineSide, PieceTable, match_root
+from drivetrain._converter_match import EngineMatch, MatchPoint
 from drivetrain._roots import illinois
 from drivetrain._validation import as_float_array, scalar_or_array
 from drivetrain.exceptions import ParameterError
 from drivetrain.monotone import monotone_interpolate, monotone_slopes
-from drivetrain.throttle import DEFAULT_PROGRESSION_SPEED, PART_THROTTLE_MODELS
+from drivetrain.throttle import DEFAULT_PROGRESSION_SPEED
 from drivetrain.units import g
 
 __all__ = [
@@ -84,6 +88,7 @@ __all__ = [
     "MATCH_STATUS",
     "Characteristic",
     "CreepPoint",
+    "EngineMatch",
     "MatchPoint",
     "OperatingPoint",
     "absorption_at",
@@ -818,31 +823,6 @@ def lockup_engaged(speed_ratio, vehicle_speed, gear, lockup_speed_ratio=None,
 # ---------------------------------------------------------------------------
 # engine-converter matching
 # ---------------------------------------------------------------------------
-class MatchPoint(NamedTuple):
-    """Engine–converter operating point (arrays of the broadcast shape).
-
-    Attributes: ``pump_speed`` (engine speed) [rad/s], ``turbine_speed``
-    [rad/s], ``speed_ratio`` [-], ``torque_ratio`` [-], ``pump_torque`` (=
-    engine torque) [N·m], ``turbine_torque`` [N·m], ``efficiency`` [-],
-    ``status`` (int, index into :data:`MATCH_STATUS`; 0 = found; other rows
-    hold NaN).
-    """
-
-    pump_speed: np.ndarray
-    turbine_speed: np.ndarray
-    speed_ratio: np.ndarray
-    torque_ratio: np.ndarray
-    pump_torque: np.ndarray
-    turbine_torque: np.ndarray
-    efficiency: np.ndarray
-    status: np.ndarray
-
-    @property
-    def feasible(self) -> np.ndarray:
-        """Rows with an operating point."""
-        return np.asarray(self.status) == 0
-
-
 def match_engine(characteristic, turbine_speed, throttle, full_throttle_torque,
                  idle_speed, max_speed, part_throttle_model="linear",
                  progression_speed=DEFAULT_PROGRESSION_SPEED, speed_tolerance=1e-9):
@@ -868,10 +848,11 @@ def match_engine(characteristic, turbine_speed, throttle, full_throttle_torque,
         Throttle position :math:`\theta` in [0, 1]. [-]
     full_throttle_torque : callable
         ``T(speed) -> torque`` full-load curve, speeds [rad/s], N·m.
-    idle_speed : float
-        Lowest engine speed. [rad/s]
-    max_speed : float
-        Highest engine speed. [rad/s]
+    idle_speed : array_like
+        Lowest engine speed, broadcasting with the points (one per design
+        allowed). [rad/s]
+    max_speed : array_like
+        Highest engine speed, broadcasting likewise. [rad/s]
     part_throttle_model : {'linear', 'progressive'}, default 'linear'
         Part-load law of :mod:`drivetrain.throttle` ('linear': θ × full load).
     progression_speed : float, default 230
@@ -893,58 +874,9 @@ def match_engine(characteristic, turbine_speed, throttle, full_throttle_torque,
     >>> round(float(m.pump_speed), 9), float(m.turbine_torque)
     (100.0, 200.0)
     """
-    ch = characteristic
-    law = PART_THROTTLE_MODELS.get(part_throttle_model)
-    w_t = np.asarray(turbine_speed, dtype=float)
-    theta = np.asarray(throttle, dtype=float)
-    if np.any(w_t < 0) or np.any((theta < 0) | (theta > 1)):
-        raise ParameterError("turbine_speed must be >= 0 and throttle in [0, 1]",
-                             "throttle", throttle, "must be in [0, 1]")
-    shape = np.broadcast_shapes(w_t.shape, theta.shape, ch.batch_shape)
-    nu_max = min(ch.max_speed_ratio, 1.0)
-    grid = ch.speed_ratio
-    n_pieces = grid.size - 1
-    # flat copies of the broadcast inputs; `var` indexes the variant's table row
-    variants = np.arange(int(np.prod(ch.batch_shape, dtype=int))).reshape(ch.batch_shape)
-    w_t = np.broadcast_to(w_t, shape).ravel()
-    theta = np.broadcast_to(theta, shape).ravel()
-    var = np.broadcast_to(variants, shape).ravel()
-    kt_coef = PieceTable.coefficients_of(grid, ch.torque_ratio, ch.torque_ratio_slopes)
-    c_coef = PieceTable.coefficients_of(grid, ch.absorption, ch.absorption_slopes)
-    c_knots = ch.absorption.reshape(-1)
-    engine = EngineSide(full_throttle_torque, law, progression_speed,
-                         0.5 * (float(idle_speed) + float(max_speed)))
-
-    def balance(w, w_t, theta, var):
-        # f = T_e(ω, θ) - c(ν) ω², ν = ω_T/ω, at the bracket ends
-        nu = np.minimum(w_t / w, nu_max)
-        c = PieceTable(grid, c_coef)(nu, var * n_pieces)
-        return engine.torque(w, theta) - c * w * w
-
-    lo = np.maximum(float(idle_speed), w_t / nu_max)
-    hi = np.full(lo.shape, float(max_speed))
-    over = lo > hi
-    lo = np.minimum(lo, hi)
-    f_lo = balance(lo, w_t, theta, var)
-    f_hi = balance(hi, w_t, theta, var)
-    stall = (f_lo < 0) & ~over
-    overspeed = (f_hi > 0) | over
-    ok = ~stall & ~overspeed
-    w_p = np.full(lo.shape, np.nan)
-    if np.any(ok):
-        w_p[ok] = match_root(grid, nu_max, c_knots, c_coef, engine, w_t[ok], theta[ok],
-                              var[ok], lo[ok], hi[ok], f_lo[ok], f_hi[ok],
-                              speed_tolerance)
-    nu = np.full(lo.shape, np.nan)
-    k = np.full(lo.shape, np.nan)
-    t_p = np.full(lo.shape, np.nan)
-    w, row = w_p[ok], var[ok] * n_pieces
-    nu[ok] = nu_ok = np.clip(w_t[ok] / w, 0.0, nu_max)
-    k[ok] = PieceTable(grid, kt_coef)(nu_ok, row)
-    t_p[ok] = PieceTable(grid, c_coef)(nu_ok, row) * w * w
-    status = np.where(stall, 1, np.where(overspeed, 2, 0))
-    out = (w_p, np.where(ok, w_t, np.nan), nu, k, t_p, k * t_p, nu * k, status)
-    return MatchPoint(*(v.reshape(shape) for v in out))
+    return EngineMatch(characteristic, full_throttle_torque, part_throttle_model,
+                       progression_speed)(turbine_speed, throttle, idle_speed,
+                                          max_speed, speed_tolerance)
 
 
 # ---------------------------------------------------------------------------
