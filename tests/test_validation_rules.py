@@ -339,6 +339,13 @@ def test_a_lower_stall_speed_launches_a_converter_car_later():
     ("performance_tyre_adhesion", 0.0),
     ("performance_tyre_power_to_mass", -1.0),
     ("converter_stall_speed_rpm", 100.0),
+    ("fast_shift_power_to_mass", -5.0),
+    ("fast_shift_time", -0.1),
+    ("converter_slip_efficiency", 1.2),
+    ("converter_open_gears", 1.5),
+    ("converter_open_max_gears", 0),
+    ("dct_top_ratio", 0.1),
+    ("dct_max_gears", True),
 ])
 def test_rules_reject_values_out_of_range(name, value):
     with pytest.raises(ParameterError, match=name) as exc:
@@ -398,3 +405,147 @@ def test_load_following_awd_split_reaches_mu_w():
     assert_allclose(awd_torque_shares(FleetRules(), args), FleetRules().awd_front_torque_share)
     with pytest.raises(ParameterError, match="awd_torque_split"):
         FleetRules(awd_torque_split="torsen")
+
+
+# --- the rules of the residual round (issue 16): each on constructed rows
+
+GB = "Transmission  / Gear ratio-Gear Box Ratios"
+SEVEN_LONG = "[3.69- 2.15- 1.34- 0.97- 0.74- 0.57- 0.46]"
+
+
+@pytest.mark.parametrize("ratios, trans, rules, kind", [
+    (SEVEN_LONG, "automatic", FleetRules(), "dct"),
+    # the same overdrive with eight gears: a planetary automatic (ZF 9HP-like)
+    ("[4.7- 3.1- 2.1- 1.7- 1.3- 1.0- 0.8- 0.46]", "automatic", FleetRules(),
+     "converter"),
+    ("[3.69- 2.15- 1.34- 0.97- 0.8- 0.67]", "automatic", FleetRules(), "converter"),
+    (SEVEN_LONG, "automatic", FleetRules(dct_top_ratio=None), "converter"),
+    (SEVEN_LONG, "manual", FleetRules(), "manual"),
+])
+def test_dct_by_its_top_gearbox_ratio(ratios, trans, rules, kind):
+    text = _one_row(**{GB: ratios, TRANS: trans})
+    assert parse_fleet(text, "one.csv", rules).cars[0].kind == kind
+
+
+def test_declared_type_wins_over_the_top_ratio_rule():
+    text = _one_row(**{GB: SEVEN_LONG, TRANS: "automatic"})
+    header, row = text.splitlines()
+    text = f"{header},General Specifications-Automatic type\n{row},converter\n"
+    assert parse_fleet(text, "one.csv").cars[0].kind == "converter"
+
+
+def test_fast_shift_from_the_power_to_weight_threshold():
+    """Manual cars of at least 80 W/kg shift in 0.35 s, the others in 0.5 s;
+    the error bar's variants scale the car's own shift time; None: 0.5 s."""
+    rules = FleetRules()
+    slow = _car(**{P_MAX: "60", TRANS: "manual"})
+    fast = _car(**{P_MAX: "150", TRANS: "manual"})
+    assert slow.max_power / slow.test_mass < rules.fast_shift_power_to_mass
+    assert fast.max_power / fast.test_mass >= rules.fast_shift_power_to_mass
+    args = fleet_arrays([slow, fast], rules, VARIANTS)
+    st = args["shift_time"].reshape(len(VARIANTS), 2)
+    assert_allclose(st[0], [rules.shift_times["manual"], rules.fast_shift_time])
+    assert_allclose(st[list(VARIANTS).index("shift_time_x0.5")], 0.5 * st[0])
+    off = fleet_arrays([slow, fast], FleetRules(fast_shift_power_to_mass=None),
+                       {"base": VARIANTS["base"]})
+    assert_allclose(off["shift_time"], rules.shift_times["manual"])
+    edge = rules.fast_shift_power_to_mass * 1000.0
+    assert rules.shift_time("manual", edge, 1000.0) == rules.fast_shift_time
+    # automatics keep their own interruption whatever their power
+    assert rules.shift_time("converter", 10 * edge, 1000.0) == 0.0
+
+
+def test_fast_shift_shortens_only_the_fast_car():
+    from drivetrain.schemas.fleet import FleetTable
+    from drivetrain.workflows.validation import FleetValidation
+
+    table = FleetTable("two.csv", (_car(**{P_MAX: "60", TRANS: "manual"}),
+                                   _car(**{P_MAX: "150", TRANS: "manual"})))
+    t_off = FleetValidation(table, FleetRules(fast_shift_power_to_mass=None)) \
+        .predictions()[0]["base"]
+    t_on = FleetValidation(table, FleetRules()).predictions()[0]["base"]
+    assert t_on[0] == t_off[0]
+    assert t_on[1] < t_off[1]
+
+
+def _conv(ratios):
+    return _car(**{GB: ratios, TRANS: "automatic"})
+
+
+def test_open_converter_in_the_low_gears_of_a_six_speed():
+    """A 6-speed converter automatic runs gears 1–2 with the converter open
+    (× ν = 0.92), gears 3–6 locked; an 8-speed and a manual are locked
+    throughout; the launch itself (to the coupling point) keeps the plain
+    efficiency."""
+    rules = FleetRules()
+    six = _conv("[4.17- 2.34- 1.52- 1.14- 0.87- 0.69]")
+    eight = _conv("[4.71- 3.14- 2.11- 1.67- 1.29- 1.0- 0.84- 0.67]")
+    man = _car(**{GB: "[4.17- 2.34- 1.52- 1.14- 0.87- 0.69]", TRANS: "manual"})
+    assert [c.kind for c in (six, eight, man)] == ["converter", "converter", "manual"]
+    args = fleet_arrays([six, eight, man], rules, {"base": VARIANTS["base"]})
+    eta = args["driveline_efficiency"]
+    base = args["converter"]["launch_efficiency"][:, 0]
+    assert eta.shape == (3, 8)
+    nu = rules.converter_slip_efficiency
+    assert_allclose(eta[0], base[0] * np.array([nu, nu, 1, 1, 1, 1, 1, 1]))
+    assert_allclose(eta[1], base[1])
+    assert_allclose(eta[2], base[2])
+    assert_allclose(base, [rules.driveline_efficiencies["fwd"]
+                           * rules.automatic_efficiency["converter"]] * 2
+                    + [rules.driveline_efficiencies["fwd"]])
+
+
+def test_open_converter_costs_time_not_top_speed():
+    from drivetrain.schemas.fleet import FleetTable
+    from drivetrain.workflows.validation import FleetValidation
+
+    table = FleetTable("one.csv", (_conv("[4.17- 2.34- 1.52- 1.14- 0.87- 0.69]"),))
+    t_on, v_on = FleetValidation(table, FleetRules()).predictions()
+    t_off, v_off = FleetValidation(table, FleetRules(converter_open_gears=0)) \
+        .predictions()
+    assert t_on["base"][0] > t_off["base"][0]
+    assert_allclose(v_on, v_off, rtol=1e-12)
+
+
+def test_residual_round_rules_are_stated_and_marked():
+    rules = FleetRules()
+    text = " ".join(rules.assumptions())
+    assert "0.35 s" in text and "80 W/kg" in text
+    assert "converter open (coupling range, efficiency 0.92) in gears 1–2" in text
+    chosen = " ".join(rules.chosen_on_table())
+    assert "0.35 s from 80 W/kg" in chosen
+    assert "converter open in gears 1–2" in chosen
+    assert "top gearbox ratio below 0.55" in chosen
+    off = FleetRules(fast_shift_power_to_mass=None, converter_open_gears=0,
+                     dct_top_ratio=None)
+    assert "W/kg (the fast-shift" not in " ".join(off.chosen_on_table())
+    assert "converter open" not in " ".join(off.assumptions())
+
+
+def test_each_upshift_below_100_kph_costs_its_interruption_and_some_coast():
+    """The 0–100 km/h time pays every upshift below 100 km/h (the shift time
+    plus the speed lost while coasting, regained after it) and none above:
+    the difference to a run with instant shifts lies between 1 and 1.3 shift
+    times per such upshift."""
+    from drivetrain.schemas.fleet import FleetTable
+    from drivetrain.shifting import rules as shift_rules
+    from drivetrain.workflows.validation import FleetValidation
+
+    car = _car(**{TRANS: "manual", P_MAX: "90"})
+    table = FleetTable("one.csv", (car,))
+    rules = FleetRules()
+    instant = FleetRules(shift_times={**rules.shift_times, "manual": 0.0},
+                         fast_shift_time=0.0)
+    dt = (FleetValidation(table, rules).predictions()[0]["base"][0]
+          - FleetValidation(table, instant).predictions()[0]["base"][0])
+    a = fleet_arrays([car], rules, {"base": VARIANTS["base"]})
+    n = a["overall_ratios"]
+    eta = a["driveline_efficiency"] * a["torque_scale"][:, None]
+    ctx = shift_rules.ShiftContext.from_arrays(
+        n, a["torque_curve"], a["idle_speed"], a["max_speed"], a["wheel_radius"], eta)
+    w_up = shift_rules.upshift_engine_speeds(ctx, rules.shift_rule)
+    v_up = w_up * a["wheel_radius"][:, None] / n[:, :-1]
+    below = int(np.sum(v_up[0, :car.gear_count - 1] < 100 / 3.6))
+    st = rules.shift_time("manual", car.max_power, car.test_mass)
+    assert below >= 1
+    assert below * st < dt < 1.3 * below * st

@@ -65,8 +65,11 @@ generic converter (:func:`generic_converter`, K scaled so that the stall
 speed lands at ``FleetRules.converter_stall_speed_rpm``, 2300 rpm, the
 middle of the typical 2000–2600 rpm), given to the batch engine as its
 ``launch=``, and upshift
-under power (shift time 0); DCTs run as a manual with a clutch launch and
-the DCT's short equivalent shift time; CVTs (none in the bundled table) run
+under power (shift time 0; with at most ``FleetRules.converter_open_max_gears``
+gears the converter stays open, in its coupling range, through the
+``converter_open_gears`` lowest gears: ``FleetRules.gear_efficiency_factors``);
+DCTs run as a manual with a clutch launch and the DCT's short equivalent
+shift time; CVTs (none in the bundled table) run
 with the stepped stand-in and are flagged ``stand_in``.
 """
 
@@ -254,7 +257,10 @@ def fleet_arrays(cars, rules: FleetRules, variants=VARIANTS, curve=None):
         Keyword arguments of :func:`~drivetrain.performance.acceleration_performance`
         plus ``drives``, ``real_gears`` (gears per row), ``k`` (speed scale
         per row) and ``converter`` (per row: ``kinds``, the normalized
-        ``stall_speed`` of the converter rule and the ``turbine_inertia``).
+        ``stall_speed`` of the converter rule, the ``turbine_inertia`` and the
+        ``launch_efficiency``: the launch's driveline efficiency, without the
+        open-converter factor); ``driveline_efficiency`` is per gear,
+        (rows, gears), with that factor (``FleetRules.gear_efficiency_factors``).
     """
     curve = curve or combined_curve()
     # the shape of each car (FleetRules.full_load_shape_by_aspiration): its
@@ -273,6 +279,7 @@ def fleet_arrays(cars, rules: FleetRules, variants=VARIANTS, curve=None):
         "P", "wP", "T", "m", "r", "cda", "eta", "ie", "iw", "hl", "bl",
         "st", "ratio_max", "launch", "mu")}
     n = np.empty((nc, g))
+    gear_eta = np.ones((nc, g))     # the open-converter rule, per gear
     real = np.empty(nc, dtype=int)
     drive = []
     for i, car in enumerate(cars):
@@ -296,7 +303,8 @@ def fleet_arrays(cars, rules: FleetRules, variants=VARIANTS, curve=None):
         c["iw"][i] = 4 * rules.wheel_inertia * (car.wheel_radius / 0.3) ** 3
         c["hl"][i] = rules.cg_height_fraction * car.height / car.wheelbase
         c["bl"][i] = rules.front_weight_fractions[car.drive]
-        c["st"][i] = rules.shift_times[car.kind]
+        c["st"][i] = rules.shift_time(car.kind, car.max_power, car.test_mass)
+        gear_eta[i] = rules.gear_efficiency_factors(car.kind, ng, g)
         if car.kind == "converter":
             # locked: the pump and turbine turn with the engine
             c["ie"][i] += conv_inertia
@@ -346,7 +354,7 @@ def fleet_arrays(cars, rules: FleetRules, variants=VARIANTS, curve=None):
         + tile(rolling_v2),
         adhesion_coefficient=tile(c["mu"]),
         front_weight_fraction=tile(c["bl"]), cg_height_ratio=tile(c["hl"]),
-        driveline_efficiency=tile(c["eta"])[:, None],
+        driveline_efficiency=tile(c["eta"])[:, None] * np.tile(gear_eta, (nv, 1)),
         engine_inertia=tile(c["ie"]) / k ** 2,
         gearbox_inertia=rules.gearbox_inertia / k[:, None] ** 2,
         wheel_inertia=tile(c["iw"]), torque_scale=np.concatenate(rows["scale"]),
@@ -356,7 +364,10 @@ def fleet_arrays(cars, rules: FleetRules, variants=VARIANTS, curve=None):
         converter=dict(
             kinds=np.tile(np.array([car.kind for car in cars]), nv),
             stall_speed=tile(np.atleast_1d(stall)) * k,
-            turbine_inertia=conv.turbine_inertia / k ** 2))
+            turbine_inertia=conv.turbine_inertia / k ** 2,
+            # the launch (to the converter's coupling point) without the
+            # open-converter factor: the converter launch carries the slip
+            launch_efficiency=tile(c["eta"])[:, None]))
 
 
 def awd_torque_shares(rules: FleetRules, args):
@@ -556,7 +567,8 @@ class FleetValidation:
         mask = np.arange(n.shape[1])[None, :] < real[rows][:, None]
         return np.where(mask, per_gear, 0.0).max(axis=1)
 
-    def _launches(self, args, share, kinds, stall_speed, turbine_inertia):
+    def _launches(self, args, share, kinds, stall_speed, turbine_inertia,
+                  launch_efficiency=None):
         r"""The launch of every row: the slipping clutch (manual, DCT, CVT
         stand-in) or the quasi-static converter launch (converter rows).
 
@@ -570,8 +582,10 @@ class FleetValidation:
                 "aerodynamic_coefficient", "adhesion_coefficient",
                 "front_weight_fraction", "cg_height_ratio")
         common = {k: args[k] for k in keys}
+        eta = args["driveline_efficiency"] if launch_efficiency is None \
+            else launch_efficiency
         common.update(drive="awd", front_torque_share=share,
-                      driveline_efficiency=args["driveline_efficiency"],
+                      driveline_efficiency=eta,
                       gearbox_inertia=args["gearbox_inertia"],
                       wheel_inertia=args["wheel_inertia"])
         clutch = slipping_clutch_launch(
@@ -681,6 +695,11 @@ def _reason(car, err, share, i):
         return f"full-load shape: T_max/T_P = {tau:.2f} far from the shape's 1.2"
     if car.automatic_type == "cvt":
         return "CVT run with the stepped stand-in"
+    if car.automatic_type == "converter" and err > 8 \
+            and car.max_power / car.test_mass >= 200:
+        return ("classified converter by rule (one ratio set, top ratio not below "
+                "the DCT bound): at this power-to-weight likely a DCT with launch "
+                "control")
     if car.automatic_type == "converter" and err > 8:
         return "converter launch: generic converter (stall speed and lock-up by rule)"
     if car.drive != "awd" and err < -8 and car.max_torque / car.test_mass > 0.2:
