@@ -4,8 +4,10 @@ Run: ``python benchmarks/bench_shift.py [--quick] [--repeat R]``. Every time is
 the median of >= 5 repeats after a warm-up, in one process (one core) unless it
 says 2 processes. Prints
 
-* one 1–2 upshift (hybrid solve_ivp driver, :func:`simulate_shift`, 1.5 s
-  simulated, sampled every 0.5 ms), target <= 5 ms (issue 13);
+* one 1–2 upshift (:func:`simulate_shift`, 1.5 s simulated, sampled every
+  0.5 ms) on the compiled kernel (numba; the first call compiles or loads
+  it, outside the timing), target <= 5 ms (issue 13), beside the solve_ivp
+  reference of the same shift and their largest difference;
 * a 10,000-shift quality map (ramp time 25 × overlap 20 × throttle 20) on the
   batch path (:func:`upshift_quality_map`, RK4 4 ms with located events), on
   one core and split over 2 worker processes, target <= 5 s on 2 cores;
@@ -57,21 +59,31 @@ def run_map(tr, ov, th, prepared=None, prepare_only=False):
 
 
 def one_shift_rows(summ, rep):
+    from drivetrain.dynamics import two_clutch
     from drivetrain.dynamics.shift_profiles import upshift_profiles
     from drivetrain.dynamics.two_clutch import simulate_shift
 
     p = upshift_profiles(0.1, 0.15, 0.15, *LEVELS)
 
-    def one():
+    def one(integrator="auto"):
         return simulate_shift(TE, W0, RATIOS, p["clamp_off"], p["clamp_on"],
-                              throttle=p["throttle"], **MODEL)
+                              throttle=p["throttle"], integrator=integrator, **MODEL)
 
-    t = _bench.measure(one, repeat=rep, number=5)
+    kind = "compiled kernel" if two_clutch._kernel() is not None else "solve_ivp (no numba)"
     r = one()
-    print(f"one upshift (hybrid solve_ivp, compliant, 1.5 s): {t.ms()} (target <= 5 ms); "
-          f"shift time {r.shift_time * 1e3:.1f} ms, torque hole {r.torque_hole:.3f}, "
-          f"energy-balance error {r.energy_balance_error:.1e}")
-    summ.add("one shift (solve_ivp)", t.median * 1e3, "ms", "<= 5 ms", t.median <= 5e-3)
+    t = _bench.measure(one, repeat=rep, number=5)
+    ref = one("solve_ivp")
+    t_ref = _bench.measure(lambda: one("solve_ivp"), repeat=rep, number=1)
+    dw = float(np.max(np.abs(r.engine_speed - ref.engine_speed)))
+    print(f"one upshift ({kind}, compliant, 1.5 s): {t.ms()} (target <= 5 ms); "
+          f"shift time {r.shift_time * 1e3:.3f} ms, torque hole {r.torque_hole:.4f}, "
+          f"energy-balance error {r.energy_balance_error:.1e}, load average "
+          f"{_bench.load_average()[0]:.1f}")
+    print(f"the same shift on the solve_ivp reference: {t_ref.ms()}; largest engine-speed "
+          f"difference {dw:.1e} rad/s, shift times {r.shift_time:.9f} / "
+          f"{ref.shift_time:.9f} s")
+    summ.add(f"one shift ({kind})", t.median * 1e3, "ms", "<= 5 ms", t.median <= 5e-3)
+    summ.add("one shift (solve_ivp reference)", t_ref.median * 1e3, "ms")
     return t.median
 
 

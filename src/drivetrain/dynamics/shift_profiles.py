@@ -20,8 +20,8 @@ import numpy as np
 from drivetrain._validation import check_positive
 from drivetrain.exceptions import ParameterError
 
-__all__ = ["check_profile", "clamp_force", "downshift_profiles", "release_time",
-           "upshift_profiles"]
+__all__ = ["check_profile", "clamp_force", "downshift_profiles", "profile_value",
+           "release_time", "upshift_profiles"]
 
 
 def clamp_force(t, times, levels):
@@ -58,14 +58,7 @@ def clamp_force(t, times, levels):
     array([3000., 1500.,    0.])
     """
     if isinstance(t, float) and isinstance(times, tuple):  # one run: plain floats
-        out = levels[0]
-        for j in range(len(times) - 1):
-            t0, t1 = times[j], times[j + 1]
-            if t >= t1:
-                out += levels[j + 1] - levels[j]
-            elif t > t0:
-                out += (levels[j + 1] - levels[j]) * (t - t0) / (t1 - t0)
-        return out
+        return profile_value(t, times, levels)
     t = np.asarray(t, dtype=float)
     tk = np.asarray(times, dtype=float)
     fk = np.asarray(levels, dtype=float)
@@ -81,6 +74,43 @@ def clamp_force(t, times, levels):
                 (t - t0) / np.where(ramp, span, 1.0), 0.0), 1.0), t >= t1)
         out = out + (fk[..., j + 1] - fk[..., j]) * frac
     return out if out.ndim else float(out)
+
+
+def profile_value(t, times, levels):
+    r"""
+    One value of a piecewise-linear profile (scalar time, one set of knots).
+
+    The scalar form of :func:`clamp_force`, in plain arithmetic so that the
+    compiled single-shift kernel
+    (:mod:`drivetrain.dynamics.two_clutch_kernel`) runs the same definition.
+
+    Parameters
+    ----------
+    t : float
+        Time. [s]
+    times : sequence of float
+        Knot times, non-decreasing. [s]
+    levels : sequence of float
+        Values at the knots. [N] or [-]
+
+    Returns
+    -------
+    value : float
+        Profile value at `t`. [N] or [-]
+
+    Examples
+    --------
+    >>> profile_value(0.15, (0.1, 0.2), (3000.0, 0.0))
+    1500.0
+    """
+    out = levels[0]
+    for j in range(len(times) - 1):
+        t0, t1 = times[j], times[j + 1]
+        if t >= t1:
+            out += levels[j + 1] - levels[j]
+        elif t > t0:
+            out += (levels[j + 1] - levels[j]) * (t - t0) / (t1 - t0)
+    return out
 
 
 def release_time(times, levels):

@@ -68,6 +68,7 @@ References
 from __future__ import annotations
 
 import math
+import os
 from dataclasses import dataclass
 from typing import ClassVar
 
@@ -83,6 +84,11 @@ from drivetrain.dynamics.shift_profiles import (
     downshift_profiles,
     release_time,
     upshift_profiles,
+)
+from drivetrain.dynamics.two_clutch_mechanics import (
+    energy_terms,
+    lockup_speed,
+    two_clutch_rates,
 )
 from drivetrain.exceptions import ParameterError
 from drivetrain.friction import (
@@ -103,11 +109,13 @@ __all__ = [
     "initial_state",
     "lockup_outcome",
     "lockup_reset",
+    "lockup_speed",
     "mode_name",
     "shift_modes",
     "shift_rhs",
     "shift_torques",
     "simulate_shift",
+    "two_clutch_rates",
     "upshift_profiles",
 ]
 
@@ -225,6 +233,25 @@ def _locked(states):
     return None
 
 
+def _rates(t, y, p, states):
+    """Engine torque, forces, and :func:`two_clutch_rates` of `states` at (t, y)."""
+    we, wo = y[0], y[1]
+    te = p.engine_torque(t, we) * clamp_force(t, *p.throttle)
+    force = (p.force(0, t, y), p.force(1, t, y))
+    lk = _locked(states)
+    mu = [0.0 * we, 0.0 * we]
+    sign = [0.0, 0.0]
+    for k in (0, 1):
+        if k != lk and not (isinstance(states[k], str) and states[k] == "R"):
+            mu[k] = p.mu(p.b[k] * (we - p.n[k] * wo))
+            sign[k] = _sign(states[k])
+    out = two_clutch_rates(
+        te, force[0], force[1], mu[0], mu[1], we, wo, y[2], y[3], p.je, p.jo, p.jw,
+        p.c0, p.c1, p.c2, p.n[0], p.n[1], p.b[0], p.b[1], p.g[0], p.g[1], p.stiffness,
+        p.damping, p.compliant, -1 if lk is None else lk, sign[0], sign[1])
+    return te, force, out
+
+
 def shift_torques(t, y, p, states):
     r"""
     Element torques, accelerations and shaft torque in one mode.
@@ -254,41 +281,16 @@ def shift_torques(t, y, p, states):
 
     Notes
     -----
-    See the module docstring for the equations of each mode; a slipping
-    element carries :math:`\tau_k = s_k b_k\mu(|b_k\sigma_k|)F_k g_k`, a
-    locked one the torque that keeps it locked.
+    The mechanics are :func:`two_clutch_rates`; a slipping element carries
+    :math:`\tau_k = s_k b_k\mu(|b_k\sigma_k|)F_k g_k`, a locked one the
+    torque that keeps it locked.
     """
     if isinstance(y, np.ndarray) and y.ndim == 1:  # one run: Python floats, not numpy scalars
         y = y.tolist()
-    we, wo = y[0], y[1]
-    te = p.engine_torque(t, we) * clamp_force(t, *p.throttle)
-    force = (p.force(0, t, y), p.force(1, t, y))
+    te, force, r = _rates(t, y, p, states)
     cap = tuple(p.b[k] * p.mu_s * force[k] * p.g[k] for k in (0, 1))
-    tau = [0.0 * we, 0.0 * we]
-    lk = _locked(states)
-    for k in (0, 1):
-        if k != lk and not (isinstance(states[k], str) and states[k] == "R"):
-            slip = p.b[k] * (we - p.n[k] * wo)
-            tau[k] = _sign(states[k]) * p.b[k] * p.mu(slip) * force[k] * p.g[k]
-    if p.compliant:
-        ts = p.stiffness * y[3] + p.damping * (wo - y[2])
-        tl = p.road(y[2])
-        jo = p.jo
-    else:
-        ts = tl = p.road(wo)
-        jo = p.jo + p.jw
-    if lk is not None:
-        sk = 1 - lk
-        nl, ns = p.n[lk], p.n[sk]
-        dwo = (nl * (te - tau[sk]) + ns * tau[sk] - ts) / (jo + nl * nl * p.je)
-        dwe = nl * dwo
-        tau[lk] = te - tau[sk] - p.je * dwe
-    else:
-        dwe = (te - tau[0] - tau[1]) / p.je
-        dwo = (p.n[0] * tau[0] + p.n[1] * tau[1] - ts) / jo
-    dww = (ts - tl) / p.jw if p.compliant else dwo
-    return {"tau": tuple(tau), "te": te, "ts": ts, "tl": tl, "dwe": dwe, "dwo": dwo,
-            "dww": dww, "force": force, "capacity": cap}
+    return {"tau": (r[0], r[1]), "te": te, "ts": r[2], "tl": r[3], "dwe": r[4],
+            "dwo": r[5], "dww": r[6], "force": force, "capacity": cap}
 
 
 def shift_rhs(t, y, p, states):
@@ -313,27 +315,16 @@ def shift_rhs(t, y, p, states):
 
     Notes
     -----
-    Energy rates: :math:`\dot E_e = T_e\omega_e`, :math:`\dot E_{fk} =
-    \tau_k\sigma_k` (zero while locked), :math:`\dot W_L = T_L\omega_w`,
-    :math:`\dot E_d = c(\omega_o - \omega_w)^2`.
+    :func:`two_clutch_rates` gives the accelerations and the energy rates
+    :math:`\dot E_e = T_e\omega_e`, :math:`\dot E_{fk} = \tau_k\sigma_k`
+    (zero while locked), :math:`\dot W_L = T_L\omega_w`, :math:`\dot E_d =
+    c(\omega_o - \omega_w)^2`; the slip controller adds its integral.
     """
     if isinstance(y, np.ndarray) and y.ndim == 1:  # one run: Python floats, not numpy scalars
         y = y.tolist()
-    q = shift_torques(t, y, p, states)
-    we, wo = y[0], y[1]
-    tau = q["tau"]
-    ef = [0.0 * we, 0.0 * we]
-    for k in (0, 1):
-        if k != _locked(states):
-            ef[k] = tau[k] * (we - p.n[k] * wo)
-    if p.compliant:
-        ww = y[2]
-        dphi = wo - ww
-        ed = p.damping * dphi * dphi
-    else:
-        ww, dphi, ed = wo, 0.0 * wo, 0.0 * wo
-    return [q["dwe"], q["dwo"], q["dww"], dphi, q["te"] * we, ef[0], ef[1],
-            q["tl"] * ww, ed, _pi_rate(t, y, p, states), 0.0 * we]
+    _, _, r = _rates(t, y, p, states)
+    return [r[4], r[5], r[6], r[7], r[8], r[9], r[10], r[11], r[12],
+            _pi_rate(t, y, p, states), 0.0 * y[0]]
 
 
 # ---------------------------------------------------------------- events ---
@@ -399,9 +390,7 @@ def lockup_reset(y, p, k):
     y = np.array(y, dtype=float)
     jo = p.jo if p.compliant else p.jo + p.jw
     n = p.n[k]
-    we, wo = y[0], y[1]
-    w_new = (p.je * n * we + jo * wo) / (p.je * n * n + jo)
-    loss = 0.5 * (p.je * we * we + jo * wo * wo) - 0.5 * (p.je * n * n + jo) * w_new * w_new
+    w_new, loss = lockup_speed(p.je, jo, n, y[0], y[1])
     y[0], y[1] = n * w_new, w_new
     if not p.compliant:
         y[2] = w_new
@@ -674,42 +663,6 @@ class ShiftResult(Result):
         return self.energy["balance_error"]
 
 
-def energy_terms(p, y0, y1):
-    r"""
-    Terms of the energy balance between two states.
-
-    Parameters
-    ----------
-    p : ShiftProblem
-        Parameters. [-]
-    y0, y1 : array_like
-        Start and end states, shape (11,) or (11, N). [-]
-
-    Returns
-    -------
-    terms : dict
-        ``engine_work``, ``kinetic_change``, ``road_work``, ``friction``,
-        ``compliance`` [J] and ``balance_error`` [-]: the residual of
-        :math:`E_e = \Delta E_{kin} + W_L + E_{f0} + E_{f1} + E_d +
-        \Delta(\tfrac12 k\varphi^2)` over its largest term.
-    """
-    def kin(y):
-        if p.compliant:
-            return 0.5 * (p.je * y[0] ** 2 + p.jo * y[1] ** 2 + p.jw * y[2] ** 2)
-        return 0.5 * (p.je * y[0] ** 2 + (p.jo + p.jw) * y[1] ** 2)
-
-    spring = (0.5 * p.stiffness * (y1[3] ** 2 - y0[3] ** 2)) if p.compliant else 0.0 * y1[0]
-    ew = y1[4] - y0[4]
-    dk = kin(y1) - kin(y0)
-    wl = y1[7] - y0[7]
-    ef = (y1[5] - y0[5]) + (y1[6] - y0[6])
-    comp = spring + (y1[8] - y0[8])
-    scale = np.maximum(np.maximum(np.abs(ew), np.abs(dk)),
-                       np.maximum(np.maximum(np.abs(wl), np.abs(ef)), 1e-12))
-    return {"engine_work": ew, "kinetic_change": dk, "road_work": wl, "friction": ef,
-            "compliance": comp, "balance_error": np.abs(ew - dk - wl - ef - comp) / scale}
-
-
 # ------------------------------------------------------------- the driver ---
 
 
@@ -851,6 +804,7 @@ def simulate_shift(
     flare_threshold=10.0,
     backlash_tolerance=0.02,
     solver_options=None,
+    integrator="auto",
 ):
     r"""
     Simulate one clutch-to-clutch shift (torque and inertia phases).
@@ -928,7 +882,15 @@ def simulate_shift(
         Output torque below −this × the pre-shift torque is a torque
         reversal (backlash). [-]
     solver_options : dict, optional
-        Passed to ``solve_ivp``. [-]
+        Passed to ``solve_ivp`` (the compiled kernel takes ``rtol``,
+        ``atol``, ``max_step``, ``first_step`` and ``method='RK45'``). [-]
+    integrator : {'auto', 'solve_ivp'}, default 'auto'
+        'auto': the compiled kernel of
+        :mod:`drivetrain.dynamics.two_clutch_kernel` (the same RK45, events
+        and right-hand side in one compiled loop) where numba is installed
+        and the shift uses a constant engine torque, a friction model of the
+        registry and no slip controller; else, and with 'solve_ivp', the
+        hybrid driver over ``solve_ivp`` (the reference).
 
     Returns
     -------
@@ -970,25 +932,57 @@ def simulate_shift(
     check_positive(sample_step, "sample_step")
     knots = sorted({float(x) for prof in (*p.clamp, p.throttle) for x in prof[0]
                     if 0.0 < x < t_end})
-    modes = shift_modes(p, knots, release_at_zero_torque)
     y0 = initial_state(p, float(engine_speed))
     opts = {"first_step": 1e-3, "max_step": 0.02, "rtol": 1e-6, "atol": 1e-6}
     opts.update(solver_options or {})
-    start = mode_name("L", "+" if p.n[1] < p.n[0] else "-")
-    sol = simulate_hybrid(modes, start, y0, (0.0, float(t_end)), max_switches=400,
-                          t_eval_step=sample_step, solver_options=opts)
+    if integrator not in ("auto", "solve_ivp"):
+        raise ParameterError(f"integrator must be 'auto' or 'solve_ivp', got {integrator!r}")
     if command_time is None:
         command_time = min(float(p.clamp[0][0][0]), float(p.clamp[1][0][0]))
     check_positive(settle, "settle", allow_zero=True)
-    return _summarize(p, sol, float(command_time), wheel_radius, hole_threshold,
-                      flare_threshold, backlash_tolerance, float(settle))
+    run = None
+    if integrator == "auto":
+        run = _compiled_run(p, engine_torque, knots, y0, float(t_end), opts, sample_step,
+                            wheel_radius, release_at_zero_torque)
+    if run is None:
+        modes = shift_modes(p, knots, release_at_zero_torque)
+        start = mode_name("L", "+" if p.n[1] < p.n[0] else "-")
+        sol = simulate_hybrid(modes, start, y0, (0.0, float(t_end)), max_switches=400,
+                              t_eval_step=sample_step, solver_options=opts)
+        run = sol, _columns(p, sol, wheel_radius)
+    return _summarize(p, *run, float(command_time), hole_threshold, flare_threshold,
+                      backlash_tolerance, float(settle))
 
 
-def _summarize(p, sol, t_cmd, wheel_radius, hole_threshold, flare_threshold,
-               backlash_tolerance, settle):
-    """Time series and figures of merit of one shift from the hybrid solution."""
+_KERNEL = {"tried": False, "module": None}
+def _kernel():
+    """The compiled kernel module, or None (numba absent, or DRIVETRAIN_NUMBA=0)."""
+    if os.environ.get("DRIVETRAIN_NUMBA", "1").strip().lower() in ("0", "no", "false",
+                                                                   "off"):
+        return None
+    if not _KERNEL["tried"]:
+        _KERNEL["tried"] = True
+        try:
+            from drivetrain.dynamics import two_clutch_kernel
+            _KERNEL["module"] = two_clutch_kernel
+        except Exception:  # numba absent or broken: the solve_ivp path runs
+            _KERNEL["module"] = None
+    return _KERNEL["module"]
+
+
+def _compiled_run(p, engine_torque, knots, y0, t_end, opts, sample_step, wheel_radius,
+                  release):
+    """(solution, columns) by the compiled kernel, or None where it does not apply."""
+    k = _kernel()
+    if k is None:
+        return None
+    return k.run_shift(p, engine_torque, knots, y0, t_end, opts, sample_step,
+                       wheel_radius, release)
+
+
+def _columns(p, sol, wheel_radius):
+    """Torques, forces and accelerations at the samples of a hybrid solution."""
     cols = {k: [] for k in ("tau0", "tau1", "te", "ts", "f0", "f1", "acc", "dwe")}
-    seg_acc = []
     for seg in sol.segments:
         states = _parse(seg.mode)
         q = shift_torques(seg.t, seg.y, p, states)
@@ -997,8 +991,20 @@ def _summarize(p, sol, t_cmd, wheel_radius, hole_threshold, flare_threshold,
                          ("ts", q["ts"]), ("f0", q["force"][0]), ("f1", q["force"][1]),
                          ("acc", acc), ("dwe", q["dwe"])):
             cols[key].append(np.broadcast_to(val, seg.t.shape).astype(float))
-        seg_acc.append((seg.t, acc))
-    c = {k: np.concatenate(v) for k, v in cols.items()}
+    return {k: np.concatenate(v) for k, v in cols.items()}
+
+
+def _summarize(p, sol, c, t_cmd, hole_threshold, flare_threshold, backlash_tolerance,
+               settle):
+    """Time series and figures of merit of one shift from the hybrid solution.
+
+    `c` holds the columns at the samples (:func:`_columns`).
+    """
+    seg_acc = []
+    i = 0
+    for seg in sol.segments:
+        seg_acc.append((seg.t, c["acc"][i:i + seg.t.size]))
+        i += seg.t.size
     t, y = sol.t, sol.y
     t_out = p.n[0] * c["tau0"] + p.n[1] * c["tau1"]
     slip0 = y[0] - p.n[0] * y[1]

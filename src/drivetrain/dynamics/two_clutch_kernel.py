@@ -1,0 +1,575 @@
+r"""Compiled single-shift kernel of the two-clutch shift (needs numba; imported lazily).
+
+:func:`drivetrain.dynamics.two_clutch.simulate_shift` runs one shift here
+when numba is installed (and ``DRIVETRAIN_NUMBA`` is not ``0``): the hybrid
+driver of :func:`~drivetrain.dynamics.hybrid.simulate_hybrid` over
+``solve_ivp``'s RK45 — the same Dormand–Prince 5(4) pair, step-size rule,
+quartic dense output, per-segment sampling grid, guarded directed events
+located by Brent's method on the dense output, restarts at the profile
+knots — in one compiled loop. The mechanics are not written again: the
+right-hand side is :func:`~drivetrain.dynamics.two_clutch.two_clutch_rates`
+(the one definition, also behind the solve_ivp path and the batch
+integrator), the profiles :func:`~drivetrain.dynamics.shift_profiles.profile_value`
+and the friction laws the kernels of :mod:`drivetrain.friction`, each
+compiled here as it is. The lock-up rule and the momentum-keeping reset are
+those of :func:`~drivetrain.dynamics.two_clutch.lockup_outcome` and
+:func:`~drivetrain.dynamics.two_clutch.lockup_reset`. The tests hold the
+kernel to the solve_ivp path.
+
+The open-loop profiles only (the PI slip controller and a callable engine
+torque run on the solve_ivp path).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba
+import numpy as np
+
+from drivetrain import friction as _friction
+from drivetrain.dynamics import shift_profiles as _profiles
+from drivetrain.dynamics import two_clutch as _tc
+from drivetrain.dynamics import two_clutch_mechanics as _mech
+from drivetrain.dynamics.hybrid import HybridSolution, Segment
+from drivetrain.exceptions import SimulationError
+
+_jit = numba.njit(cache=True, error_model="numpy")
+
+_rates = _jit(_mech.two_clutch_rates)
+_profile = _jit(_profiles.profile_value)
+_mu_coulomb = _jit(_friction._mu_coulomb)
+_mu_linear = _jit(_friction._mu_linear)
+_mu_exponential = _jit(_friction._mu_exponential)
+_mu_smooth = _jit(_friction._mu_smooth)
+
+#: friction kernel → code of the compiled law (one or two constants)
+FRICTION_CODES = {_friction._mu_coulomb: 0, _friction._mu_linear: 1,
+                  _friction._mu_exponential: 2, _friction._mu_smooth: 3}
+
+# parameter vector
+(JE, JO, JW, C0, C1, C2, N0, N1, B0, B1, G0, G1, MUS, MUK, STIFF, DAMP, COMPLIANT,
+ FMODEL, FC0, FC1, TE, RELEASE) = range(22)
+N_PRM = 22
+
+# event codes: 0/1 lock-up of element k, 2 break-away, 3 zero-torque release, 4 knot
+EV_LOCK0, EV_LOCK1, EV_BREAK, EV_RELEASE, EV_KNOT = 0, 1, 2, 3, 4
+# status codes
+OK, STEP_FAILED, BOTH_LOCKED, CHATTER, NO_ROOM = 0, 1, 2, 3, 4
+
+# Dormand–Prince 5(4) as scipy's RK45
+_C = np.array([0.0, 1 / 5, 3 / 10, 4 / 5, 8 / 9, 1.0])
+_A = np.array([
+    [0.0, 0.0, 0.0, 0.0, 0.0],
+    [1 / 5, 0.0, 0.0, 0.0, 0.0],
+    [3 / 40, 9 / 40, 0.0, 0.0, 0.0],
+    [44 / 45, -56 / 15, 32 / 9, 0.0, 0.0],
+    [19372 / 6561, -25360 / 2187, 64448 / 6561, -212 / 729, 0.0],
+    [9017 / 3168, -355 / 33, 46732 / 5247, 49 / 176, -5103 / 18656]])
+_B = np.array([35 / 384, 0.0, 500 / 1113, 125 / 192, -2187 / 6784, 11 / 84])
+_E = np.array([-71 / 57600, 0.0, 71 / 16695, -71 / 1920, 17253 / 339200, -22 / 525,
+               1 / 40])
+_P = np.array([
+    [1.0, -8048581381 / 2820520608, 8663915743 / 2820520608,
+     -12715105075 / 11282082432],
+    [0.0, 0.0, 0.0, 0.0],
+    [0.0, 131558114200 / 32700410799, -68118460800 / 10900136933,
+     87487479700 / 32700410799],
+    [0.0, -1754552775 / 470086768, 14199869525 / 1410260304,
+     -10690763975 / 1880347072],
+    [0.0, 127303824393 / 49829197408, -318862633887 / 49829197408,
+     701980252875 / 199316789632],
+    [0.0, -282668133 / 205662961, 2019193451 / 616988883, -1453857185 / 822651844],
+    [0.0, 40617522 / 29380423, -110615467 / 29380423, 69997945 / 29380423]])
+_SAFETY, _MIN_FACTOR, _MAX_FACTOR, _EXPONENT = 0.9, 0.2, 10.0, -1.0 / 5.0
+_GUARD, _TINY = 1e-9, 1e-300
+_EPS = float(np.finfo(float).eps)
+N_COLS = 8  # te, tau0, tau1, ts, f0, f1, dww, dwe
+_MAX_SWITCHES = 400
+
+
+@_jit
+def _mu(prm, slip):
+    code = int(prm[FMODEL])
+    x = abs(slip)
+    if code == 0:
+        return abs(_mu_coulomb(x, prm[MUS], prm[MUK]))
+    if code == 1:
+        return abs(_mu_linear(x, prm[MUS], prm[MUK], prm[FC0]))
+    if code == 2:
+        return abs(_mu_exponential(x, prm[MUS], prm[MUK], prm[FC0]))
+    return abs(_mu_smooth(x, prm[MUS], prm[MUK], prm[FC0], prm[FC1]))
+
+
+@_jit
+def _eval(t, y, prm, kt, kf, lk, s0, s1):
+    """Forces, engine torque and two_clutch_rates of mode (lk, s0, s1) at (t, y)."""
+    f0 = _profile(t, kt[0], kf[0])
+    f1 = _profile(t, kt[1], kf[1])
+    te = (prm[TE] + 0.0 * y[0]) * _profile(t, kt[2], kf[2])
+    we, wo = y[0], y[1]
+    mu0 = 0.0
+    mu1 = 0.0
+    if lk != 0 and s0 != 0.0:
+        mu0 = _mu(prm, prm[B0] * (we - prm[N0] * wo))
+    if lk != 1 and s1 != 0.0:
+        mu1 = _mu(prm, prm[B1] * (we - prm[N1] * wo))
+    r = _rates(te, f0, f1, mu0, mu1, we, wo, y[2], y[3], prm[JE], prm[JO], prm[JW],
+               prm[C0], prm[C1], prm[C2], prm[N0], prm[N1], prm[B0], prm[B1], prm[G0],
+               prm[G1], prm[STIFF], prm[DAMP], prm[COMPLIANT] > 0.0, lk, s0, s1)
+    return te, f0, f1, r
+
+
+@_jit
+def _rhs(t, y, prm, kt, kf, lk, s0, s1, out):
+    r = _eval(t, y, prm, kt, kf, lk, s0, s1)[3]
+    for i in range(9):
+        out[i] = r[4 + i]
+    out[9] = 0.0
+    out[10] = 0.0
+
+
+@_jit
+def _event(code, t, y, prm, kt, kf, lk, s0, s1, knot):
+    """Event function g(t, y) of `code` in mode (lk, s0, s1)."""
+    if code == EV_LOCK0:
+        return y[0] - prm[N0] * y[1]
+    if code == EV_LOCK1:
+        return y[0] - prm[N1] * y[1]
+    if code == EV_KNOT:
+        return t - knot
+    _, f0, f1, r = _eval(t, y, prm, kt, kf, lk, s0, s1)
+    if code == EV_RELEASE:
+        return r[0]
+    if lk == 0:
+        return prm[B0] * prm[MUS] * f0 * prm[G0] - abs(r[0])
+    return prm[B1] * prm[MUS] * f1 * prm[G1] - abs(r[1])
+
+
+@_jit
+def _dense(t, t_old, h, y_old, q, out):
+    x = (t - t_old) / h
+    p1 = x
+    p2 = p1 * x
+    p3 = p2 * x
+    p4 = p3 * x
+    for i in range(y_old.size):
+        out[i] = y_old[i] + h * (q[i, 0] * p1 + q[i, 1] * p2 + q[i, 2] * p3
+                                 + q[i, 3] * p4)
+
+
+@_jit
+def _g_dense(code, t, t_old, h, y_old, q, yt, prm, kt, kf, lk, s0, s1, knot, t_guard,
+             direction, guarded):
+    _dense(t, t_old, h, y_old, q, yt)
+    g = _event(code, t, yt, prm, kt, kf, lk, s0, s1, knot)
+    if guarded and t <= t_guard:
+        return abs(g) + _TINY if direction < 0 else -abs(g) - _TINY
+    return g
+
+
+@_jit
+def _root(code, a, b, t_old, h, y_old, q, yt, prm, kt, kf, lk, s0, s1, knot, t_guard,
+          direction, guarded):
+    """Brent's method (as scipy's brentq, xtol = rtol = 4 eps) on the dense output."""
+    xtol = 4.0 * _EPS
+    rtol = 4.0 * _EPS
+    xpre, xcur = a, b
+    fpre = _g_dense(code, xpre, t_old, h, y_old, q, yt, prm, kt, kf, lk, s0, s1, knot,
+                    t_guard, direction, guarded)
+    fcur = _g_dense(code, xcur, t_old, h, y_old, q, yt, prm, kt, kf, lk, s0, s1, knot,
+                    t_guard, direction, guarded)
+    if fpre * fcur > 0.0:  # no sign change on the interpolant (rounding): the end
+        return b
+    if fpre == 0.0:
+        return xpre
+    if fcur == 0.0:
+        return xcur
+    xblk, fblk, spre, scur = 0.0, 0.0, 0.0, 0.0
+    for _ in range(100):
+        if fpre != 0.0 and fcur != 0.0 and (fpre < 0.0) != (fcur < 0.0):
+            xblk, fblk = xpre, fpre
+            spre = scur = xcur - xpre
+        if abs(fblk) < abs(fcur):
+            xpre, xcur, xblk = xcur, xblk, xcur
+            fpre, fcur, fblk = fcur, fblk, fcur
+        delta = (xtol + rtol * abs(xcur)) / 2.0
+        sbis = (xblk - xcur) / 2.0
+        if fcur == 0.0 or abs(sbis) < delta:
+            return xcur
+        if abs(spre) > delta and abs(fcur) < abs(fpre):
+            if xpre == xblk:
+                stry = -fcur * (xcur - xpre) / (fcur - fpre)
+            else:
+                dpre = (fpre - fcur) / (xpre - xcur)
+                dblk = (fblk - fcur) / (xblk - xcur)
+                stry = -fcur * (fblk * dblk - fpre * dpre) / (dblk * dpre * (fblk - fpre))
+            if 2.0 * abs(stry) < min(abs(spre), 3.0 * abs(sbis) - delta):
+                spre, scur = scur, stry
+            else:
+                spre, scur = sbis, sbis
+        else:
+            spre, scur = sbis, sbis
+        xpre, fpre = xcur, fcur
+        if abs(scur) > delta:
+            xcur += scur
+        else:
+            xcur += delta if sbis > 0.0 else -delta
+        fcur = _g_dense(code, xcur, t_old, h, y_old, q, yt, prm, kt, kf, lk, s0, s1,
+                        knot, t_guard, direction, guarded)
+    return xcur
+
+
+@_jit
+def _record(t, y, prm, kt, kf, lk, s0, s1, rw, n, out_t, out_y, out_c):
+    out_t[n] = t
+    out_y[:, n] = y
+    te, f0, f1, r = _eval(t, y, prm, kt, kf, lk, s0, s1)
+    out_c[0, n] = te
+    out_c[1, n] = r[0]
+    out_c[2, n] = r[1]
+    out_c[3, n] = r[2]
+    out_c[4, n] = f0
+    out_c[5, n] = f1
+    out_c[6, n] = r[6] * rw
+    out_c[7, n] = r[4]
+
+
+@_jit
+def simulate(prm, kt, kf, knots, y0, lk, s0, s1, t_end, first_step, max_step, rtol, atol,
+             sample_step, rw, max_switches, out_t, out_y, out_c, seg):
+    """
+    One two-clutch shift: hybrid RK45 with located events, sampled per segment.
+
+    Fills `out_t` (n,), `out_y` (11, n), `out_c` (8, n) (engine torque,
+    element torques, shaft torque, clamp forces, vehicle acceleration,
+    engine acceleration at the samples) and `seg` (rows: locked element,
+    slip signs, first and end sample, end event code or -1, rhs calls).
+
+    Returns
+    -------
+    status, n_samples, n_segments, t_fail : int, int, int, float
+    """
+    n_y = y0.size
+    y = y0.copy()
+    t0 = 0.0
+    ns = 0
+    nseg = 0
+    cap = out_t.size
+    k = np.empty((7, n_y))
+    y_new = np.empty(n_y)
+    y_stage = np.empty(n_y)
+    yt = np.empty(n_y)
+    q = np.empty((n_y, 4))
+    codes = np.empty(4, dtype=np.int64)
+    dirs = np.empty(4)
+    guard = np.empty(4, dtype=np.bool_)
+    g_old = np.empty(4)
+    g_new = np.empty(4)
+    for _switch in range(max_switches + 1):
+        if nseg >= seg.shape[0]:
+            return CHATTER, ns, nseg, t0
+        # the events watched in this mode
+        ne = 0
+        for kk in range(2):
+            s_k = s0 if kk == 0 else s1
+            if lk != kk and s_k != 0.0:
+                codes[ne] = kk
+                dirs[ne] = -s_k
+                ne += 1
+        if lk >= 0:
+            codes[ne] = EV_BREAK
+            dirs[ne] = -1.0
+            ne += 1
+            if lk == 0 and prm[RELEASE] > 0.0:
+                codes[ne] = EV_RELEASE
+                dirs[ne] = -1.0
+                ne += 1
+        knot = math.inf
+        for j in range(knots.size):
+            if knots[j] > t0 + 1e-12:
+                knot = knots[j]
+                break
+        if knot < math.inf:
+            codes[ne] = EV_KNOT
+            dirs[ne] = 1.0
+            ne += 1
+        t_guard = t0 + _GUARD
+        for e in range(ne):
+            g = _event(codes[e], t0, y, prm, kt, kf, lk, s0, s1, knot)
+            guard[e] = abs(g) < 1e-9
+            if guard[e]:
+                g = abs(g) + _TINY if dirs[e] < 0 else -abs(g) - _TINY
+            g_old[e] = g
+        # the sampling grid of this segment
+        n_grid = max(math.ceil((t_end - t0) / sample_step), 1)
+        grid_step = (t_end - t0) / n_grid
+        i_grid = 0
+        seg[nseg, 0] = lk
+        seg[nseg, 1] = int(s0)
+        seg[nseg, 2] = int(s1)
+        seg[nseg, 3] = ns
+        nfev = 1
+        _rhs(t0, y, prm, kt, kf, lk, s0, s1, k[0])
+        h_abs = min(first_step, 0.5 * (t_end - t0))
+        t = t0
+        fired = -1
+        t_fire = 0.0
+        while True:
+            # one accepted RK45 step from t (scipy's RungeKutta._step_impl)
+            min_step = 10.0 * abs(np.nextafter(t, math.inf) - t)
+            if h_abs > max_step:
+                h_abs = max_step
+            elif h_abs < min_step:
+                h_abs = min_step
+            rejected = False
+            while True:
+                if h_abs < min_step:
+                    return STEP_FAILED, ns, nseg, t
+                t_new = t + h_abs
+                if t_new - t_end > 0.0:
+                    t_new = t_end
+                h = t_new - t
+                h_abs = abs(h)
+                for s in range(1, 6):
+                    for i in range(n_y):
+                        acc = 0.0
+                        for j in range(s):
+                            acc += _A[s, j] * k[j, i]
+                        y_stage[i] = y[i] + h * acc
+                    _rhs(t + _C[s] * h, y_stage, prm, kt, kf, lk, s0, s1, k[s])
+                for i in range(n_y):
+                    acc = 0.0
+                    for j in range(6):
+                        acc += _B[j] * k[j, i]
+                    y_new[i] = y[i] + h * acc
+                _rhs(t + h, y_new, prm, kt, kf, lk, s0, s1, k[6])
+                nfev += 6
+                err = 0.0
+                for i in range(n_y):
+                    acc = 0.0
+                    for j in range(7):
+                        acc += _E[j] * k[j, i]
+                    sc = atol + max(abs(y[i]), abs(y_new[i])) * rtol
+                    err += (acc * h / sc) ** 2
+                err = math.sqrt(err / n_y)
+                if err < 1.0:
+                    if err == 0.0:
+                        factor = _MAX_FACTOR
+                    else:
+                        factor = min(_MAX_FACTOR, _SAFETY * err ** _EXPONENT)
+                    if rejected:
+                        factor = min(1.0, factor)
+                    h_abs *= factor
+                    break
+                h_abs *= max(_MIN_FACTOR, _SAFETY * err ** _EXPONENT)
+                rejected = True
+            t_old = t
+            t = t_new
+            # dense output of the step
+            for i in range(n_y):
+                for m in range(4):
+                    acc = 0.0
+                    for j in range(7):
+                        acc += k[j, i] * _P[j, m]
+                    q[i, m] = acc
+            # events: the first root in time of the crossed ones (all terminal)
+            fired = -1
+            t_fire = t
+            for e in range(ne):
+                g = _event(codes[e], t, y_new, prm, kt, kf, lk, s0, s1, knot)
+                if guard[e] and t <= t_guard:
+                    g = abs(g) + _TINY if dirs[e] < 0 else -abs(g) - _TINY
+                g_new[e] = g
+                up = g_old[e] <= 0.0 and g >= 0.0
+                down = g_old[e] >= 0.0 and g <= 0.0
+                if (up and dirs[e] > 0) or (down and dirs[e] < 0):
+                    root = _root(codes[e], t_old, t, t_old, h, y, q, yt, prm, kt, kf, lk,
+                                 s0, s1, knot, t_guard, dirs[e], guard[e])
+                    if fired < 0 or root < t_fire:
+                        fired = e
+                        t_fire = root
+            for e in range(ne):
+                g_old[e] = g_new[e]
+            t_stop = t_fire if fired >= 0 else t
+            # samples of the grid up to the step end (or the event)
+            while i_grid <= n_grid:
+                tg = t_end if i_grid == n_grid else t0 + i_grid * grid_step
+                if tg > t_stop:
+                    break
+                if fired >= 0 and tg >= t_fire:
+                    break
+                if ns >= cap - 2:
+                    return NO_ROOM, ns, nseg, t
+                _dense(tg, t_old, h, y, q, yt)
+                _record(tg, yt, prm, kt, kf, lk, s0, s1, rw, ns, out_t, out_y, out_c)
+                ns += 1
+                i_grid += 1
+            if fired >= 0:
+                _dense(t_fire, t_old, h, y, q, yt)
+                y[:] = yt
+                _record(t_fire, y, prm, kt, kf, lk, s0, s1, rw, ns, out_t, out_y, out_c)
+                ns += 1
+                break
+            y[:] = y_new
+            k[0] = k[6]
+            if t >= t_end:
+                if out_t[ns - 1] < t_end:
+                    _record(t_end, y, prm, kt, kf, lk, s0, s1, rw, ns, out_t, out_y,
+                            out_c)
+                    ns += 1
+                break
+        seg[nseg, 4] = ns
+        seg[nseg, 6] = nfev
+        nseg += 1
+        if fired < 0:
+            seg[nseg - 1, 5] = -1
+            return OK, ns, nseg, t
+        code = codes[fired]
+        seg[nseg - 1, 5] = code
+        t0 = t_fire
+        if code == EV_LOCK0 or code == EV_LOCK1:
+            kk = code
+            if lk >= 0:
+                return BOTH_LOCKED, ns, nseg, t0
+            r = _eval(t0, y, prm, kt, kf, kk, s0, s1)
+            f_k = r[1] if kk == 0 else r[2]
+            tau = r[3][0] if kk == 0 else r[3][1]
+            b_k = prm[B0] if kk == 0 else prm[B1]
+            g_k = prm[G0] if kk == 0 else prm[G1]
+            if abs(tau) <= b_k * prm[MUS] * f_k * g_k:
+                _lockup_reset(y, prm, kk)
+                lk = kk
+            else:
+                sign = 1.0 if tau > 0 else -1.0
+                if kk == 0:
+                    s0 = sign
+                else:
+                    s1 = sign
+        elif code == EV_BREAK:
+            r = _eval(t0, y, prm, kt, kf, lk, s0, s1)[3]
+            tau = r[0] if lk == 0 else r[1]
+            sign = 1.0 if tau > 0 else -1.0
+            if lk == 0:
+                s0 = sign
+            else:
+                s1 = sign
+            lk = -1
+        elif code == EV_RELEASE:
+            lk = -1
+            s0 = 0.0
+        if t0 >= t_end:
+            return OK, ns, nseg, t0
+    return CHATTER, ns, nseg, t0
+
+
+@_jit
+def _lockup_reset(y, prm, kk):
+    """:func:`~drivetrain.dynamics.two_clutch.lockup_reset` on the kernel's state."""
+    compliant = prm[COMPLIANT] > 0.0
+    jo = prm[JO] if compliant else prm[JO] + prm[JW]
+    n = prm[N0] if kk == 0 else prm[N1]
+    w_new, loss = _lock(prm[JE], jo, n, y[0], y[1])
+    y[0] = n * w_new
+    y[1] = w_new
+    if not compliant:
+        y[2] = w_new
+    y[5 + kk] = y[5 + kk] + loss
+
+
+_lock = _jit(_mech.lockup_speed)
+
+
+def run_shift(p, engine_torque, knots, y0, t_end, opts, sample_step, wheel_radius,
+              release):
+    """
+    One shift of :func:`~drivetrain.dynamics.two_clutch.simulate_shift` on the kernel.
+
+    Parameters
+    ----------
+    p : ShiftProblem
+        The checked shift. [-]
+    engine_torque : float or callable
+        As given to ``simulate_shift`` (a callable: not here). [N·m]
+    knots : list of float
+        Profile knots inside the run (restarts). [s]
+    y0 : ndarray
+        Initial state. [-]
+    t_end : float
+        End of the run. [s]
+    opts : dict
+        Solver options (``first_step``, ``max_step``, ``rtol``, ``atol``). [-]
+    sample_step : float
+        Output sampling step. [s]
+    wheel_radius : float
+        Converts the output acceleration to the vehicle's. [m]
+    release : bool
+        Release the off-going element at zero torque. [-]
+
+    Returns
+    -------
+    run : tuple or None
+        ``(HybridSolution, columns)`` for ``_summarize``, or None where the
+        kernel does not apply (callable engine torque, slip controller,
+        another solver, a friction model outside the registry).
+    """
+    if callable(engine_torque) or p.pi is not None:
+        return None
+    if set(opts) - {"first_step", "max_step", "rtol", "atol", "method"} or opts.get(
+            "method", "RK45") != "RK45":
+        return None
+    if not all(np.ndim(opts[k]) == 0 for k in ("rtol", "atol")):
+        return None
+    if p.friction[0] not in FRICTION_CODES:
+        return None
+    consts = (*p.friction[1], 0.0, 0.0)
+    prm = np.zeros(N_PRM)
+    prm[[JE, JO, JW, C0, C1, C2, N0, N1, B0, B1, G0, G1, MUS,
+         MUK, STIFF, DAMP, COMPLIANT, FMODEL, FC0, FC1, TE, RELEASE]] = (
+        p.je, p.jo, p.jw, p.c0, p.c1, p.c2, p.n[0], p.n[1], p.b[0], p.b[1], p.g[0],
+        p.g[1], p.mu_s, p.mu_k, p.stiffness or 0.0, p.damping, float(p.compliant),
+        FRICTION_CODES[p.friction[0]], consts[0], consts[1], float(engine_torque),
+        float(bool(release)))
+    kt = tuple(np.array(prof[0], dtype=float) for prof in (*p.clamp, p.throttle))
+    kf = tuple(np.array(prof[1], dtype=float) for prof in (*p.clamp, p.throttle))
+    rows = 2 * math.ceil(t_end / sample_step) + 3 * (_MAX_SWITCHES + 2) + 16
+    out_t = np.empty(rows)
+    out_y = np.empty((_tc.N_STATE, rows))
+    out_c = np.empty((N_COLS, rows))
+    seg = np.zeros((_MAX_SWITCHES + 2, 7), dtype=np.int64)
+    s1 = 1.0 if p.n[1] < p.n[0] else -1.0
+    first = opts.get("first_step") or 1e-3 * t_end
+    status, ns, nseg, t_fail = simulate(
+        prm, kt, kf, np.array(knots, dtype=float), np.array(y0, dtype=float), 0, 1.0, s1,
+        t_end, float(first), float(opts.get("max_step", np.inf)), float(opts["rtol"]),
+        float(opts["atol"]), float(sample_step), float(wheel_radius), _MAX_SWITCHES,
+        out_t, out_y, out_c, seg)
+    if status == NO_ROOM:
+        return None
+    if status == STEP_FAILED:
+        raise SimulationError(f"integration failed at t = {t_fail:.6g} s: the step size "
+                              "fell below its minimum")
+    if status == CHATTER:
+        raise SimulationError(f"more than {_MAX_SWITCHES} mode switches before "
+                              f"t = {t_fail:.6g} s (chattering)")
+    if status == BOTH_LOCKED:
+        raise SimulationError(f"a lock-up at t = {t_fail:.6g} s selected the mode with "
+                              "both elements locked, which the model does not have")
+    state = {1: "+", -1: "-", 0: "R"}
+    names = {EV_LOCK0: "off-going lock-up", EV_LOCK1: "on-coming lock-up",
+             EV_RELEASE: "off-going release", EV_KNOT: "breakpoint"}
+    segments, events = [], []
+    for lk, s0_, s1_, a, b, code, nfev in seg[:nseg].tolist():
+        mode = _tc.mode_name("L" if lk == 0 else state[s0_], "L" if lk == 1 else state[s1_])
+        name = None
+        if code >= 0:
+            name = f"{_tc.ELEMENT[lk]} break-away" if code == EV_BREAK else names[code]
+            events.append((float(out_t[b - 1]), name))
+        segments.append(Segment(mode, out_t[a:b], out_y[:, a:b], name, nfev))
+    t, y = out_t[:ns], out_y[:, :ns]
+    sol = HybridSolution(t=t, y=y, mode=tuple(s.mode for s in segments for _ in s.t),
+                         events=tuple(events), segments=tuple(segments), stopped_by=None,
+                         nfev=int(seg[:nseg, 6].sum()))
+    cols = dict(zip(("te", "tau0", "tau1", "ts", "f0", "f1", "acc", "dwe"), out_c[:, :ns],
+                    strict=True))
+    return sol, cols

@@ -1,0 +1,108 @@
+"""The compiled single-shift kernel against the solve_ivp reference (section 4.6.3)."""
+
+import math
+
+import numpy as np
+import pytest
+
+from drivetrain.dynamics import two_clutch
+from drivetrain.dynamics.two_clutch import (
+    downshift_profiles,
+    simulate_shift,
+    upshift_profiles,
+)
+
+pytestmark = pytest.mark.skipif(two_clutch._kernel() is None,
+                                reason="numba is not installed")
+
+N1, N2 = 14.0, 8.4
+TE = 180.0
+W_UP = 418.9
+W_DOWN = N2 / N1 * W_UP
+ROAD = (66.0, 0.0, 0.0095)
+COMPLIANT = {"shaft_stiffness": 10_000.0, "shaft_damping": 60.0}
+
+
+def up(overlap=0.15, on_torque=3200.0, on_inertia=4500.0, **kw):
+    p = upshift_profiles(0.1, 0.15, overlap, 3000.0, on_torque, on_inertia)
+    return (TE, W_UP, (N1, N2), p["clamp_off"], p["clamp_on"]), {
+        "road_torque": ROAD, "throttle": p["throttle"], **kw}
+
+
+def down(blip=1.6, **kw):
+    p = downshift_profiles(0.1, 0.05, 3000.0, 2000.0, 0.36, 0.08, 4500.0, blip=blip,
+                           blip_time=0.2)
+    return (TE, W_DOWN, (N2, N1), p["clamp_off"], p["clamp_on"]), {
+        "road_torque": ROAD, "throttle": p["throttle"], **kw}
+
+
+CASES = {
+    "tuned upshift": up(),
+    "tuned upshift, compliant": up(**COMPLIANT),
+    "no overlap (torque hole, flare)": up(overlap=0.0),
+    "over-clamped (tie-up)": up(overlap=0.25, on_torque=5000.0, on_inertia=5000.0),
+    "under-clamped (flare)": up(on_torque=2000.0, on_inertia=2500.0),
+    "downshift with blip": down(),
+    "downshift without blip (backlash)": down(blip=1.0),
+    "downshift, compliant": down(**COMPLIANT),
+    "release at zero torque": up(overlap=0.25, on_torque=5000.0, on_inertia=5000.0,
+                                 release_at_zero_torque=True),
+    "linear friction": up(friction_model="linear", friction_constants={"alpha": 0.01}),
+    "smooth friction": up(friction_model="smooth",
+                          friction_constants={"beta": 2.0, "sigma": 50.0}),
+    "coulomb friction, torque factors": up(friction_model="coulomb",
+                                           torque_factors=(1.2, 0.9)),
+}
+
+
+@pytest.mark.parametrize("case", list(CASES), ids=list(CASES))
+def test_kernel_agrees_with_the_solve_ivp_reference(case):
+    args, kw = CASES[case]
+    fast = simulate_shift(*args, **kw)
+    ref = simulate_shift(*args, integrator="solve_ivp", **kw)
+    # the same switches, each once, at the same times
+    assert [n for _, n in fast.events] == [n for _, n in ref.events]
+    np.testing.assert_allclose([t for t, _ in fast.events], [t for t, _ in ref.events],
+                               rtol=0, atol=1e-9)
+    assert fast.stick_slip == ref.stick_slip and fast.faults == ref.faults
+    assert fast.completed == ref.completed
+    # the same sampling grid and samples
+    assert fast.time.shape == ref.time.shape and fast.mode == ref.mode
+    np.testing.assert_allclose(fast.time, ref.time, rtol=0, atol=1e-9)
+    for name in ("engine_speed", "output_speed", "output_torque", "clamp_on",
+                 "acceleration"):
+        a, b = getattr(fast, name), getattr(ref, name)
+        np.testing.assert_allclose(a, b, rtol=0, atol=1e-6 * max(np.abs(b).max(), 1.0),
+                                   err_msg=name)
+    for name in ("shift_time", "sync_time", "torque_hole", "friction_energy_off",
+                 "friction_energy_on", "peak_jerk", "max_flare"):
+        a, b = getattr(fast, name), getattr(ref, name)
+        assert (math.isnan(a) and math.isnan(b)) or a == pytest.approx(
+            b, rel=1e-6, abs=1e-6), name
+    assert fast.energy_balance_error < 1e-3 and ref.energy_balance_error < 1e-3
+
+
+def test_callable_engine_torque_and_slip_control_take_the_reference(monkeypatch):
+    calls = []
+    real = two_clutch._compiled_run
+
+    def spy(*a, **k):
+        out = real(*a, **k)
+        calls.append(out is not None)
+        return out
+
+    monkeypatch.setattr(two_clutch, "_compiled_run", spy)
+    args, kw = up()
+    simulate_shift(*args, **kw)
+    simulate_shift(lambda t, w: 180.0 + 0.0 * w, *args[1:], **kw)
+    assert calls == [True, False]
+    simulate_shift(*args, integrator="solve_ivp", **kw)
+    assert calls == [True, False]  # not even tried
+
+
+def test_without_numba_the_reference_runs(monkeypatch):
+    monkeypatch.setenv("DRIVETRAIN_NUMBA", "0")
+    assert two_clutch._kernel() is None
+    args, kw = up()
+    r = simulate_shift(*args, **kw)
+    assert r.completed and r.energy_balance_error < 1e-3
