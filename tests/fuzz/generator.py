@@ -533,10 +533,39 @@ def _sync_margin(data, beta_deg):
     return t_c * (mu_c + tb) / (r_c * (1.0 - mu_c * tb))
 
 
+def _amt_rule(rng, amt):
+    """Break a rule of an AMT shift file: a negative actuator delay, a rate <= 0, or
+    neutral + free travel that leaves no dog-teeth travel."""
+    choice = rng.choice(["delay", "rate", "travel"])
+    if choice == "travel":
+        nt = amt.get("neutral_travel", 0.4)
+        if not _is_num(nt) or not 0 < nt < 1:
+            return None
+        new = round(1.0 - nt + rng.choice([0.0, 0.05, 0.3]), 6)
+        if not 0 < new < 1 or nt + new < 1:
+            return None
+        amt["free_travel"] = new
+        return (f"amt.free_travel = {new!r} (neutral + free travel >= 1) (rule)", "invalid",
+                ["free_travel"], ("amt", "free_travel"))
+    act = rng.choice(["clutch", "select", "engage"])
+    table = amt.setdefault(act, {})
+    if not isinstance(table, dict):
+        return None
+    if choice == "delay":
+        key, new, why = "dead_time_s", -rng.choice([0.001, 0.01, 1.0]), "negative delay"
+    else:
+        key, new, why = "rate_limit_per_s", rng.choice([0.0, -1.0, -8.0]), "rate <= 0"
+    table[key] = new
+    return (f"amt.{act}.{key} = {new!r} ({why})", "invalid", [key], ("amt", act, key))
+
+
 def _shift_rule(rng, data):
     """Break a cross-key rule of a shift file: a negative phase, a negative clamp
-    force, a pre-selected gear on the active shaft."""
+    force, a pre-selected gear on the active shaft; of an AMT file, see _amt_rule."""
     tr, clamp = data.get("transmission"), data.get("clamp")
+    if isinstance(tr, dict) and tr.get("kind") == "amt" and isinstance(data.get("amt"),
+                                                                       dict):
+        return _amt_rule(rng, data["amt"])
     if not isinstance(tr, dict) or not isinstance(clamp, dict):
         return None
     frm, to = tr.get("from_gear", 1), tr.get("to_gear", 2)
@@ -567,6 +596,12 @@ def _shift_rule(rng, data):
 
 def _shift_rule_broken(data, desc) -> bool:
     tr, clamp = data.get("transmission"), data.get("clamp")
+    if desc.startswith("amt.free_travel"):
+        amt = data.get("amt")
+        if not (isinstance(tr, dict) and tr.get("kind") == "amt" and isinstance(amt, dict)):
+            return False
+        nt, ft = amt.get("neutral_travel", 0.4), amt.get("free_travel", 0.2)
+        return _is_num(nt) and _is_num(ft) and nt + ft >= 1
     if not isinstance(tr, dict) or not isinstance(clamp, dict):
         return False
     if "active shaft" in desc:

@@ -25,6 +25,10 @@ def run_shift(path=None, quality_map=False):
     else:
         inputs = load_shift(path)
     study = inputs.study
+    amt = type(study).__name__ == "AmtShiftStudy"
+    if quality_map and amt:
+        raise click.UsageError(f"--map: the quality map is of a clutch-to-clutch "
+                               f"upshift; {inputs.source} is an AMT shift")
     if quality_map and study.quality_map is None:
         from drivetrain.schemas.shift import MapSchema, ShiftFile, study_keywords
 
@@ -46,10 +50,21 @@ def build_report(inputs, result) -> str:
     from drivetrain.report.html import render
 
     sections = [rshift.inputs_section(inputs.data, inputs.source)]
+    if _is_amt(result):
+        from drivetrain.report.shift_amt import amt_sections
+
+        sections += amt_sections(result)
+        return render("drivetrain simulate shift", sections,
+                      subtitle="AMT shift after Mashadi & Crolla, Vehicle Powertrain "
+                      "Systems (2012), sec. 4.6.2.")
     sections += rshift.shift_sections(result)
     return render("drivetrain simulate shift", sections,
                   subtitle="Clutch-to-clutch shift after Mashadi & Crolla, Vehicle "
                   "Powertrain Systems (2012), sec. 4.6.3. Equations cited by number.")
+
+
+def _is_amt(result) -> bool:
+    return getattr(result, "transmission", None) == "amt"
 
 
 @click.command("shift")
@@ -63,13 +78,17 @@ def build_report(inputs, result) -> str:
               "the file's [map] table, else 10 × 10 × 10).")
 @click.option("--no-history", is_flag=True, help="Leave time histories out of --json.")
 def command(shift_file, as_json, output, quality_map, no_history):
-    """Simulate one shift from SHIFT_FILE (default: a tuned DCT 1-2 upshift)."""
+    """Simulate one shift from SHIFT_FILE (default: a tuned DCT 1-2 upshift; an AMT
+    shift with kind = "amt")."""
     from drivetrain.report.shift import FAULT_LABELS, map_rows, summary_rows
 
     check_output_path(output)
     inputs, result = run_shift(shift_file, quality_map)
     if output:
         write_atomic(output, build_report(inputs, result))
+    if _is_amt(result):
+        _print_amt(inputs, result, as_json, no_history, output)
+        return
     if as_json:
         d = result.to_dict()
         if no_history:
@@ -83,5 +102,22 @@ def command(shift_file, as_json, output, quality_map, no_history):
         click.echo(f"  fault: {FAULT_LABELS.get(f, f)}")
     if result.quality_map is not None:
         print_table("Shift-quality map", ["quantity", "value", "unit"], map_rows(result))
+    if output:
+        click.echo(f"report written to {output}")
+
+
+def _print_amt(inputs, result, as_json, no_history, output):
+    """Terminal or JSON output of an AMT shift."""
+    from drivetrain.report.shift_amt import amt_phase_rows, amt_summary_rows
+
+    if as_json:
+        d = result.to_dict()
+        if no_history:
+            d.pop("history", None)
+        click.echo(dumps({"source": inputs.source, "inputs": inputs.data, "result": d}))
+        return
+    print_table("AMT shift", ["quantity", "value", "unit"], amt_summary_rows(result))
+    print_table("Phases (from the command)", ["phase", "start [s]", "end [s]"],
+                amt_phase_rows(result))
     if output:
         click.echo(f"report written to {output}")

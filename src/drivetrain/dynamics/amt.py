@@ -43,8 +43,9 @@ from drivetrain._results import Result
 from drivetrain._validation import check_positive, scalar_or_array
 from drivetrain.exceptions import ParameterError
 
-__all__ = ["Actuator", "AmtShiftResult", "AmtSystem", "actuator_move_time",
-           "actuator_position", "amt_shift_sequence", "gate_plane"]
+__all__ = ["Actuator", "AmtShiftHistory", "AmtShiftResult", "AmtSystem",
+           "actuator_move_time", "actuator_position", "amt_shift_history",
+           "amt_shift_sequence", "gate_plane"]
 
 
 def actuator_position(t, command_time, start, target, time_constant, rate_limit,
@@ -398,3 +399,162 @@ def amt_shift_sequence(system, from_gear, to_gear, gear_ratios, output_speed,
         engine_speeds=(float(w_before), float(w_after)),
         torque_knots=((0.0, float(t_red), float(t_open), float(t_close), float(t_end)),
                       (1.0, 0.0, 0.0, 0.0, 1.0)))
+
+
+@dataclass(frozen=True, repr=False)
+class AmtShiftHistory(Result):
+    """Time histories of one AMT shift (:func:`amt_shift_history`).
+
+    ``to_dataframe()`` gives one row per sample.
+
+    Attributes
+    ----------
+    time : ndarray
+        Sample times; the shift command is at `command_time`. [s]
+    clutch_position : ndarray
+        Clutch actuator, 0 engaged … 1 open. [-]
+    engage_position : ndarray
+        Engage actuator (sleeve): 0 in the old gear, `neutral_travel` in
+        neutral, + `free_travel` at cone contact, 1 in the new gear. [-]
+    select_position : ndarray
+        Select actuator: planes of the gate crossed, 0 … planes. [-]
+    torque_factor : ndarray
+        Transmitted torque over the pre-shift torque (before the clutch
+        opens) or the new gear's full torque (after). [-]
+    output_torque : ndarray
+        Transmission output torque (at the axle): the factor × the old
+        gear's torque before the clutch opens, × the new gear's after. [N·m]
+    engine_speed : ndarray
+        Engine speed: held, driven to the new gear's speed while declutched,
+        held matched. [rad/s]
+    command_time : float
+        Shift command. [s]
+    pre_shift_torque, post_shift_torque : float
+        Output torque in the old gear before and in the new gear after. [N·m]
+    interruption_time : float
+        Clutch open to the start of its closing (no torque flows). [s]
+    interruption_depth : float
+        Lost share of the pre-shift torque at the lowest point, from the
+        samples. [-]
+    """
+
+    time: np.ndarray
+    clutch_position: np.ndarray
+    engage_position: np.ndarray
+    select_position: np.ndarray
+    torque_factor: np.ndarray
+    output_torque: np.ndarray
+    engine_speed: np.ndarray
+    command_time: float
+    pre_shift_torque: float
+    post_shift_torque: float
+    interruption_time: float
+    interruption_depth: float
+
+    TABLE_FIELDS: ClassVar[tuple] = ("time", "clutch_position", "engage_position",
+                                     "select_position", "torque_factor", "output_torque",
+                                     "engine_speed")
+    REPR_FIELDS: ClassVar[tuple] = ("interruption_time", "interruption_depth")
+    UNITS: ClassVar[dict] = {"time": "s", "clutch_position": "-", "engage_position": "-",
+                             "select_position": "-", "torque_factor": "-",
+                             "output_torque": "N·m", "engine_speed": "rad/s"}
+
+
+def _steps(t, actuator, start, commands):
+    """Position of `actuator` after successive step commands ``(time, target)``."""
+    x = np.full_like(t, float(start))
+    pos = float(start)
+    for k, (tc, target) in enumerate(commands):
+        t_next = commands[k + 1][0] if k + 1 < len(commands) else np.inf
+        on = (t >= tc) & (t < t_next)
+        x = np.where(on, actuator.position(t, tc, pos, target), x)
+        pos = float(actuator.position(t_next, tc, pos, target)) if np.isfinite(
+            t_next) else pos
+    return x
+
+
+def amt_shift_history(sequence, system, from_gear, to_gear, pre_shift_torque,
+                      post_shift_torque, times, command_time=0.0):
+    r"""
+    Actuator positions, output torque and engine speed through one AMT shift.
+
+    The timeline of :func:`amt_shift_sequence` (section 4.6.2, Fig. 4.86 of
+    [1]_) as time histories: each actuator follows its step commands as the
+    rate-limited first-order system of :func:`actuator_position`; the
+    transmitted torque follows the sequence's knots (reduced, zero from the
+    clutch open to its closing, restored); the declutched engine is driven
+    at the constant matching torque, so its speed changes linearly.
+
+    Parameters
+    ----------
+    sequence : AmtShiftResult
+        The shift's timeline (times from the command). [-]
+    system : AmtSystem
+        Its actuators and travels. [-]
+    from_gear, to_gear : int
+        Gears left and engaged, 1-based. [-]
+    pre_shift_torque : float
+        Output torque in the old gear before the shift. [N·m]
+    post_shift_torque : float
+        Output torque of the new gear at full restore. [N·m]
+    times : array_like
+        Sample times. [s]
+    command_time : float, default 0
+        Time of the shift command on the `times` axis. [s]
+
+    Returns
+    -------
+    history : AmtShiftHistory
+        The time histories, interruption time and depth.
+
+    References
+    ----------
+    .. [1] Mashadi and Crolla (2012), ch. 4, sec. 4.6.2.
+
+    Examples
+    --------
+    >>> s = AmtSystem()
+    >>> seq = amt_shift_sequence(s, 1, 2, [3.5, 2.1, 1.4, 1.0, 0.8], 100.0, 0.2)
+    >>> h = amt_shift_history(seq, s, 1, 2, 2000.0, 1200.0, np.linspace(0, 1.2, 601),
+    ...                       0.1)
+    >>> h.interruption_depth, bool(h.output_torque[0] == 2000.0)
+    (1.0, True)
+    """
+    if not isinstance(sequence, AmtShiftResult):
+        raise ParameterError(f"sequence must be an AmtShiftResult, got "
+                             f"{type(sequence).__name__}")
+    if not isinstance(system, AmtSystem):
+        raise ParameterError(f"system must be an AmtSystem, got {type(system).__name__}")
+    t = np.asarray(times, dtype=float)
+    if t.ndim != 1 or t.size < 2 or np.any(np.diff(t) <= 0):
+        raise ParameterError("times must increase (at least two samples)")
+    ph = {name: (a, b) for name, a, b in sequence.phases}
+    t0 = float(command_time)
+    t_red, t_open = ph["clutch open"]
+    t_neutral, t_sel = ph["select"]
+    t_synced = ph["engage"][0]
+    t_close = ph["clutch close"][0]
+    t_matched = ph["speed matching"][1]
+    s = system
+    clutch = _steps(t, s.clutch, 0.0, [(t0 + t_red, 1.0), (t0 + t_close, 0.0)])
+    contact = s.neutral_travel + s.free_travel
+    engage = _steps(t, s.engage, 0.0, [(t0 + t_open, s.neutral_travel),
+                                       (t0 + t_sel, contact), (t0 + t_synced, 1.0)])
+    planes = abs(gate_plane(to_gear) - gate_plane(from_gear))
+    select = (_steps(t, s.select, 0.0, [(t0 + t_neutral, float(planes))]) if planes
+              else np.zeros_like(t))
+    kt, kf = sequence.torque_knots
+    factor = np.interp(t, t0 + np.asarray(kt), np.asarray(kf))
+    torque = np.where(t < t0 + t_open, float(pre_shift_torque),
+                      float(post_shift_torque)) * factor
+    w_b, w_a = sequence.engine_speeds
+    frac = np.clip((t - t0 - t_open) / max(t_matched - t_open, 1e-12), 0.0, 1.0)
+    speed = w_b + (w_a - w_b) * frac
+    during = (t >= t0) & (t <= t0 + sequence.shift_time)
+    pre = float(pre_shift_torque)
+    depth = (1.0 - float(np.min(torque[during])) / pre) if during.any() and pre else 0.0
+    return AmtShiftHistory(
+        time=t, clutch_position=clutch, engage_position=engage, select_position=select,
+        torque_factor=factor, output_torque=torque, engine_speed=speed,
+        command_time=t0, pre_shift_torque=pre, post_shift_torque=float(post_shift_torque),
+        interruption_time=sequence.interruption_time, interruption_depth=float(depth))

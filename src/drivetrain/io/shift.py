@@ -2,7 +2,8 @@
 
 The keys are those of :mod:`drivetrain.schemas.shift`; the car is a library
 vehicle (``car = "example_4_3_1"``) or the vehicle file's ``[vehicle]``,
-``[engine]``, ``[gearbox]`` (and ``[road]``) tables inline. Without a file,
+``[engine]``, ``[gearbox]`` (and ``[road]``) tables inline; ``kind = "amt"``
+builds an :class:`~drivetrain.workflows.shift_amt.AmtShiftStudy`. Without a file,
 :func:`default_shift_dict` is a tuned DCT 1–2 upshift of the built-in default
 car at 4000 rpm, full throttle.
 """
@@ -15,6 +16,8 @@ from drivetrain.exceptions import InputFileError
 from drivetrain.io._base import build, load_file, loads
 from drivetrain.schemas._checks import _bad
 from drivetrain.schemas.shift import (
+    AMT_UNUSED,
+    amt_from_file,
     study_keywords,
     transmission_from_file,
     validate_shift_file,
@@ -79,6 +82,8 @@ def shift_from_dict(data: dict, source: str = "<input>") -> ShiftInputs:
 
     f = validate_shift_file(data, source)
     vehicle, engine, road, gearbox = _car(f, data, source)
+    if f.transmission.kind == "amt":
+        return _amt_from_dict(f, vehicle, engine, road, gearbox, source)
     tr = transmission_from_file(f, gearbox.gear_ratios, gearbox.final_drive_ratio,
                                 engine.inertia or 0.2, source)
     powertrain = build(lambda: Powertrain(engine, gearbox), source)
@@ -92,6 +97,28 @@ def shift_from_dict(data: dict, source: str = "<input>") -> ShiftInputs:
     study = build(ShiftStudy, source, "", keys, vehicle=vehicle, powertrain=powertrain,
                   road=road, transmission=tr, **kw)
     return ShiftInputs(study=study, data=f.model_dump(exclude_none=True), source=source)
+
+
+def _amt_from_dict(f, vehicle, engine, road, gearbox, source):
+    """The AMT shift study of a validated file (kind = 'amt')."""
+    from drivetrain.components.powertrain import Powertrain
+    from drivetrain.workflows.shift_amt import AmtShiftStudy
+
+    system = amt_from_file(f, source)
+    powertrain = build(lambda: Powertrain(engine, gearbox), source)
+    t = f.transmission
+    keys = {"from_gear": ("transmission.from_gear", t.from_gear),
+            "to_gear": ("transmission.to_gear", t.to_gear),
+            "throttle": ("transmission.throttle_percent", t.throttle_percent),
+            "engine_speed": ("transmission.engine_speed_rpm", t.engine_speed_rpm),
+            "t_end": ("simulation.end_time_s", f.simulation.end_time_s)}
+    study = build(AmtShiftStudy, source, "", keys, vehicle=vehicle, powertrain=powertrain,
+                  road=road, system=system, **study_keywords(f))
+    drop = {"clamp": True, "throttle": True, "transmission": set(AMT_UNUSED)}
+    if "end_time_s" not in f.simulation.model_fields_set:
+        drop["simulation"] = True
+    echo = f.model_dump(exclude_none=True, exclude=drop)
+    return ShiftInputs(study=study, data=echo, source=source)
 
 
 def load_shift(path) -> ShiftInputs:

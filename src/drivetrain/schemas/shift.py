@@ -41,22 +41,54 @@ Keys (unit-suffixed, converted to SI before any component is built)::
     max_force_N = 20000
     clutch = "on"
     [simulation]
-    end_time_s = 1.2
+    end_time_s = 1.2                 # an AMT: default 0.3 s after its shift
     [map]                            # optional upshift quality map
     ramp_time_s = [0.08, 0.3]
     overlap_fraction = [0.0, 1.2]    # × the ramp time
     throttle_percent = [40, 100]
     points = [10, 10, 10]
 
+An AMT shift (sec. 4.6.2, Fig. 4.86) is ``kind = "amt"`` with an ``[amt]``
+table (every key optional, defaults those of
+:class:`~drivetrain.dynamics.amt.AmtSystem`)::
+
+    [transmission]
+    kind = "amt"
+    from_gear = 1
+    to_gear = 2
+    engine_speed_rpm = 4000
+    [amt]
+    torque_ramp_s = 0.08             # torque reduction before the clutch opens
+    neutral_travel = 0.4             # engage stroke: gear to neutral
+    free_travel = 0.2                # neutral to cone contact (sum < 1)
+    shift_force_N = 400              # engage actuator on the sleeve
+    cone_friction = 0.1
+    cone_radius_mm = 35
+    cone_angle_deg = 6.5
+    cones = 1
+    free_inertia_kg_m2 = 0.012       # clutch disc, input shaft, layshaft
+    matching_torque_Nm = 100         # engine control while declutched
+    [amt.clutch]                     # and [amt.select], [amt.engage]
+    time_constant_s = 0.02
+    rate_limit_per_s = 8             # strokes per second, > 0
+    dead_time_s = 0.02               # delay, >= 0
+
+An AMT has no clamp ramps, throttle profile, compliance, controller or map
+(those tables, and the clutch-to-clutch keys of ``[transmission]``, are
+errors with ``kind = "amt"``), and ``[amt]`` is an error with any other kind.
+
 Rules across keys, reported against the key that breaks them: the
 on-coming ramp of an upshift may not start before time 0 (``clamp.overlap_s``
 ≤ ``start_s`` + ``ramp_s``); a downshift's ``clamp.on_start_s`` ≥
 ``start_s``; a DCT pre-selects ``to_gear`` on the free shaft (the other
-parity from ``from_gear``); every clamp force ≥ 0 N (its range).
+parity from ``from_gear``); every clamp force ≥ 0 N (its range); an AMT's
+``amt.neutral_travel`` + ``amt.free_travel`` < 1 (the dog-teeth travel
+remains).
 """
 
 from __future__ import annotations
 
+import math
 from typing import Literal
 
 from pydantic import Field
@@ -90,7 +122,7 @@ DOWN_THROTTLE = {"blip": "blip", "blip_ramp_s": "blip_ramp", "blip_time_s": "bli
 
 
 class TransmissionSchema(Schema):
-    kind: Literal["dct", "planetary"] = "dct"
+    kind: Literal["dct", "planetary", "amt"] = "dct"
     from_gear: int = 1
     to_gear: int = 2
     engine_speed_rpm: Number = 4000.0
@@ -143,6 +175,42 @@ class ControllerSchema(Schema):
     clutch: Literal["on", "off"] = "on"
 
 
+class ActuatorSchema(Schema):
+    time_constant_s: Number | None = None
+    rate_limit_per_s: Number | None = None
+    dead_time_s: Number | None = None
+
+
+class AmtSchema(Schema):
+    torque_ramp_s: Number | None = None
+    neutral_travel: Number | None = None
+    free_travel: Number | None = None
+    shift_force_N: Number | None = None
+    cone_friction: Number | None = None
+    cone_radius_mm: Number | None = None
+    cone_angle_deg: Number | None = None
+    cones: int | None = None
+    free_inertia_kg_m2: Number | None = None
+    matching_torque_Nm: Number | None = None
+    clutch: ActuatorSchema = Field(default_factory=ActuatorSchema)
+    select: ActuatorSchema = Field(default_factory=ActuatorSchema)
+    engage: ActuatorSchema = Field(default_factory=ActuatorSchema)
+
+
+#: [amt] key → AmtSystem field and the factor to SI.
+AMT_KEYS = {"torque_ramp_s": ("torque_ramp", 1.0),
+            "neutral_travel": ("neutral_travel", 1.0),
+            "free_travel": ("free_travel", 1.0), "shift_force_N": ("shift_force", 1.0),
+            "cone_friction": ("cone_friction", 1.0),
+            "cone_radius_mm": ("cone_radius", 1e-3),
+            "cone_angle_deg": ("cone_angle", math.pi / 180.0), "cones": ("cones", 1),
+            "free_inertia_kg_m2": ("free_inertia", 1.0),
+            "matching_torque_Nm": ("matching_torque", 1.0)}
+#: [amt.<actuator>] key → Actuator field.
+ACTUATOR_KEYS = {"time_constant_s": "time_constant", "rate_limit_per_s": "rate_limit",
+                 "dead_time_s": "dead_time"}
+
+
 class SimulationSchema(Schema):
     end_time_s: Number = 1.2
 
@@ -169,6 +237,7 @@ class ShiftFile(Schema):
     throttle: ThrottleSchema = Field(default_factory=ThrottleSchema)
     compliance: ComplianceSchema | None = None
     controller: ControllerSchema | None = None
+    amt: AmtSchema | None = None
     simulation: SimulationSchema = Field(default_factory=SimulationSchema)
     map: MapSchema | None = None
 
@@ -191,6 +260,11 @@ def validate_shift_file(data: dict, source: str = "<input>") -> ShiftFile:
     if t.to_gear == t.from_gear:
         raise _bad(source, "transmission.to_gear", t.to_gear,
                    f"must differ from from_gear ({t.from_gear})")
+    if t.kind == "amt":
+        return _validate_amt(f, data, source)
+    if f.amt is not None:
+        raise _bad(source, "amt", "[amt]", f"only for kind = 'amt' (this is "
+                   f"kind = {t.kind!r})")
     if t.kind == "dct" and shaft_of(t.to_gear) == shaft_of(t.from_gear):
         raise _bad(source, "transmission.to_gear", t.to_gear,
                    f"is on the active ({shaft_of(t.from_gear)}) shaft of from_gear "
@@ -252,6 +326,53 @@ def validate_shift_file(data: dict, source: str = "<input>") -> ShiftFile:
     return f
 
 
+#: [transmission] keys an AMT does not use (they set the clutch-to-clutch elements)
+AMT_UNUSED = ("capacity_factors_m", "torque_factors", "static_friction",
+               "kinetic_friction", "friction_decay_s_per_rad", "output_inertia_kg_m2")
+
+
+def _validate_amt(f: ShiftFile, data: dict, source: str) -> ShiftFile:
+    """The rules of an AMT shift file (kind = 'amt')."""
+    for table in ("clamp", "throttle", "compliance", "controller", "map"):
+        if table in data:
+            raise _bad(source, table, f"[{table}]", "not used by kind = 'amt' (an AMT "
+                       "interrupts the torque: no clutch-to-clutch ramps)")
+    t = f.transmission
+    for key in AMT_UNUSED:
+        if key in t.model_fields_set:
+            raise _bad(source, f"transmission.{key}", getattr(t, key),
+                       "not used by kind = 'amt' (set the [amt] table)")
+    a = f.amt or AmtSchema()
+    nt = 0.4 if a.neutral_travel is None else a.neutral_travel
+    ft = 0.2 if a.free_travel is None else a.free_travel
+    if nt + ft >= 1.0:
+        key = "free_travel" if a.free_travel is not None else "neutral_travel"
+        raise _bad(source, f"amt.{key}", getattr(a, key),
+                   f"amt.neutral_travel + amt.free_travel = {nt + ft:g} must be < 1 (the "
+                   "dog-teeth travel remains)")
+    return f
+
+
+def amt_from_file(f: ShiftFile, source: str = "<input>"):
+    """The AmtSystem of the file's [amt] table (SI), defaults for keys not given."""
+    from drivetrain.dynamics.amt import Actuator, AmtSystem
+
+    a = f.amt or AmtSchema()
+    kw = {}
+    for key, (name, factor) in AMT_KEYS.items():
+        v = getattr(a, key)
+        if v is not None:
+            kw[name] = v * factor if factor != 1 else v
+    defaults = AmtSystem()
+    for act in ("clutch", "select", "engage"):
+        given = getattr(a, act)
+        base = getattr(defaults, act)
+        fields = {name: getattr(given, key) if getattr(given, key) is not None
+                  else getattr(base, name) for key, name in ACTUATOR_KEYS.items()}
+        kw[act] = build(Actuator, source, f"amt.{act}", {}, **fields)
+    return build(AmtSystem, source, "amt", {}, **kw)
+
+
 def transmission_from_file(f: ShiftFile, gear_ratios, final_drive_ratio, engine_inertia,
                            source: str = "<input>"):
     """The friction elements of the file: a DualClutch (dct) or the planetary elements."""
@@ -287,6 +408,12 @@ def transmission_from_file(f: ShiftFile, gear_ratios, final_drive_ratio, engine_
 def study_keywords(f: ShiftFile) -> dict:
     """The ShiftStudy keywords the file sets (SI), apart from the car and elements."""
     t = f.transmission
+    if t.kind == "amt":
+        t_end = (f.simulation.end_time_s if "end_time_s" in f.simulation.model_fields_set
+                 else None)
+        return dict(from_gear=t.from_gear, to_gear=t.to_gear,
+                    engine_speed=t.engine_speed_rpm * RPM,
+                    throttle=t.throttle_percent / 100.0, t_end=t_end)
     up = t.to_gear > t.from_gear
     clamp_keys, thr_keys = (UP_CLAMP, UP_THROTTLE) if up else (DOWN_CLAMP, DOWN_THROTTLE)
     prof = {kw: getattr(f.clamp, k) for k, kw in clamp_keys.items()
