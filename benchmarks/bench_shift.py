@@ -15,7 +15,8 @@ says 2 processes. Prints
   a random sample: largest differences of sync time, torque hole, friction
   energy, and the fault flags that agree.
 
-``--quick`` shrinks the map to 1,000 shifts and the sample to 40.
+``--quick`` shrinks the map to 1,000 shifts and the sample to 40;
+``--one-shift`` times the one shift only.
 """
 
 from __future__ import annotations
@@ -145,11 +146,13 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--repeat", type=int, default=5)
+    ap.add_argument("--one-shift", action="store_true", help="only the one-shift rows")
     a = ap.parse_args(argv)
     rep = max(a.repeat, 5)
     summ = _bench.Summary("bench_shift summary")
     t_one = one_shift_rows(summ, rep)
-    map_rows(summ, rep, a.quick, t_one)
+    if not a.one_shift:
+        map_rows(summ, rep, a.quick, t_one)
     summ.print()
 
 

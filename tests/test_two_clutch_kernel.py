@@ -36,6 +36,19 @@ def down(blip=1.6, **kw):
         "road_torque": ROAD, "throttle": p["throttle"], **kw}
 
 
+def engine_curve(factor=0.9):
+    from drivetrain import library
+    from drivetrain.dynamics.two_clutch_mechanics import EngineTorqueCurve
+
+    e = library.design_inputs("example_4_3_1").engine
+    return EngineTorqueCurve(factor, e.torque, e.idle_speed, e.max_speed, e.torque_pieces)
+
+
+def with_engine(case, law):
+    args, kw = case
+    return (law, *args[1:]), kw
+
+
 CASES = {
     "tuned upshift": up(),
     "tuned upshift, compliant": up(**COMPLIANT),
@@ -52,6 +65,8 @@ CASES = {
                           friction_constants={"beta": 2.0, "sigma": 50.0}),
     "coulomb friction, torque factors": up(friction_model="coulomb",
                                            torque_factors=(1.2, 0.9)),
+    "engine curve, upshift": with_engine(up(**COMPLIANT), engine_curve()),
+    "engine curve, downshift": with_engine(down(), engine_curve(0.5)),
 }
 
 
@@ -98,6 +113,26 @@ def test_callable_engine_torque_and_slip_control_take_the_reference(monkeypatch)
     assert calls == [True, False]
     simulate_shift(*args, integrator="solve_ivp", **kw)
     assert calls == [True, False]  # not even tried
+    simulate_shift(engine_curve(), *args[1:], **kw)
+    ctrl = {"start": 0.25, "duration": 0.3, "kp": 100.0, "ki": 1000.0, "f_max": 8000.0}
+    simulate_shift(*args, slip_control=ctrl, **kw)
+    assert calls == [True, False, True, False]
+
+
+def test_the_shift_study_runs_on_the_kernel(monkeypatch):
+    from drivetrain.io.shift import default_shift_dict, shift_from_dict
+
+    calls = []
+    real = two_clutch._compiled_run
+
+    def spy(*a, **k):
+        out = real(*a, **k)
+        calls.append(out is not None)
+        return out
+
+    monkeypatch.setattr(two_clutch, "_compiled_run", spy)
+    r = shift_from_dict(default_shift_dict()).study.run()
+    assert calls == [True] and r.shift.completed
 
 
 def test_without_numba_the_reference_runs(monkeypatch):

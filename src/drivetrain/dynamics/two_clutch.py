@@ -888,9 +888,10 @@ def simulate_shift(
         'auto': the compiled kernel of
         :mod:`drivetrain.dynamics.two_clutch_kernel` (the same RK45, events
         and right-hand side in one compiled loop) where numba is installed
-        and the shift uses a constant engine torque, a friction model of the
-        registry and no slip controller; else, and with 'solve_ivp', the
-        hybrid driver over ``solve_ivp`` (the reference).
+        and the shift uses a constant engine torque or an
+        :class:`~drivetrain.dynamics.two_clutch_mechanics.EngineTorqueCurve`,
+        a friction model of the registry and no slip controller; else, and
+        with 'solve_ivp', the hybrid driver over ``solve_ivp`` (the reference).
 
     Returns
     -------

@@ -16,12 +16,16 @@ those of :func:`~drivetrain.dynamics.two_clutch.lockup_outcome` and
 :func:`~drivetrain.dynamics.two_clutch.lockup_reset`. The tests hold the
 kernel to the solve_ivp path.
 
-The open-loop profiles only (the PI slip controller and a callable engine
-torque run on the solve_ivp path).
+The engine torque is a constant or an
+:class:`~drivetrain.dynamics.two_clutch_mechanics.EngineTorqueCurve` (a
+factor × the full-load curve's cubic pieces, evaluated by the batch
+engine's compiled ``pchip``); the open-loop profiles only (the PI slip
+controller and other callables run on the solve_ivp path).
 """
 
 from __future__ import annotations
 
+import itertools
 import math
 
 import numba
@@ -33,6 +37,7 @@ from drivetrain.dynamics import two_clutch as _tc
 from drivetrain.dynamics import two_clutch_mechanics as _mech
 from drivetrain.dynamics.hybrid import HybridSolution, Segment
 from drivetrain.exceptions import SimulationError
+from drivetrain.performance._kernels import pchip as _pchip
 
 _jit = numba.njit(cache=True, error_model="numpy")
 
@@ -49,8 +54,8 @@ FRICTION_CODES = {_friction._mu_coulomb: 0, _friction._mu_linear: 1,
 
 # parameter vector
 (JE, JO, JW, C0, C1, C2, N0, N1, B0, B1, G0, G1, MUS, MUK, STIFF, DAMP, COMPLIANT,
- FMODEL, FC0, FC1, TE, RELEASE) = range(22)
-N_PRM = 22
+ FMODEL, FC0, FC1, TE, RELEASE, TE_CURVE, TE_LO, TE_HI) = range(25)
+N_PRM = 25
 
 # event codes: 0/1 lock-up of element k, 2 break-away, 3 zero-torque release, 4 knot
 EV_LOCK0, EV_LOCK1, EV_BREAK, EV_RELEASE, EV_KNOT = 0, 1, 2, 3, 4
@@ -85,6 +90,10 @@ _SAFETY, _MIN_FACTOR, _MAX_FACTOR, _EXPONENT = 0.9, 0.2, 10.0, -1.0 / 5.0
 _GUARD, _TINY = 1e-9, 1e-300
 _EPS = float(np.finfo(float).eps)
 N_COLS = 8  # te, tau0, tau1, ts, f0, f1, dww, dwe
+#: a constant engine torque: no curve (read-only, as the curve pieces are)
+_NO_CURVE = (np.array([0.0, 1.0]), np.zeros((4, 1)))
+for _a in _NO_CURVE:
+    _a.flags.writeable = False
 _MAX_SWITCHES = 400
 
 
@@ -102,11 +111,19 @@ def _mu(prm, slip):
 
 
 @_jit
-def _eval(t, y, prm, kt, kf, lk, s0, s1):
+def _engine(w, prm, cx, cc):
+    """Engine torque before the throttle profile: constant, or factor × the curve."""
+    if prm[TE_CURVE] > 0.0:
+        return prm[TE] * _pchip(min(max(w, prm[TE_LO]), prm[TE_HI]), cx, cc)
+    return prm[TE] + 0.0 * w
+
+
+@_jit
+def _eval(t, y, prm, kt, kf, cx, cc, lk, s0, s1):
     """Forces, engine torque and two_clutch_rates of mode (lk, s0, s1) at (t, y)."""
     f0 = _profile(t, kt[0], kf[0])
     f1 = _profile(t, kt[1], kf[1])
-    te = (prm[TE] + 0.0 * y[0]) * _profile(t, kt[2], kf[2])
+    te = _engine(y[0], prm, cx, cc) * _profile(t, kt[2], kf[2])
     we, wo = y[0], y[1]
     mu0 = 0.0
     mu1 = 0.0
@@ -121,8 +138,8 @@ def _eval(t, y, prm, kt, kf, lk, s0, s1):
 
 
 @_jit
-def _rhs(t, y, prm, kt, kf, lk, s0, s1, out):
-    r = _eval(t, y, prm, kt, kf, lk, s0, s1)[3]
+def _rhs(t, y, prm, kt, kf, cx, cc, lk, s0, s1, out):
+    r = _eval(t, y, prm, kt, kf, cx, cc, lk, s0, s1)[3]
     for i in range(9):
         out[i] = r[4 + i]
     out[9] = 0.0
@@ -130,7 +147,7 @@ def _rhs(t, y, prm, kt, kf, lk, s0, s1, out):
 
 
 @_jit
-def _event(code, t, y, prm, kt, kf, lk, s0, s1, knot):
+def _event(code, t, y, prm, kt, kf, cx, cc, lk, s0, s1, knot):
     """Event function g(t, y) of `code` in mode (lk, s0, s1)."""
     if code == EV_LOCK0:
         return y[0] - prm[N0] * y[1]
@@ -138,7 +155,7 @@ def _event(code, t, y, prm, kt, kf, lk, s0, s1, knot):
         return y[0] - prm[N1] * y[1]
     if code == EV_KNOT:
         return t - knot
-    _, f0, f1, r = _eval(t, y, prm, kt, kf, lk, s0, s1)
+    _, f0, f1, r = _eval(t, y, prm, kt, kf, cx, cc, lk, s0, s1)
     if code == EV_RELEASE:
         return r[0]
     if lk == 0:
@@ -159,25 +176,25 @@ def _dense(t, t_old, h, y_old, q, out):
 
 
 @_jit
-def _g_dense(code, t, t_old, h, y_old, q, yt, prm, kt, kf, lk, s0, s1, knot, t_guard,
+def _g_dense(code, t, t_old, h, y_old, q, yt, prm, kt, kf, cx, cc, lk, s0, s1, knot, t_guard,
              direction, guarded):
     _dense(t, t_old, h, y_old, q, yt)
-    g = _event(code, t, yt, prm, kt, kf, lk, s0, s1, knot)
+    g = _event(code, t, yt, prm, kt, kf, cx, cc, lk, s0, s1, knot)
     if guarded and t <= t_guard:
         return abs(g) + _TINY if direction < 0 else -abs(g) - _TINY
     return g
 
 
 @_jit
-def _root(code, a, b, t_old, h, y_old, q, yt, prm, kt, kf, lk, s0, s1, knot, t_guard,
+def _root(code, a, b, t_old, h, y_old, q, yt, prm, kt, kf, cx, cc, lk, s0, s1, knot, t_guard,
           direction, guarded):
     """Brent's method (as scipy's brentq, xtol = rtol = 4 eps) on the dense output."""
     xtol = 4.0 * _EPS
     rtol = 4.0 * _EPS
     xpre, xcur = a, b
-    fpre = _g_dense(code, xpre, t_old, h, y_old, q, yt, prm, kt, kf, lk, s0, s1, knot,
+    fpre = _g_dense(code, xpre, t_old, h, y_old, q, yt, prm, kt, kf, cx, cc, lk, s0, s1, knot,
                     t_guard, direction, guarded)
-    fcur = _g_dense(code, xcur, t_old, h, y_old, q, yt, prm, kt, kf, lk, s0, s1, knot,
+    fcur = _g_dense(code, xcur, t_old, h, y_old, q, yt, prm, kt, kf, cx, cc, lk, s0, s1, knot,
                     t_guard, direction, guarded)
     if fpre * fcur > 0.0:  # no sign change on the interpolant (rounding): the end
         return b
@@ -215,16 +232,16 @@ def _root(code, a, b, t_old, h, y_old, q, yt, prm, kt, kf, lk, s0, s1, knot, t_g
             xcur += scur
         else:
             xcur += delta if sbis > 0.0 else -delta
-        fcur = _g_dense(code, xcur, t_old, h, y_old, q, yt, prm, kt, kf, lk, s0, s1,
+        fcur = _g_dense(code, xcur, t_old, h, y_old, q, yt, prm, kt, kf, cx, cc, lk, s0, s1,
                         knot, t_guard, direction, guarded)
     return xcur
 
 
 @_jit
-def _record(t, y, prm, kt, kf, lk, s0, s1, rw, n, out_t, out_y, out_c):
+def _record(t, y, prm, kt, kf, cx, cc, lk, s0, s1, rw, n, out_t, out_y, out_c):
     out_t[n] = t
     out_y[:, n] = y
-    te, f0, f1, r = _eval(t, y, prm, kt, kf, lk, s0, s1)
+    te, f0, f1, r = _eval(t, y, prm, kt, kf, cx, cc, lk, s0, s1)
     out_c[0, n] = te
     out_c[1, n] = r[0]
     out_c[2, n] = r[1]
@@ -236,7 +253,7 @@ def _record(t, y, prm, kt, kf, lk, s0, s1, rw, n, out_t, out_y, out_c):
 
 
 @_jit
-def simulate(prm, kt, kf, knots, y0, lk, s0, s1, t_end, first_step, max_step, rtol, atol,
+def simulate(prm, kt, kf, cx, cc, knots, y0, lk, s0, s1, t_end, first_step, max_step, rtol, atol,
              sample_step, rw, max_switches, out_t, out_y, out_c, seg):
     """
     One two-clutch shift: hybrid RK45 with located events, sampled per segment.
@@ -296,7 +313,7 @@ def simulate(prm, kt, kf, knots, y0, lk, s0, s1, t_end, first_step, max_step, rt
             ne += 1
         t_guard = t0 + _GUARD
         for e in range(ne):
-            g = _event(codes[e], t0, y, prm, kt, kf, lk, s0, s1, knot)
+            g = _event(codes[e], t0, y, prm, kt, kf, cx, cc, lk, s0, s1, knot)
             guard[e] = abs(g) < 1e-9
             if guard[e]:
                 g = abs(g) + _TINY if dirs[e] < 0 else -abs(g) - _TINY
@@ -310,7 +327,7 @@ def simulate(prm, kt, kf, knots, y0, lk, s0, s1, t_end, first_step, max_step, rt
         seg[nseg, 2] = int(s1)
         seg[nseg, 3] = ns
         nfev = 1
-        _rhs(t0, y, prm, kt, kf, lk, s0, s1, k[0])
+        _rhs(t0, y, prm, kt, kf, cx, cc, lk, s0, s1, k[0])
         h_abs = min(first_step, 0.5 * (t_end - t0))
         t = t0
         fired = -1
@@ -337,13 +354,13 @@ def simulate(prm, kt, kf, knots, y0, lk, s0, s1, t_end, first_step, max_step, rt
                         for j in range(s):
                             acc += _A[s, j] * k[j, i]
                         y_stage[i] = y[i] + h * acc
-                    _rhs(t + _C[s] * h, y_stage, prm, kt, kf, lk, s0, s1, k[s])
+                    _rhs(t + _C[s] * h, y_stage, prm, kt, kf, cx, cc, lk, s0, s1, k[s])
                 for i in range(n_y):
                     acc = 0.0
                     for j in range(6):
                         acc += _B[j] * k[j, i]
                     y_new[i] = y[i] + h * acc
-                _rhs(t + h, y_new, prm, kt, kf, lk, s0, s1, k[6])
+                _rhs(t + h, y_new, prm, kt, kf, cx, cc, lk, s0, s1, k[6])
                 nfev += 6
                 err = 0.0
                 for i in range(n_y):
@@ -377,14 +394,14 @@ def simulate(prm, kt, kf, knots, y0, lk, s0, s1, t_end, first_step, max_step, rt
             fired = -1
             t_fire = t
             for e in range(ne):
-                g = _event(codes[e], t, y_new, prm, kt, kf, lk, s0, s1, knot)
+                g = _event(codes[e], t, y_new, prm, kt, kf, cx, cc, lk, s0, s1, knot)
                 if guard[e] and t <= t_guard:
                     g = abs(g) + _TINY if dirs[e] < 0 else -abs(g) - _TINY
                 g_new[e] = g
                 up = g_old[e] <= 0.0 and g >= 0.0
                 down = g_old[e] >= 0.0 and g <= 0.0
                 if (up and dirs[e] > 0) or (down and dirs[e] < 0):
-                    root = _root(codes[e], t_old, t, t_old, h, y, q, yt, prm, kt, kf, lk,
+                    root = _root(codes[e], t_old, t, t_old, h, y, q, yt, prm, kt, kf, cx, cc, lk,
                                  s0, s1, knot, t_guard, dirs[e], guard[e])
                     if fired < 0 or root < t_fire:
                         fired = e
@@ -402,20 +419,20 @@ def simulate(prm, kt, kf, knots, y0, lk, s0, s1, t_end, first_step, max_step, rt
                 if ns >= cap - 2:
                     return NO_ROOM, ns, nseg, t
                 _dense(tg, t_old, h, y, q, yt)
-                _record(tg, yt, prm, kt, kf, lk, s0, s1, rw, ns, out_t, out_y, out_c)
+                _record(tg, yt, prm, kt, kf, cx, cc, lk, s0, s1, rw, ns, out_t, out_y, out_c)
                 ns += 1
                 i_grid += 1
             if fired >= 0:
                 _dense(t_fire, t_old, h, y, q, yt)
                 y[:] = yt
-                _record(t_fire, y, prm, kt, kf, lk, s0, s1, rw, ns, out_t, out_y, out_c)
+                _record(t_fire, y, prm, kt, kf, cx, cc, lk, s0, s1, rw, ns, out_t, out_y, out_c)
                 ns += 1
                 break
             y[:] = y_new
             k[0] = k[6]
             if t >= t_end:
                 if out_t[ns - 1] < t_end:
-                    _record(t_end, y, prm, kt, kf, lk, s0, s1, rw, ns, out_t, out_y,
+                    _record(t_end, y, prm, kt, kf, cx, cc, lk, s0, s1, rw, ns, out_t, out_y,
                             out_c)
                     ns += 1
                 break
@@ -432,7 +449,7 @@ def simulate(prm, kt, kf, knots, y0, lk, s0, s1, t_end, first_step, max_step, rt
             kk = code
             if lk >= 0:
                 return BOTH_LOCKED, ns, nseg, t0
-            r = _eval(t0, y, prm, kt, kf, kk, s0, s1)
+            r = _eval(t0, y, prm, kt, kf, cx, cc, kk, s0, s1)
             f_k = r[1] if kk == 0 else r[2]
             tau = r[3][0] if kk == 0 else r[3][1]
             b_k = prm[B0] if kk == 0 else prm[B1]
@@ -447,7 +464,7 @@ def simulate(prm, kt, kf, knots, y0, lk, s0, s1, t_end, first_step, max_step, rt
                 else:
                     s1 = sign
         elif code == EV_BREAK:
-            r = _eval(t0, y, prm, kt, kf, lk, s0, s1)[3]
+            r = _eval(t0, y, prm, kt, kf, cx, cc, lk, s0, s1)[3]
             tau = r[0] if lk == 0 else r[1]
             sign = 1.0 if tau > 0 else -1.0
             if lk == 0:
@@ -510,10 +527,18 @@ def run_shift(p, engine_torque, knots, y0, t_end, opts, sample_step, wheel_radiu
     -------
     run : tuple or None
         ``(HybridSolution, columns)`` for ``_summarize``, or None where the
-        kernel does not apply (callable engine torque, slip controller,
-        another solver, a friction model outside the registry).
+        kernel does not apply (a callable engine torque other than an
+        :class:`~drivetrain.dynamics.two_clutch_mechanics.EngineTorqueCurve`
+        with pieces, the slip controller, another solver, a friction model
+        outside the registry).
     """
-    if callable(engine_torque) or p.pi is not None:
+    curve = None
+    if callable(engine_torque):
+        if not isinstance(engine_torque, _mech.EngineTorqueCurve) or (
+                engine_torque.pieces is None):
+            return None
+        curve = engine_torque
+    if p.pi is not None:
         return None
     if set(opts) - {"first_step", "max_step", "rtol", "atol", "method"} or opts.get(
             "method", "RK45") != "RK45":
@@ -524,12 +549,18 @@ def run_shift(p, engine_torque, knots, y0, t_end, opts, sample_step, wheel_radiu
         return None
     consts = (*p.friction[1], 0.0, 0.0)
     prm = np.zeros(N_PRM)
-    prm[[JE, JO, JW, C0, C1, C2, N0, N1, B0, B1, G0, G1, MUS,
-         MUK, STIFF, DAMP, COMPLIANT, FMODEL, FC0, FC1, TE, RELEASE]] = (
+    if curve is None:
+        engine = (float(engine_torque), 0.0, 0.0, 0.0)
+        cx, cc = _NO_CURVE
+    else:
+        engine = (curve.factor, 1.0, curve.low, curve.high)
+        cx, cc = curve.pieces.breaks, curve.pieces.coefficients
+    prm[[JE, JO, JW, C0, C1, C2, N0, N1, B0, B1, G0, G1, MUS, MUK, STIFF, DAMP,
+         COMPLIANT, FMODEL, FC0, FC1, RELEASE, TE, TE_CURVE, TE_LO, TE_HI]] = (
         p.je, p.jo, p.jw, p.c0, p.c1, p.c2, p.n[0], p.n[1], p.b[0], p.b[1], p.g[0],
         p.g[1], p.mu_s, p.mu_k, p.stiffness or 0.0, p.damping, float(p.compliant),
-        FRICTION_CODES[p.friction[0]], consts[0], consts[1], float(engine_torque),
-        float(bool(release)))
+        FRICTION_CODES[p.friction[0]], consts[0], consts[1], float(bool(release)),
+        *engine)
     kt = tuple(np.array(prof[0], dtype=float) for prof in (*p.clamp, p.throttle))
     kf = tuple(np.array(prof[1], dtype=float) for prof in (*p.clamp, p.throttle))
     rows = 2 * math.ceil(t_end / sample_step) + 3 * (_MAX_SWITCHES + 2) + 16
@@ -540,8 +571,8 @@ def run_shift(p, engine_torque, knots, y0, t_end, opts, sample_step, wheel_radiu
     s1 = 1.0 if p.n[1] < p.n[0] else -1.0
     first = opts.get("first_step") or 1e-3 * t_end
     status, ns, nseg, t_fail = simulate(
-        prm, kt, kf, np.array(knots, dtype=float), np.array(y0, dtype=float), 0, 1.0, s1,
-        t_end, float(first), float(opts.get("max_step", np.inf)), float(opts["rtol"]),
+        prm, kt, kf, cx, cc, np.array(knots, dtype=float), np.array(y0, dtype=float), 0,
+        1.0, s1, t_end, float(first), float(opts.get("max_step", np.inf)), float(opts["rtol"]),
         float(opts["atol"]), float(sample_step), float(wheel_radius), _MAX_SWITCHES,
         out_t, out_y, out_c, seg)
     if status == NO_ROOM:
@@ -567,7 +598,8 @@ def run_shift(p, engine_torque, knots, y0, t_end, opts, sample_step, wheel_radiu
             events.append((float(out_t[b - 1]), name))
         segments.append(Segment(mode, out_t[a:b], out_y[:, a:b], name, nfev))
     t, y = out_t[:ns], out_y[:, :ns]
-    sol = HybridSolution(t=t, y=y, mode=tuple(s.mode for s in segments for _ in s.t),
+    sol = HybridSolution(t=t, y=y, mode=tuple(itertools.chain.from_iterable(
+                             (s.mode,) * s.t.size for s in segments)),
                          events=tuple(events), segments=tuple(segments), stopped_by=None,
                          nfev=int(seg[:nseg, 6].sum()))
     cols = dict(zip(("te", "tau0", "tau1", "ts", "f0", "f1", "acc", "dwe"), out_c[:, :ns],

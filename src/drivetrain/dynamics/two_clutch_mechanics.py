@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["energy_terms", "lockup_speed", "two_clutch_rates"]
+__all__ = ["EngineTorqueCurve", "energy_terms", "lockup_speed", "two_clutch_rates"]
 
 
 def two_clutch_rates(te, f0, f1, mu0, mu1, we, wo, ww, phi, je, jo, jw, c0, c1, c2, n0,
@@ -188,3 +188,45 @@ def energy_terms(p, y0, y1):
                        np.maximum(np.maximum(np.abs(wl), np.abs(ef)), 1e-12))
     return {"engine_work": ew, "kinetic_change": dk, "road_work": wl, "friction": ef,
             "compliance": comp, "balance_error": np.abs(ew - dk - wl - ef - comp) / scale}
+
+
+class EngineTorqueCurve:
+    r"""
+    Engine torque of a shift: a factor × the full-load curve at the clipped speed.
+
+    ``curve(t, ω_e) = factor · T(clip(ω_e, low, high))``, the form of
+    ``engine_torque`` that :func:`~drivetrain.dynamics.two_clutch.simulate_shift`
+    also runs on its compiled kernel: `pieces` is the same curve as cubic
+    pieces (:class:`~drivetrain.engine.PiecewiseCubic`), which the kernel
+    evaluates; calling the object evaluates `torque` itself.
+
+    Parameters
+    ----------
+    factor : float
+        Throttle × efficiency (or any constant factor). [-]
+    torque : callable
+        Full-load curve ``T(ω)``. [N·m]
+    low, high : float
+        Speed range the curve is read in (idle, maximum). [rad/s]
+    pieces : PiecewiseCubic or None
+        `torque` as cubic pieces, or None (the solve_ivp path only). [-]
+
+    Examples
+    --------
+    >>> from drivetrain.engine import PiecewiseCubic
+    >>> c = PiecewiseCubic([100.0, 600.0], [[0.0], [0.0], [0.1], [100.0]])
+    >>> law = EngineTorqueCurve(0.9, c, 100.0, 600.0, c)
+    >>> float(law(0.0, 300.0)), float(law(0.0, 900.0))
+    (108.0, 135.0)
+    """
+
+    __slots__ = ("factor", "high", "low", "pieces", "torque")
+
+    def __init__(self, factor, torque, low, high, pieces=None):
+        self.factor, self.torque = float(factor), torque
+        self.low, self.high, self.pieces = float(low), float(high), pieces
+
+    def __call__(self, t, w):
+        """Engine torque [N·m] at time `t` [s] and engine speed `w` [rad/s]."""
+        w_c = np.clip(w, self.low, self.high)
+        return self.factor * np.asarray(self.torque(w_c), dtype=float) + 0.0 * w

@@ -39,6 +39,7 @@ from drivetrain._results import Result
 from drivetrain.dynamics.amt import AmtSystem, amt_shift_sequence
 from drivetrain.dynamics.dct import DualClutch, dct_shift, preselected_gear
 from drivetrain.dynamics.longitudinal import DrivelineModel, simulate_full_throttle
+from drivetrain.dynamics.two_clutch_mechanics import EngineTorqueCurve
 from drivetrain.exceptions import ParameterError, SimulationError
 
 __all__ = ["ShiftTransmissionComparison", "amt_shift_plan", "compare_shift_transmissions",
@@ -67,18 +68,15 @@ def engine_torque_law(study, gear_index, throttle=1.0):
 
     The full-load curve at the engine speed (clipped to idle … maximum) ×
     `throttle` × the gear's efficiency, as ``engine_torque(t, ω_e)`` [N·m]
-    of :func:`~drivetrain.dynamics.two_clutch.simulate_shift`.
+    of :func:`~drivetrain.dynamics.two_clutch.simulate_shift` (an
+    :class:`~drivetrain.dynamics.two_clutch_mechanics.EngineTorqueCurve`, which
+    its compiled kernel runs as well).
     """
     pt, veh = study.powertrain, study.vehicle
     e = pt.source
     eta = float(np.asarray(pt.efficiencies(veh.driveline_efficiency))[gear_index])
-    factor = eta * float(throttle)
-
-    def te(t, w):
-        w_c = np.clip(w, e.idle_speed, e.max_speed)
-        return factor * np.asarray(e.torque(w_c), dtype=float) + 0.0 * w
-
-    return te
+    return EngineTorqueCurve(eta * float(throttle), e.torque, e.idle_speed, e.max_speed,
+                             getattr(e, "torque_pieces", None))
 
 
 def shift_load(study, speed, model=None):
