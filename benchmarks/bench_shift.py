@@ -72,7 +72,7 @@ def one_shift_rows(summ, rep):
 
     kind = "compiled kernel" if two_clutch._kernel() is not None else "solve_ivp (no numba)"
     r = one()
-    t = _bench.measure(one, repeat=rep, number=5)
+    t = _bench.measure(one, repeat=rep, number=20)
     ref = one("solve_ivp")
     t_ref = _bench.measure(lambda: one("solve_ivp"), repeat=rep, number=1)
     dw = float(np.max(np.abs(r.engine_speed - ref.engine_speed)))

@@ -141,3 +141,16 @@ def test_without_numba_the_reference_runs(monkeypatch):
     args, kw = up()
     r = simulate_shift(*args, **kw)
     assert r.completed and r.energy_balance_error < 1e-3
+
+
+def test_a_run_past_the_step_budget_is_refused_in_one_line(monkeypatch):
+    from drivetrain.dynamics import two_clutch_kernel
+    from drivetrain.exceptions import SimulationError
+
+    monkeypatch.setattr(two_clutch_kernel, "MAX_STEPS", 50)
+    args, kw = up(**COMPLIANT)
+    with pytest.raises(SimulationError, match="more than 50 integration steps") as err:
+        simulate_shift(*args, **kw)
+    assert "\n" not in str(err.value)
+    monkeypatch.setattr(two_clutch_kernel, "MAX_STEPS", 100_000)
+    assert simulate_shift(*args, **kw).completed

@@ -60,7 +60,9 @@ N_PRM = 25
 # event codes: 0/1 lock-up of element k, 2 break-away, 3 zero-torque release, 4 knot
 EV_LOCK0, EV_LOCK1, EV_BREAK, EV_RELEASE, EV_KNOT = 0, 1, 2, 3, 4
 # status codes
-OK, STEP_FAILED, BOTH_LOCKED, CHATTER, NO_ROOM = 0, 1, 2, 3, 4
+OK, STEP_FAILED, BOTH_LOCKED, CHATTER, NO_ROOM, TOO_MANY_STEPS = 0, 1, 2, 3, 4, 5
+#: RK45 steps after which one shift stops (a stiff driveline takes ~1e-7 s steps)
+MAX_STEPS = 1_000_000
 
 # Dormand–Prince 5(4) as scipy's RK45
 _C = np.array([0.0, 1 / 5, 3 / 10, 4 / 5, 8 / 9, 1.0])
@@ -254,7 +256,7 @@ def _record(t, y, prm, kt, kf, cx, cc, lk, s0, s1, rw, n, out_t, out_y, out_c):
 
 @_jit
 def simulate(prm, kt, kf, cx, cc, knots, y0, lk, s0, s1, t_end, first_step, max_step, rtol, atol,
-             sample_step, rw, max_switches, out_t, out_y, out_c, seg):
+             sample_step, rw, max_switches, max_steps, out_t, out_y, out_c, seg):
     """
     One two-clutch shift: hybrid RK45 with located events, sampled per segment.
 
@@ -272,6 +274,7 @@ def simulate(prm, kt, kf, cx, cc, knots, y0, lk, s0, s1, t_end, first_step, max_
     t0 = 0.0
     ns = 0
     nseg = 0
+    steps = 0
     cap = out_t.size
     k = np.empty((7, n_y))
     y_new = np.empty(n_y)
@@ -334,6 +337,9 @@ def simulate(prm, kt, kf, cx, cc, knots, y0, lk, s0, s1, t_end, first_step, max_
         t_fire = 0.0
         while True:
             # one accepted RK45 step from t (scipy's RungeKutta._step_impl)
+            steps += 1
+            if steps > max_steps:
+                return TOO_MANY_STEPS, ns, nseg, t
             min_step = 10.0 * abs(np.nextafter(t, math.inf) - t)
             if h_abs > max_step:
                 h_abs = max_step
@@ -370,6 +376,8 @@ def simulate(prm, kt, kf, cx, cc, knots, y0, lk, s0, s1, t_end, first_step, max_
                     sc = atol + max(abs(y[i]), abs(y_new[i])) * rtol
                     err += (acc * h / sc) ** 2
                 err = math.sqrt(err / n_y)
+                if not math.isfinite(err):  # a NaN state: shrink until the step fails
+                    err = math.inf
                 if err < 1.0:
                     if err == 0.0:
                         factor = _MAX_FACTOR
@@ -572,11 +580,16 @@ def run_shift(p, engine_torque, knots, y0, t_end, opts, sample_step, wheel_radiu
     first = opts.get("first_step") or 1e-3 * t_end
     status, ns, nseg, t_fail = simulate(
         prm, kt, kf, cx, cc, np.array(knots, dtype=float), np.array(y0, dtype=float), 0,
-        1.0, s1, t_end, float(first), float(opts.get("max_step", np.inf)), float(opts["rtol"]),
-        float(opts["atol"]), float(sample_step), float(wheel_radius), _MAX_SWITCHES,
-        out_t, out_y, out_c, seg)
+        1.0, s1, t_end, float(first), float(opts.get("max_step", np.inf)),
+        float(opts["rtol"]), float(opts["atol"]), float(sample_step), float(wheel_radius),
+        _MAX_SWITCHES, MAX_STEPS, out_t, out_y, out_c, seg)
     if status == NO_ROOM:
         return None
+    if status == TOO_MANY_STEPS:
+        raise SimulationError(f"more than {MAX_STEPS:,} integration steps before "
+                              f"t = {t_fail:.6g} s: the driveline is too stiff for "
+                              "its inertias (raise output_inertia or lower the shaft "
+                              "stiffness)")
     if status == STEP_FAILED:
         raise SimulationError(f"integration failed at t = {t_fail:.6g} s: the step size "
                               "fell below its minimum")
