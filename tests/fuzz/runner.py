@@ -61,7 +61,10 @@ PRELOAD = (
 
 
 def preload():
-    """Import :data:`PRELOAD` (matplotlib with the Agg backend); missing ones skip."""
+    """Import :data:`PRELOAD` (matplotlib with the Agg backend); missing ones skip.
+
+    Also compiles the single-shift kernel (``two_clutch_kernel.warm_up``).
+    """
     import importlib
 
     os.environ.setdefault("MPLBACKEND", "Agg")
@@ -73,6 +76,12 @@ def preload():
     try:
         import matplotlib.pyplot  # noqa: F401
     except ImportError:
+        pass
+    try:  # the compiled single-shift kernel: compiled (or loaded) once, not per case
+        from drivetrain.dynamics.two_clutch_kernel import warm_up
+
+        warm_up()
+    except Exception:  # numba absent: the shift cases run on solve_ivp
         pass
 
 

@@ -618,3 +618,15 @@ def run_shift(p, engine_torque, knots, y0, t_end, opts, sample_step, wheel_radiu
     cols = dict(zip(("te", "tau0", "tau1", "ts", "f0", "f1", "acc", "dwe"), out_c[:, :ns],
                     strict=True))
     return sol, cols
+
+
+def warm_up():
+    """Compile the kernel (or load it from the on-disk cache) with one short shift.
+
+    A process that forks workers (the fuzz suite) calls it once, so that no
+    worker pays the compilation. Returns the shift's
+    :class:`~drivetrain.dynamics.two_clutch.ShiftResult`.
+    """
+    prof = _profiles.upshift_profiles(0.05, 0.05, 0.05, 3000.0, 3200.0, 4500.0)
+    return _tc.simulate_shift(180.0, 418.9, (14.0, 8.4), prof["clamp_off"],
+                              prof["clamp_on"], t_end=0.6)
