@@ -97,16 +97,22 @@ def test_kernel_agrees_with_the_solve_ivp_reference(case):
     assert fast.energy_balance_error < 1e-3 and ref.energy_balance_error < 1e-3
 
 
-def test_callable_engine_torque_and_slip_control_take_the_reference(monkeypatch):
-    calls = []
+@pytest.fixture
+def calls(monkeypatch):
+    """Whether each shift ran on the kernel (True) or on solve_ivp (False)."""
+    out = []
     real = two_clutch._compiled_run
 
     def spy(*a, **k):
-        out = real(*a, **k)
-        calls.append(out is not None)
-        return out
+        run = real(*a, **k)
+        out.append(run is not None)
+        return run
 
     monkeypatch.setattr(two_clutch, "_compiled_run", spy)
+    return out
+
+
+def test_callable_engine_torque_and_slip_control_take_the_reference(calls):
     args, kw = up()
     simulate_shift(*args, **kw)
     simulate_shift(lambda t, w: 180.0 + 0.0 * w, *args[1:], **kw)
@@ -119,18 +125,9 @@ def test_callable_engine_torque_and_slip_control_take_the_reference(monkeypatch)
     assert calls == [True, False, True, False]
 
 
-def test_the_shift_study_runs_on_the_kernel(monkeypatch):
+def test_the_shift_study_runs_on_the_kernel(calls):
     from drivetrain.io.shift import default_shift_dict, shift_from_dict
 
-    calls = []
-    real = two_clutch._compiled_run
-
-    def spy(*a, **k):
-        out = real(*a, **k)
-        calls.append(out is not None)
-        return out
-
-    monkeypatch.setattr(two_clutch, "_compiled_run", spy)
     r = shift_from_dict(default_shift_dict()).study.run()
     assert calls == [True] and r.shift.completed
 

@@ -1,6 +1,5 @@
 """The fuzz suite's AMT shift files: their bad cases (delay, rate, travel) and labels."""
 
-import random
 import tomllib
 
 import pytest
@@ -14,21 +13,9 @@ from fuzz.generator import (
     example_files,
     generate,
 )
+from fuzz.test_synchronizer_rules import _Pick  # a seeded rng, a fixed first pick
 
 EXAMPLE = EXAMPLES / "shift_amt_upshift.toml"
-
-
-class _Pick(random.Random):
-    """A seeded rng whose first ``choice`` among strings is fixed."""
-
-    def __init__(self, pick):
-        super().__init__(0)
-        self.pick = pick
-
-    def choice(self, seq):
-        if self.pick in seq:
-            return self.pick
-        return super().choice(seq)
 
 
 def _data():

@@ -88,15 +88,20 @@ def shift_from_dict(data: dict, source: str = "<input>") -> ShiftInputs:
                                 engine.inertia or 0.2, source)
     powertrain = build(lambda: Powertrain(engine, gearbox), source)
     kw = study_keywords(f)
+    keys = _study_keys(f)
+    study = build(ShiftStudy, source, "", keys, vehicle=vehicle, powertrain=powertrain,
+                  road=road, transmission=tr, **kw)
+    return ShiftInputs(study=study, data=f.model_dump(exclude_none=True), source=source)
+
+
+def _study_keys(f):
+    """Study field → (file key, value as written), to name a failed check."""
     t = f.transmission
-    keys = {"from_gear": ("transmission.from_gear", t.from_gear),
+    return {"from_gear": ("transmission.from_gear", t.from_gear),
             "to_gear": ("transmission.to_gear", t.to_gear),
             "throttle": ("transmission.throttle_percent", t.throttle_percent),
             "engine_speed": ("transmission.engine_speed_rpm", t.engine_speed_rpm),
             "t_end": ("simulation.end_time_s", f.simulation.end_time_s)}
-    study = build(ShiftStudy, source, "", keys, vehicle=vehicle, powertrain=powertrain,
-                  road=road, transmission=tr, **kw)
-    return ShiftInputs(study=study, data=f.model_dump(exclude_none=True), source=source)
 
 
 def _amt_from_dict(f, vehicle, engine, road, gearbox, source):
@@ -106,12 +111,7 @@ def _amt_from_dict(f, vehicle, engine, road, gearbox, source):
 
     system = amt_from_file(f, source)
     powertrain = build(lambda: Powertrain(engine, gearbox), source)
-    t = f.transmission
-    keys = {"from_gear": ("transmission.from_gear", t.from_gear),
-            "to_gear": ("transmission.to_gear", t.to_gear),
-            "throttle": ("transmission.throttle_percent", t.throttle_percent),
-            "engine_speed": ("transmission.engine_speed_rpm", t.engine_speed_rpm),
-            "t_end": ("simulation.end_time_s", f.simulation.end_time_s)}
+    keys = _study_keys(f)
     study = build(AmtShiftStudy, source, "", keys, vehicle=vehicle, powertrain=powertrain,
                   road=road, system=system, **study_keywords(f))
     drop = {"clamp": True, "throttle": True, "transmission": set(AMT_UNUSED)}
