@@ -624,8 +624,12 @@ def warm_up():
     """Compile the kernel (or load it from the on-disk cache) with one short shift.
 
     A process that forks workers (the fuzz suite) calls it once, so that no
-    worker pays the compilation. Returns the shift's
-    :class:`~drivetrain.dynamics.two_clutch.ShiftResult`.
+    worker pays the compilation.
+
+    Returns
+    -------
+    result : ShiftResult
+        The short shift (a 1–2 upshift, 0.6 s).
     """
     prof = _profiles.upshift_profiles(0.05, 0.05, 0.05, 3000.0, 3200.0, 4500.0)
     return _tc.simulate_shift(180.0, 418.9, (14.0, 8.4), prof["clamp_off"],
