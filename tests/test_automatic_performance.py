@@ -160,9 +160,10 @@ def test_cli_automatic_bad_options(args, capsys):
 
 
 def test_batch_of_automatics_beside_the_time_domain_run(car, studies):
-    # the batch path: quasi-static converter launch, locked power-on upshifts;
+    # the batch path: quasi-static converter launch, locked power-on upshifts
+    # with the box's per-gear efficiencies and the locked converter's inertia;
     # the time-domain run re-opens the converter after each upshift and follows
-    # the pump dynamics: a few per cent apart, stated in the docstring
+    # the pump dynamics: within 2.5 % (as tests/test_converter_launch.py)
     auto = studies[0]
     pt = auto.powertrain
     n = pt.overall_ratios
@@ -171,7 +172,7 @@ def test_batch_of_automatics_beside_the_time_domain_run(car, studies):
     b = PerformanceStudy.batch(car.vehicle, pt, np.vstack([n, ratios]), car.road)
     assert np.all(b.reached_100) and np.all(b.feasible)
     t_td = auto.results.time_0_100
-    assert 0.85 < b.time_0_100[0] / t_td < 1.0
+    assert b.time_0_100[0] == pytest.approx(t_td, rel=0.025)
     # taller first gears launch slower through the converter at the same stall
     k = np.argsort(ratios[:, 0])
     assert np.corrcoef(ratios[k, 0], b.time_0_100[1:][k])[0, 1] < 0
@@ -208,3 +209,22 @@ def test_kickdown_from_a_locked_rolling_start():
                     <= inp.engine.max_speed) and v_top[g] > 120 / 3.6
         assert np.isfinite(per[g]) == possible
     assert r.time_80_120 == pytest.approx(per[r.passing_gear - 1], rel=0.05)
+
+
+def test_batch_keeps_the_gearboxs_per_gear_efficiencies(car):
+    # a manual box with per-gear efficiencies: the batch path (one design) and
+    # the study's own run agree to the reference tolerance of issue 10 (2e-3);
+    # with the vehicle's efficiency in every gear instead they would not
+    from dataclasses import replace
+
+    from drivetrain.components import Powertrain, ShiftLogic
+    box = replace(car.gearbox, efficiencies=(0.90, 0.93, 0.96, 0.98))
+    pt = Powertrain(car.engine, box, shift=ShiftLogic("max_speed", 0.5))
+    study = PerformanceStudy(car.vehicle, pt, car.road)
+    b = PerformanceStudy.batch(car.vehicle, pt, pt.overall_ratios[None, :], car.road)
+    t_run = study.run().results.time_0_100
+    assert b.time_0_100[0] == pytest.approx(t_run, rel=2e-3)
+    plain = PerformanceStudy.batch(car.vehicle, Powertrain(car.engine, car.gearbox,
+                                                           shift=pt.shift),
+                                   pt.overall_ratios[None, :], car.road)
+    assert plain.time_0_100[0] < b.time_0_100[0] * (1 - 5e-3)

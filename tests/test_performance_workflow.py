@@ -121,8 +121,10 @@ def test_batch_matches_single_studies():
                                  progress=lambda d, t: seen.append((d, t)))
     assert len(res) == 40 and seen[-1] == (40, 40) and len(seen) == 3
     for i in (0, 17, 39):
-        one = PerformanceStudy(default_vehicle(),
-                               powertrain(Gearbox.from_overall_ratios(n[i])),
+        # the same box (its per-gear efficiencies stay with their gears; the
+        # batch has no gearbox inertia) with the design's ratios
+        box = Gearbox.from_overall_ratios(n[i], efficiencies=GEARBOX.efficiencies)
+        one = PerformanceStudy(default_vehicle(), powertrain(box),
                                default_road()).run()
         assert res.time_0_100[i] == pytest.approx(one.results.time_0_100, rel=2e-3)
         assert res.time_400m[i] == pytest.approx(one.results.time_400m, rel=2e-3)

@@ -616,16 +616,19 @@ class PerformanceStudy:
         ----------
         powertrain : Powertrain
             Source, coupling and shift logic; its gearbox's ratios are
-            replaced by each row of `overall_ratios` (no gearbox inertia or
-            per-gear efficiency: the vehicle's driveline efficiency applies in
-            every gear). With a torque converter the launch is the
-            quasi-static converter launch to lock-up
+            replaced by each row of `overall_ratios`; the box's per-gear
+            efficiencies stay with their gear positions when it states them
+            for as many gears (else the vehicle's driveline efficiency applies
+            in every gear); no gearbox inertia. With a torque converter the
+            launch is the quasi-static converter launch to lock-up
             (:func:`drivetrain.performance.converter_launch.converter_launch`,
-            engine and impeller inertia neglected while it slips) and the
-            converter stays locked through the power-on upshifts; the
-            time-domain run of :meth:`run` re-opens it after each upshift and
-            integrates the pump dynamics (on the library automatic its 0–100
-            km/h is 3 % longer than this path's with the same efficiencies).
+            engine and impeller inertia neglected while it slips), then the
+            locked pump and turbine turn with the engine (their inertias added
+            to the engine's) and the converter stays locked through the
+            power-on upshifts; the time-domain run of :meth:`run` re-opens it
+            after each upshift and integrates the pump dynamics (on the
+            library automatic its 0–100 km/h is 1.3 % shorter than this
+            path's).
         overall_ratios : array_like
             Shape (n_designs, n_gears), strictly decreasing along each row. [-]
         chunk_size : int, default 8192
@@ -667,14 +670,18 @@ class PerformanceStudy:
         probe = cls(vehicle, powertrain.with_gearbox(Gearbox(tuple(n[0].tolist()))),
                     road, target_speed, target_distance, passing_speeds)
         kw = probe.model_parameters()
-        kw["driveline_efficiency"] = vehicle.driveline_efficiency
+        kw["driveline_efficiency"] = _batch_efficiency(vehicle, powertrain, n.shape[1])
         kw["gearbox_inertia"] = 0.0
+        converter = powertrain.coupling.kind == "torque_converter"
+        if converter:
+            # locked (after the launch) pump and turbine turn with the engine
+            kw["engine_inertia"] = kw["engine_inertia"] + (
+                powertrain.coupling.pump_inertia + powertrain.coupling.turbine_inertia)
         kw.update(extra)
         if not isinstance(chunk_size, (int, np.integer)) or chunk_size < 1:
             raise ParameterError(f"chunk_size must be an integer >= 1, got {chunk_size!r}")
         parts = []
         total = n.shape[0]
-        converter = powertrain.coupling.kind == "torque_converter"
         for start in range(0, total, chunk_size):
             rows = slice(start, start + chunk_size)
             part = {k: (v[rows] if k in extra else v) for k, v in kw.items()}
@@ -698,6 +705,16 @@ class PerformanceStudy:
             reached_400m=cat("distance_reached"),
             max_speed_attained=cat("max_speed_attained"), feasible=cat("feasible"),
             reason=cat("reason"))
+
+
+def _batch_efficiency(vehicle, powertrain, n_gears):
+    """Per-gear efficiency of the batch: the vehicle's driveline times the
+    gearbox's per-gear efficiencies when the box states them for as many gears
+    as the batch has (the same positions, other ratios), else the vehicle's."""
+    eta = powertrain.gearbox.efficiencies
+    if eta is not None and len(eta) == n_gears:
+        return vehicle.driveline_efficiency * np.asarray(eta, dtype=float)
+    return vehicle.driveline_efficiency
 
 
 def _converter_launch(study, ratios, kw):
