@@ -138,3 +138,80 @@ def test_disabled_by_environment(monkeypatch):
     car = build_car([[12.0, 8.0]], e.torque, SPEEDS[0], SPEEDS[-1], 1100.0, 0.3,
                     0.015, 0.35, 0.9, 0.58, 0.3)
     assert _fast.torque(car, np.array([300.0])) is None
+
+
+def _random_table_car(rng, n, gears=4):
+    curve = table_torque_curve(SPEEDS, TORQUES)
+    ratios = -np.sort(-rng.uniform(2.5, 16.0, (n, gears)), axis=1)
+    return build_car(ratios, curve, SPEEDS[0], SPEEDS[-1], rng.uniform(800, 2500, (n, 1)),
+                     0.3, 0.015, 0.4, rng.uniform(0.15, 1.0, (n, 1)), 0.58, 0.3,
+                     slope=rng.uniform(-0.05, 0.2, (n, 1)), driveline_efficiency=0.9,
+                     engine_inertia=0.15, wheel_inertia=3.0)
+
+
+@needs_numba
+def test_fused_integrals_and_roots_equal_numpy(monkeypatch):
+    """_integrals (kink, knots, graded meshes near a balance speed), balance
+    speeds and crossings: the kernels against their numpy definition."""
+    from drivetrain.performance.car import _net_force
+    from drivetrain.performance.quadrature import _integrals
+    from drivetrain.performance.roots import _balance_speed, _crossing
+
+    rng = np.random.default_rng(11)
+    n = 500
+    car = _random_table_car(rng, n)
+    ws = car.n / car.r
+    gear = _Gear(ws, car.eta * ws, car.m_lock)
+    v_lo, v_hi = SPEEDS[0] / ws, SPEEDS[-1] / ws
+    lo = v_lo + rng.uniform(0.0, 0.8, (n, 4)) * (v_hi - v_lo)
+    hi = np.minimum(lo + rng.uniform(0.0, 0.6, (n, 4)) * (v_hi - v_lo), v_hi)
+    hi[:, 0] = lo[:, 0]                                   # empty intervals
+    # ends just below a balance speed (graded meshes) on some entries
+    d_lo, d_hi = _net_force(car, lo, gear), _net_force(car, hi, gear)
+    stall = (d_lo > 0) & (d_hi <= 0)
+    with monkeypatch.context() as mp:
+        _numpy_path(mp)
+        v_bal_ref = _balance_speed(car, lo, hi, gear)
+    v_bal = _balance_speed(car, lo, hi, gear)
+    np.testing.assert_allclose(v_bal[stall], v_bal_ref[stall], rtol=1e-12)
+    hi = np.where(stall, v_bal - 1e-7 * (v_bal - lo), hi)
+    # starts just above a root of the net force (steep at the start)
+    rise = (d_lo <= 0) & (d_hi > 0)
+    v_root = _balance_speed(car, lo, hi, gear)
+    lo = np.where(rise, v_root + 1e-6 * (hi - v_root), lo)
+    skip = rng.random((n, 4)) < 0.1
+    slip = _Gear(ws[:, :1], (car.eta * ws)[:, :1], car.m_slip,
+                 rng.uniform(SPEEDS[0], SPEEDS[-1], (n, 1)))
+    zero = np.zeros((n, 1))
+    v_lock = slip.w_fixed / slip.ws
+    nodes, weights = _leggauss(4)
+    cases = [(lo, hi, gear, None, None), (lo, hi, gear, None, skip),
+             (lo, hi, gear, 0.5 * (lo + hi), None), (zero, v_lock, slip, None, None)]
+    fast = [_integrals(car, a, b, g, nodes, weights, vk=k, skip=s)
+            for a, b, g, k, s in cases]
+    with monkeypatch.context() as mp:
+        _numpy_path(mp)
+        ref = [_integrals(car, a, b, g, nodes, weights, vk=k, skip=s)
+               for a, b, g, k, s in cases]
+        # the cases hold every branch: kinks, graded meshes, blocked pieces
+        d_a, d_b = _net_force(car, lo, gear), _net_force(car, hi, gear)
+        ok = (hi > lo) & (d_a > 0) & (d_b > 0)
+        assert (ok & (d_b < 0.25 * d_a)).sum() > 10
+        assert (ok & (d_a < 0.25 * d_b)).sum() > 3
+        assert ((ref[0][2] < hi) & (ref[0][2] > lo)).sum() > 10
+        assert np.isinf(ref[0][0]).any() and (ref[0][0] == 0).any()
+    for (tf, xf, kf_), (tr, xr, kr) in zip(fast, ref, strict=True):
+        assert np.array_equal(np.isinf(tf), np.isinf(tr))
+        fin = np.isfinite(tr)
+        np.testing.assert_allclose(tf[fin], tr[fin], rtol=1e-10, atol=0)
+        np.testing.assert_allclose(xf[fin], xr[fin], rtol=1e-10, atol=0)
+        np.testing.assert_allclose(kf_, kr, rtol=1e-8)
+    # the crossing of two gears' tractive forces (the 'optimal' upshift)
+    g1, g2 = gear.columns(slice(0, 1)), gear.columns(slice(1, 2))
+    a, b = lo[:, :1] * 0 + v_lo[:, 1:2], v_hi[:, :1]
+    fast_c = _crossing(car, g1, g2, a, b)
+    with monkeypatch.context() as mp:
+        _numpy_path(mp)
+        ref_c = _crossing(car, g1, g2, a, b)
+    assert ((ref_c > a) & (ref_c < b)).sum() > 10
+    np.testing.assert_allclose(fast_c, ref_c, rtol=1e-12)

@@ -25,7 +25,7 @@ import os
 
 import numpy as np
 
-__all__ = ["available", "gauss", "torque"]
+__all__ = ["available", "balance_speed", "crossing", "gauss", "integrals", "torque"]
 
 _STATE: dict = {"tried": False, "kernels": None, "error": None}
 
@@ -46,6 +46,10 @@ def _compile():
     out = np.empty((1, 1, 1))
     k.gauss_3d(*([one] * 10), xs, cs, _readonly(np.ones(1)), _readonly(np.ones(1)), out,
                out.copy())
+    k.integrals_3d(*([one] * 12), 0.25, _readonly(np.ones(1)), xs, cs,
+                   _readonly(np.ones(1)), _readonly(np.ones(1)), True, False, out,
+                   out.copy(), out.copy())
+    k.roots_3d(0, *([one] * 14), 1, 1e-9, True, xs, cs, out)
     return k
 
 
@@ -113,3 +117,65 @@ def gauss(car, lo, hi, gear, nodes, weights):
     k.gauss_3d(*args, pieces.breaks, pieces.coefficients,
                _readonly(nodes), _readonly(weights), t, x)
     return t.reshape(shape), x.reshape(shape)
+
+
+def _applies(car):
+    """The kernels in use for `car` (a tabulated curve, a speed-independent
+    adhesion limit, no closed form), or None."""
+    if car.pieces is None or car.adh_args is not None or car.poly is not None:
+        return None
+    return _kernels()
+
+
+def integrals(car, va, vb, gear, nodes, weights, vk=None, skip=None, ratio=0.25):
+    """Fused :func:`~drivetrain.performance.quadrature._integrals` (kink,
+    pieces at the curve's knots, graded meshes near a balance speed): t, x
+    and the kink speed, or None where the kernels do not apply."""
+    k = _applies(car)
+    if k is None:
+        return None
+    locked = gear.w_fixed is None
+    args, shape = _as_3d([va, vb, np.nan if vk is None else vk,
+                          0.0 if skip is None else np.asarray(skip, dtype=float),
+                          gear.ws, gear.kf, gear.mass,
+                          np.nan if locked else gear.w_fixed, car.a0, car.c, car.f_adh,
+                          car.m])
+    if args is None:
+        return None
+    t, x, v = (np.empty(args[0].shape) for _ in range(3))
+    pieces = car.pieces
+    k.integrals_3d(*args, float(ratio), _readonly(car.breaks), pieces.breaks,
+                   pieces.coefficients, _readonly(nodes), _readonly(weights), locked,
+                   vk is not None, t, x, v)
+    return t.reshape(shape), x.reshape(shape), v.reshape(shape)
+
+
+def _roots(mode, car, lo, hi, f_lo, f_hi, gear, iterations, rtol, gear2=None):
+    k = _applies(car)
+    if k is None:
+        return None
+    locked = gear.w_fixed is None
+    ws2, kf2 = (0.0, 0.0) if gear2 is None else (gear2.ws, gear2.kf)
+    args, shape = _as_3d([lo, hi, f_lo, f_hi, gear.ws, gear.kf, gear.mass,
+                          np.nan if locked else gear.w_fixed, car.a0, car.c, car.f_adh,
+                          car.m, ws2, kf2])
+    if args is None:
+        return None
+    out = np.empty(args[0].shape)
+    k.roots_3d(mode, *args, int(iterations), float(rtol), locked, car.pieces.breaks,
+               car.pieces.coefficients, out)
+    return out.reshape(shape)
+
+
+def balance_speed(car, lo, hi, f_lo, f_hi, gear, iterations, rtol):
+    """Illinois root of the net force on [lo, hi] per entry (the contract of
+    :func:`~drivetrain.performance.roots._illinois`), or None."""
+    return _roots(0, car, lo, hi, f_lo, f_hi, gear, iterations, rtol)
+
+
+def crossing(car, lo, hi, h_lo, h_hi, g_lo, g_hi, iterations, rtol):
+    """Illinois root on [lo, hi] of the engine force of `g_lo` minus that of
+    `g_hi` (locked gears), or None."""
+    if g_lo.w_fixed is not None or g_hi.w_fixed is not None:
+        return None
+    return _roots(2, car, lo, hi, h_lo, h_hi, g_lo, iterations, rtol, g_hi)

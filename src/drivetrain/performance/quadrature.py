@@ -103,9 +103,13 @@ def _integrals(car, va, vb, gear, nodes, weights, vk=None, skip=None):
     in `skip` (ending at a balance speed; discarded by the caller) are not
     refined near the end. With a quadratic torque curve the closed form
     (:func:`~drivetrain.performance.closed_form._cf_integrals`) replaces the
-    quadrature."""
+    quadrature. With numba, the fused kernel of
+    :func:`drivetrain.performance._fast.integrals` does all of this per entry."""
     if car.poly is not None:
         return _cf_integrals(car, va, vb, gear)
+    fast = _fast.integrals(car, va, vb, gear, nodes, weights, vk, skip)
+    if fast is not None:
+        return fast
     if vk is None:
         vk, kink = _kink_speed(car, va, vb, gear)
     else:

@@ -11,6 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from drivetrain._roots import illinois
+from drivetrain.performance import _fast
 from drivetrain.performance.car import (
     _cf_engine_coefficients,
     _engine_force,
@@ -25,7 +26,11 @@ _TIE = 1e-9
 _TAIL = 1e-6
 
 
-def _illinois(f, lo, hi, f_lo, f_hi, iterations=12, rtol=1e-13, max_iterations=200):
+#: relative tolerance of the batch engine's roots (balance speeds, crossings)
+_RTOL = 1e-13
+
+
+def _illinois(f, lo, hi, f_lo, f_hi, iterations=12, rtol=_RTOL, max_iterations=200):
     """Root of f in [lo, hi] (f(lo) > 0 >= f(hi) or the reverse), vectorized
     Illinois regula falsi converged to `rtol` after at least `iterations`
     steps (:func:`drivetrain._roots.illinois`, the package's one root finder).
@@ -59,7 +64,8 @@ def _balance_speed(car, lo, hi, gear, iterations=12):
     """Speed in [lo, hi] where the net force vanishes (D(lo) > 0 >= D(hi)).
 
     With a quadratic torque curve: :func:`_quadratic_balance_speed`, else
-    Illinois regula falsi."""
+    Illinois regula falsi (per entry in a compiled kernel with numba,
+    :func:`drivetrain.performance._fast.balance_speed`)."""
     if car.poly is not None and gear.w_fixed is None:
         ae, be, ce = _cf_engine_coefficients(car, gear)
         return _quadratic_balance_speed(ae, be, ce, (car.k_adh - 1.0) * car.c,
@@ -68,7 +74,11 @@ def _balance_speed(car, lo, hi, gear, iterations=12):
     def f(v):
         return _net_force(car, v, gear)
 
-    return _illinois(f, lo, hi, f(lo), f(hi), iterations)
+    f_lo, f_hi = f(lo), f(hi)
+    fast = _fast.balance_speed(car, lo, hi, f_lo, f_hi, gear, iterations, _RTOL)
+    if fast is not None:
+        return fast
+    return _illinois(f, lo, hi, f_lo, f_hi, iterations)
 
 
 def _crossing(car, g_lo, g_hi, lo, hi, iterations=12, closed_form=False):
@@ -96,7 +106,9 @@ def _crossing(car, g_lo, g_hi, lo, hi, iterations=12, closed_form=False):
 
         h_lo, h_hi = h(lo), h(hi)
         f_hi = _engine_force(car, hi, g_lo)
-        v = _illinois(h, lo, hi, h_lo, h_hi, iterations)    # converged
+        v = _fast.crossing(car, lo, hi, h_lo, h_hi, g_lo, g_hi, iterations, _RTOL)
+        if v is None:
+            v = _illinois(h, lo, hi, h_lo, h_hi, iterations)    # converged
     # equal forces within rounding (a motor's constant-power range, where all
     # gears pull alike) count as no gain from upshifting
     at_hi = h_hi >= -_TIE * np.abs(f_hi)
