@@ -215,3 +215,70 @@ def test_fused_integrals_and_roots_equal_numpy(monkeypatch):
         ref_c = _crossing(car, g1, g2, a, b)
     assert ((ref_c > a) & (ref_c < b)).sum() > 10
     np.testing.assert_allclose(fast_c, ref_c, rtol=1e-12)
+
+
+def _mixed_designs(rng, n, gears):
+    """Ratio sets with every outcome: normal runs, tall sets on a grade that
+    cannot launch (reason 1), crawler first gears after which the engine
+    falls below idle (reason 2) and heavy cars that end at a balance speed
+    (reason 4)."""
+    ratios = -np.sort(-np.geomspace(rng.uniform(11, 18, n), rng.uniform(2.7, 3.7, n),
+                                    gears).T * rng.uniform(0.93, 1.07, (n, gears)),
+                      axis=1)
+    kind = rng.integers(0, 4, n)
+    slope = np.where(kind == 1, np.arctan(0.25), rng.uniform(0.0, 0.04, n))
+    ratios[kind == 1] *= 0.45
+    if gears > 1:
+        ratios[kind == 2, 0] = 6.5 * ratios[kind == 2, 1]
+    else:
+        ratios[kind != 1] = rng.uniform(3.0, 6.0, ((kind != 1).sum(), 1))
+    mass = np.where(kind == 3, rng.uniform(2500.0, 4000.0, n), rng.uniform(900, 1600, n))
+    return ratios, slope, mass
+
+
+@needs_numba
+@pytest.mark.parametrize("shift", ["max_speed", "optimal", 5200 * RPM])
+@pytest.mark.parametrize("gears", [1, 3, 5])
+def test_compiled_driver_equals_numpy_driver(monkeypatch, shift, gears):
+    """The compiled per-design driver against the numpy driver on every
+    outcome, with targets inside the launch, a shift and a stalling gear
+    (the designs it hands back to the numpy driver) among them."""
+    from drivetrain.performance import driver
+
+    rng = np.random.default_rng(17 + gears)
+    n = 400
+    ratios, slope, mass = _mixed_designs(rng, n, gears)
+    e = Engine.from_table(SPEEDS, TORQUES)
+    kw = dict(CAR, vehicle_mass=mass, torque_curve=e.torque, idle_speed=e.idle_speed,
+              max_speed=e.max_speed, shift_time=rng.uniform(0.2, 1.5, n),
+              launch_speed=rng.uniform(1500, 4000, n) * RPM, slope=slope,
+              shift_speed=shift, quadrature_order=4,
+              target_speed=rng.choice([3.0, 15.0, 100 / 3.6, 45.0], n),
+              target_distance=rng.choice([2.0, 60.0, 400.0, 1000.0], n),
+              passing_speeds=(60 / 3.6, 100 / 3.6))
+    seen = []
+    real_run = _fast.run
+
+    def spy(*args):
+        out = real_run(*args)
+        seen.append(out[1])
+        return out
+
+    monkeypatch.setattr(driver._fast, "run", spy)
+    fast = performance.acceleration_performance(ratios, **kw)
+    done = np.concatenate(seen)
+    assert done.any() and not done.all()          # both drivers ran
+    _numpy_path(monkeypatch)
+    ref = performance.acceleration_performance(ratios, **kw)
+    reasons = set(ref.reason[done].tolist())
+    # (with one gear a balance speed is the top speed: reason 0)
+    assert ({0, 1} if gears == 1 else {0, 1, 2, 4}) <= reasons
+    assert ref.speed_reached[done].any() and ref.distance_reached[done].any()
+    assert ref.passing_possible[done].any() and not ref.passing_possible[done].all()
+    for name in ref._fields:
+        a, b = np.asarray(getattr(fast, name)), np.asarray(getattr(ref, name))
+        assert a.dtype == b.dtype, name
+        if a.dtype.kind == "f":
+            np.testing.assert_allclose(a, b, rtol=1e-9, atol=1e-12, err_msg=name)
+        else:
+            np.testing.assert_array_equal(a, b, err_msg=name)

@@ -25,13 +25,13 @@ import os
 
 import numpy as np
 
-__all__ = ["available", "balance_speed", "crossing", "gauss", "integrals", "torque"]
+__all__ = ["available", "balance_speed", "crossing", "gauss", "integrals", "run", "torque"]
 
 _STATE: dict = {"tried": False, "kernels": None, "error": None}
 
 
-def _readonly(a):
-    a = np.array(a, dtype=float)
+def _readonly(a, dtype=float):
+    a = np.array(a, dtype=dtype, order="C")
     a.flags.writeable = False
     return a
 
@@ -50,6 +50,11 @@ def _compile():
                    _readonly(np.ones(1)), _readonly(np.ones(1)), True, False, out,
                    out.copy(), out.copy())
     k.roots_3d(0, *([one] * 14), 1, 1e-9, True, xs, cs, out)
+    one2, one1 = _readonly(np.ones((1, 1))), _readonly(np.ones(1))
+    empty2 = _readonly(np.ones((1, 0)))
+    k.run_2d(*([one2] * 5), empty2, empty2, *([one1] * 16), _readonly([True], bool),
+             _readonly([False], bool), one1, xs, cs, one1, one1, np.zeros((1, 10)),
+             np.zeros(1, bool))
     return k
 
 
@@ -179,3 +184,44 @@ def crossing(car, lo, hi, h_lo, h_hi, g_lo, g_hi, iterations, rtol):
     if g_lo.w_fixed is not None or g_hi.w_fixed is not None:
         return None
     return _roots(2, car, lo, hi, h_lo, h_hi, g_lo, iterations, rtol, g_hi)
+
+
+def applies(car):
+    """True when the compiled per-design driver (:func:`run`) takes `car`."""
+    return _applies(car) is not None
+
+
+def _column(a, nd):
+    return _readonly(np.broadcast_to(np.asarray(a, dtype=float).reshape(-1), (nd,)))
+
+
+def run(car, gears, vb, v_after, x_shift, ts, lau, level, v_level, v_t, x_t, v1, v2,
+        nodes, weights):
+    """The segments and events of the quadrature driver per design, compiled
+    (:func:`drivetrain.performance._kernels.run_design`), from the speeds of
+    :func:`~drivetrain.performance.driver._prelude`.
+
+    Returns the measures (N, 10): time to speed, reached, time to distance,
+    exit speed, reached, passing time, passing gear, possible, highest speed
+    and reason, and the mask of the designs done (the others, with a target
+    inside the launch, a shift or a gear approaching its balance speed, are
+    left to the numpy driver); None where the kernels do not apply."""
+    k = _applies(car)
+    if k is None:
+        return None
+    nd, ng = car.n.shape
+    full = (nd, ng)
+    two = [_readonly(np.broadcast_to(a, full)) for a in
+           (car.n, gears.ws, gears.kf, gears.mass, vb)]
+    shifts = [_readonly(np.broadcast_to(a, (nd, ng - 1))) for a in (v_after, x_shift)]
+    one = [_column(a, nd) for a in
+           (car.a0, car.c, car.f_adh, car.m, car.r, car.w_idle, car.w_max, ts, lau.time,
+            lau.distance, lau.speed, v_level, v_t, x_t, v1, v2)]
+    flags = [_readonly(np.broadcast_to(np.asarray(a).reshape(-1), (nd,)), bool)
+             for a in (lau.feasible, level)]
+    out = np.zeros((nd, 10))
+    done = np.empty(nd, dtype=bool)
+    pieces = car.pieces
+    k.run_2d(*two, *shifts, *one, *flags, _readonly(car.breaks), pieces.breaks,
+             pieces.coefficients, _readonly(nodes), _readonly(weights), out, done)
+    return out, done

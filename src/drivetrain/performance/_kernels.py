@@ -23,6 +23,7 @@ _R3 = types.Array(types.float64, 3, "A", readonly=True)
 _R1 = types.Array(types.float64, 1, "C", readonly=True)
 _R2 = types.Array(types.float64, 2, "C", readonly=True)
 _W3 = types.Array(types.float64, 3, "C")
+_W2 = types.Array(types.float64, 2, "C")
 
 
 @numba.njit(types.float64(types.float64, _R1, _R2), cache=True, inline="always")
@@ -132,7 +133,7 @@ def kink_gap(v, ws, kf, mass, wf, locked, a0, rc, fa, m, x, c):
     return f_e - (res + (fa - res) * (mass / m))
 
 
-@numba.njit(cache=True, inline="always", error_model="numpy")
+@numba.njit(cache=True, error_model="numpy")
 def _h(mode, v, ws, kf, mass, wf, locked, a0, rc, fa, m, ws2, kf2, x, c):
     if mode == 0:
         return net_force(v, ws, kf, mass, wf, locked, a0, rc, fa, m, x, c)
@@ -268,104 +269,116 @@ def _insertion_sort(a, n):
         a[j + 1] = key
 
 
+@numba.njit(cache=True, inline="always", error_model="numpy")
+def integral(lo, hi, vk, given_vk, skip, ratio, g_ws, g_kf, g_m, wf, locked, r0, rc, fa,
+             mm, breaks, x, c, nodes, weights, pts, grade):
+    """One entry of :func:`~drivetrain.performance.quadrature._integrals` (the
+    quadrature path with a tabulated curve and a speed-independent adhesion
+    limit): the kink (given as `vk`, or found by Illinois), the pieces
+    between the kink and the curve's knots (`breaks`, locked gears only), and
+    the mesh graded towards a balance speed of ``_near_balance`` unless
+    `skip` (`ratio` its threshold). `pts` is work space, `grade` holds
+    0.4**j. Returns t, x and the kink speed."""
+    nb = breaks.size
+    # --- the kink: engine force meets the adhesion limit
+    if given_vk:
+        kink = (vk > lo) and (vk < hi)
+        if not kink:
+            vk = hi
+    else:
+        ha = kink_gap(lo, g_ws, g_kf, g_m, wf, locked, r0, rc, fa, mm, x, c)
+        hb = kink_gap(hi, g_ws, g_kf, g_m, wf, locked, r0, rc, fa, mm, x, c)
+        kink = (ha * hb < 0) and (hi > lo)
+        vk = hi
+        if kink:
+            vk = illinois(1, lo, hi, ha, hb, 5, 1e-9, g_ws, g_kf, g_m, wf, locked, r0,
+                          rc, fa, mm, 0.0, 0.0, x, c)
+    # --- pieces: start, kink, knots inside, end
+    n = 0
+    pts[n] = lo
+    n += 1
+    if nb and locked:
+        placed = False
+        for b in range(nb):
+            cut = breaks[b] / g_ws
+            cut = lo if cut < lo else (hi if cut > hi else cut)
+            if not placed and vk <= cut:
+                pts[n] = vk
+                n += 1
+                placed = True
+            pts[n] = cut
+            n += 1
+        if not placed:
+            pts[n] = vk
+            n += 1
+    else:
+        pts[n] = vk
+        n += 1
+    pts[n] = hi
+    n += 1
+    st, sx = _pieces(pts, n, g_ws, g_kf, g_m, wf, locked, r0, rc, fa, mm, x, c, nodes,
+                     weights)
+    # --- graded meshes near a balance speed
+    if not skip and hi > lo:
+        d_a = net_force(lo, g_ws, g_kf, g_m, wf, locked, r0, rc, fa, mm, x, c)
+        d_b = net_force(hi, g_ws, g_kf, g_m, wf, locked, r0, rc, fa, mm, x, c)
+        if d_a > 0 and d_b > 0 and (d_b < ratio * d_a or d_a < ratio * d_b):
+            both = d_a < ratio * d_b
+            span = hi - lo
+            n = 0
+            for g in range(16):
+                pts[n] = hi - span * grade[g]
+                n += 1
+            pts[n] = vk
+            n += 1
+            if both:
+                for g in range(1, 16):
+                    pts[n] = lo + span * grade[g]
+                    n += 1
+            if nb and locked:
+                for b in range(nb):
+                    pts[n] = breaks[b] / g_ws
+                    n += 1
+            pts[n] = hi
+            n += 1
+            for p in range(n):
+                v = pts[p]
+                pts[p] = lo if v < lo else (hi if v > hi else v)
+            _insertion_sort(pts, n)
+            st, sx = _pieces(pts, n, g_ws, g_kf, g_m, wf, locked, r0, rc, fa, mm, x, c,
+                             nodes, weights)
+    return st, sx, vk
+
+
+@numba.njit(cache=True)
+def _grades():
+    grade = np.empty(16)
+    for j in range(16):
+        grade[j] = 0.4 ** j
+    return grade
+
+
 @numba.njit(types.void(*([_R3] * 12), _F, _R1, _R1, _R2, _R1, _R1, _B, _B, _W3, _W3, _W3),
             cache=True, error_model="numpy")
 def integrals_3d(va, vb, vk_in, skip, ws, kf, mass, w_fixed, a0, c_aero, f_adh, m,
                  ratio, breaks, x, c, nodes, weights, locked, given_vk, t_out, x_out,
                  vk_out):
-    """:func:`~drivetrain.performance.quadrature._integrals` elementwise (the
-    quadrature path with a tabulated curve and a speed-independent adhesion
-    limit): the kink (given in `vk_in` or found by Illinois), the pieces
-    between the kink and the curve's knots (`breaks`, locked gears only), and
-    the meshes graded towards a balance speed of ``_near_balance`` where
-    `skip` is 0 (`ratio` its threshold)."""
+    """:func:`integral` elementwise."""
     n0, n1, n2 = va.shape
-    nb = breaks.size
-    pts = np.empty(nb + 40)
-    grade = np.empty(16)
-    for j in range(16):
-        grade[j] = 0.4 ** j
+    pts = np.empty(breaks.size + 40)
+    grade = _grades()
     for i in range(n0):
         for j in range(n1):
             for k in range(n2):
-                lo, hi = va[i, j, k], vb[i, j, k]
-                g_ws, g_kf, g_m = ws[i, j, k], kf[i, j, k], mass[i, j, k]
-                wf = w_fixed[i, j, k]
-                r0, rc, fa, mm = a0[i, j, k], c_aero[i, j, k], f_adh[i, j, k], m[i, j, k]
-                # --- the kink: engine force meets the adhesion limit
-                if given_vk:
-                    vk = vk_in[i, j, k]
-                    kink = (vk > lo) and (vk < hi)
-                    if not kink:
-                        vk = hi
-                else:
-                    ha = kink_gap(lo, g_ws, g_kf, g_m, wf, locked, r0, rc, fa, mm, x, c)
-                    hb = kink_gap(hi, g_ws, g_kf, g_m, wf, locked, r0, rc, fa, mm, x, c)
-                    kink = (ha * hb < 0) and (hi > lo)
-                    vk = hi
-                    if kink:
-                        vk = illinois(1, lo, hi, ha, hb, 5, 1e-9, g_ws, g_kf, g_m, wf,
-                                      locked, r0, rc, fa, mm, 0.0, 0.0, x, c)
+                t, xx, vk = integral(
+                    va[i, j, k], vb[i, j, k], vk_in[i, j, k], given_vk,
+                    skip[i, j, k] != 0.0, ratio, ws[i, j, k], kf[i, j, k],
+                    mass[i, j, k], w_fixed[i, j, k], locked, a0[i, j, k],
+                    c_aero[i, j, k], f_adh[i, j, k], m[i, j, k], breaks, x, c, nodes,
+                    weights, pts, grade)
+                t_out[i, j, k] = t
+                x_out[i, j, k] = xx
                 vk_out[i, j, k] = vk
-                # --- pieces: start, kink, knots inside, end
-                n = 0
-                pts[n] = lo
-                n += 1
-                if nb and locked:
-                    placed = False
-                    for b in range(nb):
-                        cut = breaks[b] / g_ws
-                        cut = lo if cut < lo else (hi if cut > hi else cut)
-                        if not placed and vk <= cut:
-                            pts[n] = vk
-                            n += 1
-                            placed = True
-                        pts[n] = cut
-                        n += 1
-                    if not placed:
-                        pts[n] = vk
-                        n += 1
-                else:
-                    pts[n] = vk
-                    n += 1
-                pts[n] = hi
-                n += 1
-                st, sx = _pieces(pts, n, g_ws, g_kf, g_m, wf, locked, r0, rc, fa, mm, x,
-                                 c, nodes, weights)
-                # --- graded meshes near a balance speed
-                if skip[i, j, k] == 0.0 and hi > lo:
-                    d_a = net_force(lo, g_ws, g_kf, g_m, wf, locked, r0, rc, fa, mm, x,
-                                    c)
-                    d_b = net_force(hi, g_ws, g_kf, g_m, wf, locked, r0, rc, fa, mm, x,
-                                    c)
-                    r = ratio
-                    if d_a > 0 and d_b > 0 and (d_b < r * d_a or d_a < r * d_b):
-                        both = d_a < r * d_b
-                        span = hi - lo
-                        n = 0
-                        for g in range(16):
-                            pts[n] = hi - span * grade[g]
-                            n += 1
-                        pts[n] = vk
-                        n += 1
-                        if both:
-                            for g in range(1, 16):
-                                pts[n] = lo + span * grade[g]
-                                n += 1
-                        if nb and locked:
-                            for b in range(nb):
-                                pts[n] = breaks[b] / g_ws
-                                n += 1
-                        pts[n] = hi
-                        n += 1
-                        for p in range(n):
-                            v = pts[p]
-                            pts[p] = lo if v < lo else (hi if v > hi else v)
-                        _insertion_sort(pts, n)
-                        st, sx = _pieces(pts, n, g_ws, g_kf, g_m, wf, locked, r0, rc,
-                                         fa, mm, x, c, nodes, weights)
-                t_out[i, j, k] = st
-                x_out[i, j, k] = sx
 
 
 @numba.njit(types.void(types.int64, *([_R3] * 14), types.int64, _F, _B, _R1, _R2, _W3),
@@ -383,3 +396,313 @@ def roots_3d(mode, lo, hi, f_lo, f_hi, ws, kf, mass, w_fixed, a0, c_aero, f_adh,
                     min_iterations, rtol, ws[i, j, k], kf[i, j, k], mass[i, j, k],
                     w_fixed[i, j, k], locked, a0[i, j, k], c_aero[i, j, k],
                     f_adh[i, j, k], m[i, j, k], ws2[i, j, k], kf2[i, j, k], x, c)
+
+
+# --------------------------------------------------------------------------
+# the per-design driver of the quadrature path (segments and events)
+# --------------------------------------------------------------------------
+_BIG = 1.7976931348623157e308     # what np.nan_to_num makes of inf
+
+
+@numba.njit(cache=True, inline="always")
+def _nan_to_num(v):
+    """np.nan_to_num of one value (nan -> 0, +-inf -> +-max)."""
+    if v != v:
+        return 0.0
+    if v == np.inf:
+        return _BIG
+    if v == -np.inf:
+        return -_BIG
+    return v
+
+
+@numba.njit(cache=True, inline="always")
+def _start_value(v):
+    """np.nan_to_num(v, nan=inf) of the cumulative start times/distances."""
+    if v != v:
+        return np.inf
+    if v == np.inf:
+        return _BIG
+    if v == -np.inf:
+        return -_BIG
+    return v
+
+
+@numba.njit(cache=True, error_model="numpy")
+def run_design(i, n, ws, kf, m_lock, vb0, v_after, x_shift, a0, rc, fa, mm, r, w_idle,
+               w_max, ts, lau_t, lau_x, v_lock, lau_ok, level, v_level, v_t, x_t, v1,
+               v2, breaks, x, c, nodes, weights, pts, grade, va, vb, d_a, t_seg, x_seg,
+               t_start, x_start, vk_g, out):
+    """The segments and events of design `i` (``_segments`` and
+    ``_run_general`` of :mod:`drivetrain.performance.driver`, same rules in
+    the same order). Writes its measures into `out` (row i); returns False
+    where a target falls where this driver does not go (inside the launch, a
+    shift, or a gear approaching its balance speed): the numpy driver takes
+    those designs."""
+    ng = n.shape[1]
+    ns = ng + 1
+    nan = np.nan
+    # --- segment speeds and the run's feasibility
+    for g in range(ng):
+        va[g] = v_lock[i] if g == 0 else v_after[i, g - 1]
+        vb[g] = max(vb0[i, g], va[g])
+    for g in range(ng):
+        d_a[g] = net_force(va[g], ws[i, g], kf[i, g], m_lock[i, g], nan, True, a0[i],
+                           rc[i], fa[i], mm[i], x, c)
+    first_bad = ns
+    first_stall = ns
+    for s in range(ns):
+        if s == 0:
+            bad = not lau_ok[i]
+            stall = False
+        else:
+            g = s - 1
+            moving = vb[g] > va[g]
+            if s == 1:
+                bad = level[i]
+            else:
+                bad = (n[i, g] * v_after[i, g - 1] / r[i] < w_idle[i] * (1 - 1e-9)
+                       or v_after[i, g - 1] <= 0)
+            bad = bad or (d_a[g] <= 0 and moving)
+            d_b = net_force(vb[g], ws[i, g], kf[i, g], m_lock[i, g], nan, True, a0[i],
+                            rc[i], fa[i], mm[i], x, c)
+            stall = d_b <= 0 and moving and not bad
+        if bad and first_bad == ns:
+            first_bad = s
+        if stall and first_stall == ns:
+            first_stall = s
+        if first_bad < ns and first_stall < ns:
+            break
+    stalls = first_stall < first_bad
+    last = first_stall if stalls else first_bad - 1
+    if ng > 1:
+        fb = min(max(first_bad, 2), ns - 1) - 2
+        if v_after[i, fb] <= 0:
+            code_bad = 3
+        elif n[i, fb + 1] * v_after[i, fb] / r[i] < w_idle[i] * (1 - 1e-9):
+            code_bad = 2
+        else:
+            code_bad = 4
+    else:
+        code_bad = 4
+    if first_bad == 0:
+        code_bad = 1
+    elif first_bad == 1:
+        code_bad = 5 if level[i] else 4
+    if stalls:
+        reason = 4 if first_stall < ns - 1 else 0
+    else:
+        reason = code_bad if first_bad < ns else 0
+    stall_g = last - 1 if stalls else -1          # the gear that ends at a balance speed
+    if stall_g >= 0:
+        g = stall_g
+        f_lo = d_a[g]
+        f_hi = net_force(vb[g], ws[i, g], kf[i, g], m_lock[i, g], nan, True, a0[i],
+                         rc[i], fa[i], mm[i], x, c)
+        vb[g] = illinois(0, va[g], vb[g], f_lo, f_hi, 12, 1e-13, ws[i, g], kf[i, g],
+                         m_lock[i, g], nan, True, a0[i], rc[i], fa[i], mm[i], 0.0, 0.0,
+                         x, c)
+    # --- segment integrals, start times and distances
+    t_seg[0] = lau_t[i]
+    x_seg[0] = lau_x[i]
+    for g in range(ng):
+        driven = g + 1 <= last
+        if not driven:
+            vb[g] = va[g]
+        t, xx, vk = integral(va[g], vb[g], 0.0, False, g == stall_g or not driven, 0.25,
+                             ws[i, g], kf[i, g], m_lock[i, g], nan, True, a0[i], rc[i],
+                             fa[i], mm[i], breaks, x, c, nodes, weights, pts, grade)
+        vk_g[g] = vk
+        t_seg[g + 1] = t
+        x_seg[g + 1] = xx
+    for s in range(ns):
+        if s > last or (stalls and s == last):
+            t_seg[s] = np.inf
+            x_seg[s] = np.inf
+    t_start[0] = 0.0
+    x_start[0] = 0.0
+    if ns > 1:
+        t_start[1] = t_seg[0]
+        x_start[1] = x_seg[0]
+    for s in range(2, ns):
+        later = s - 1 >= last
+        t_start[s] = t_start[s - 1] + t_seg[s - 1] + (np.inf if later else ts[i])
+        x_start[s] = x_start[s - 1] + x_seg[s - 1] + (np.inf if later else
+                                                      x_shift[i, s - 2])
+    for s in range(ns):
+        t_start[s] = _start_value(t_start[s])
+        x_start[s] = _start_value(x_start[s])
+    shifted = last + (0 if stalls else 1)
+    v_run_max = 0.0
+    for s in range(ns):
+        vbs = v_level[i] if s == 0 else vb[s - 1]
+        vas = 0.0 if s == 0 else va[s - 1]
+        if s <= last and vbs > v_run_max:
+            v_run_max = vbs
+        if s <= shifted and vas > v_run_max:
+            v_run_max = vas
+    if level[i]:
+        v_run_max = v_level[i]
+    engine_limited_end = (not stalls) and last == ns - 1 and reason == 0
+
+    # --- 0 to target speed: first segment whose end speed reaches it
+    k = -1
+    for s in range(ns):
+        vbs = v_level[i] if s == 0 else vb[s - 1]
+        if s <= last and vbs >= v_t[i]:
+            k = s
+            break
+    t_speed = np.inf
+    reached_v = k >= 0
+    if reached_v:
+        if k == 0 or (stalls and k == last):
+            return False
+        g = k - 1
+        lo = va[g]
+        t_p, _x, _k = integral(lo, max(v_t[i], lo), vk_g[g], True, False, 0.25,
+                               ws[i, g], kf[i, g], m_lock[i, g], nan, True, a0[i],
+                               rc[i], fa[i], mm[i], breaks, x, c, nodes, weights, pts,
+                               grade)
+        t_speed = t_start[k] + t_p
+        if not math.isfinite(t_speed):
+            reached_v = False
+            t_speed = np.inf
+
+    # --- 0 to target distance
+    kd = -1
+    for s in range(ns):
+        d_end = x_start[s] + x_seg[s]
+        if s <= last and x_start[s] <= x_t[i] and d_end >= x_t[i]:
+            kd = s
+            break
+    t_dist = np.inf
+    v_exit = 0.0
+    if kd >= 0:
+        if kd == 0 or (stalls and kd == last):
+            return False
+        g = kd - 1
+        lo, hi = va[g], vb[g]
+        g_ws, g_kf, g_m = ws[i, g], kf[i, g], m_lock[i, g]
+        rem = x_t[i] - x_start[kd]
+        p0 = _nan_to_num(g_m * lo / d_a[g])
+        p1 = _nan_to_num(g_m * hi / net_force(hi, g_ws, g_kf, g_m, nan, True, a0[i],
+                                              rc[i], fa[i], mm[i], x, c))
+        u = hermite_inverse(x_seg[kd], p0, p1, hi - lo, rem)
+        v = lo + u * (hi - lo)
+        t_new = 0.0
+        for it in range(10):
+            t_p, x_p, _k = integral(lo, v, vk_g[g], True, False, 0.25, g_ws, g_kf, g_m,
+                                    nan, True, a0[i], rc[i], fa[i], mm[i], breaks, x, c,
+                                    nodes, weights, pts, grade)
+            d = net_force(v, g_ws, g_kf, g_m, nan, True, a0[i], rc[i], fa[i], mm[i], x,
+                          c)
+            miss = rem - x_p
+            dv = miss * d / (g_m * v) if v > 0 else 0.0
+            t_new = t_p + (miss / v if v > 0 else 0.0)
+            resid = abs(miss) / max(rem, 1.0)
+            v = v + _nan_to_num(dv)
+            v = lo if v < lo else (hi if v > hi else v)
+            if it >= 1 and not resid > 1e-5:
+                break
+        t_dist = t_start[kd] + t_new
+        v_exit = v
+    elif ng > 1:
+        # covered during a shift: the numpy driver's coast solution
+        for j in range(ng - 1):
+            d_end = x_start[j + 1] + x_seg[j + 1]
+            later = j + 1 >= last
+            if not later and d_end < x_t[i] and d_end + x_shift[i, j] >= x_t[i]:
+                return False
+    # beyond the end of a run that ends at the top gear's engine-speed limit
+    t_end = t_start[ns - 1] + t_seg[ns - 1]
+    x_end = x_start[ns - 1] + x_seg[ns - 1]
+    if engine_limited_end and math.isfinite(x_end) and x_end < x_t[i]:
+        t_dist = t_end + (x_t[i] - x_end) / vb[ng - 1]
+        v_exit = vb[ng - 1]
+    reached_x = math.isfinite(t_dist)
+    if not reached_x:
+        v_exit = v_run_max
+
+    # --- kick-down passing (Example 4.3.9): the first gear within the speed
+    # range if it pulls at both speeds, else the first such gear that does
+    pg = -1
+    for g in range(ng):
+        w1 = n[i, g] * v1[i] / r[i]
+        w2 = n[i, g] * v2[i] / r[i]
+        if w2 <= w_max[i] * (1 + 1e-12) and w1 >= w_idle[i] * (1 - 1e-12):
+            if (net_force(v1[i], ws[i, g], kf[i, g], m_lock[i, g], nan, True, a0[i],
+                          rc[i], fa[i], mm[i], x, c) > 0
+                    and net_force(v2[i], ws[i, g], kf[i, g], m_lock[i, g], nan, True,
+                                  a0[i], rc[i], fa[i], mm[i], x, c) > 0):
+                pg = g
+                break
+    possible = pg >= 0
+    t_pass = np.inf
+    if possible:
+        g = pg
+        t_pass, _x, _k = integral(v1[i], v2[i], 0.0, False, False, 0.25, ws[i, g],
+                                  kf[i, g], m_lock[i, g], nan, True, a0[i], rc[i],
+                                  fa[i], mm[i], breaks, x, c, nodes, weights, pts, grade)
+        possible = math.isfinite(t_pass) and t_pass > 0
+    out[i, 0] = t_speed
+    out[i, 1] = 1.0 if reached_v else 0.0
+    out[i, 2] = t_dist
+    out[i, 3] = v_exit
+    out[i, 4] = 1.0 if reached_x else 0.0
+    out[i, 5] = t_pass if possible else np.inf
+    out[i, 6] = pg + 1 if possible else 0
+    out[i, 7] = 1.0 if possible else 0.0
+    out[i, 8] = v_run_max
+    out[i, 9] = reason
+    return True
+
+
+@numba.njit(cache=True, inline="always")
+def hermite_inverse(x_end, p0, p1, span, rem):
+    """One entry of :func:`~drivetrain.performance.roots._hermite_inverse`."""
+    d0, d1 = p0 * span, p1 * span
+    u = rem / x_end if x_end > 0 else 0.5
+    u = 0.0 if u < 0.0 else (1.0 if u > 1.0 else u)
+    for _ in range(4):
+        u2 = u * u
+        u3 = u2 * u
+        h10 = u3 - 2 * u2 + u
+        h01 = -2 * u3 + 3 * u2
+        h11 = u3 - u2
+        f = h10 * d0 + h01 * x_end + h11 * d1 - rem
+        df = ((6 * u2 - 6 * u) * (0 - x_end) + (3 * u2 - 4 * u + 1) * d0
+              + (3 * u2 - 2 * u) * d1)
+        u = u - (f / df if df > 0 else 0.0)
+        u = 0.0 if u < 0.0 else (1.0 if u > 1.0 else u)
+    return 0.5 if u != u else u
+
+
+_R2A = types.Array(types.float64, 2, "C", readonly=True)
+_B1 = types.Array(types.boolean, 1, "C", readonly=True)
+
+
+@numba.njit(types.void(*([_R2A] * 7), *([_R1] * 16), _B1, _B1, _R1, _R1, _R2, _R1, _R1,
+                       _W2, types.Array(types.boolean, 1, "C")),
+            cache=True, error_model="numpy")
+def run_2d(n, ws, kf, m_lock, vb0, v_after, x_shift, a0, rc, fa, mm, r, w_idle, w_max,
+           ts, lau_t, lau_x, v_lock, v_level, v_t, x_t, v1, v2, lau_ok, level, breaks, x,
+           c, nodes, weights, out, done):
+    """:func:`run_design` for every design (rows of the (N, G) and (N, G - 1)
+    arrays, entries of the (N,) ones)."""
+    nd, ng = n.shape
+    pts = np.empty(breaks.size + 40)
+    grade = _grades()
+    va = np.empty(ng)
+    vb = np.empty(ng)
+    d_a = np.empty(ng)
+    vk_g = np.empty(ng)
+    t_seg = np.empty(ng + 1)
+    x_seg = np.empty(ng + 1)
+    t_start = np.empty(ng + 1)
+    x_start = np.empty(ng + 1)
+    for i in range(nd):
+        done[i] = run_design(i, n, ws, kf, m_lock, vb0, v_after, x_shift, a0, rc, fa, mm,
+                             r, w_idle, w_max, ts, lau_t, lau_x, v_lock, lau_ok, level,
+                             v_level, v_t, x_t, v1, v2, breaks, x, c, nodes, weights, pts,
+                             grade, va, vb, d_a, t_seg, x_seg, t_start, x_start, vk_g,
+                             out)

@@ -22,6 +22,7 @@ from typing import NamedTuple
 import numpy as np
 
 from drivetrain.exceptions import ParameterError
+from drivetrain.performance import _fast
 from drivetrain.performance.car import (
     _cf_engine_coefficients,
     _cf_grip_coefficients,
@@ -220,6 +221,10 @@ def _run(car, shift_speed, shift_time, launch_speed, launch, target_speed,
         return _run_split(car, shift_speed, shift_time, launch_speed, launch,
                           target_speed, target_distance, passing_speeds, nodes, weights)
     if car.poly is None or launch is not None:
+        if launch is None and _fast.applies(car):
+            return _run_compiled(car, shift_speed, shift_time, launch_speed,
+                                 target_speed, target_distance, passing_speeds, nodes,
+                                 weights)
         return _run_general(car, shift_speed, shift_time, launch_speed, launch,
                             target_speed, target_distance, passing_speeds, nodes,
                             weights)
@@ -324,12 +329,30 @@ class _Segments(NamedTuple):
     engine_limited_end: object
 
 
-def _segments(car, shift_speed, shift_time, launch_speed, launch, nodes, weights):
-    """Segment speeds, feasibility and integrals of the run (quadrature path)."""
-    nd, ng = car.n.shape
-    ns = ng + 1                     # segments: slip, gear 1 .. gear G
-    rows = np.arange(nd)
-    seg = np.arange(ns)[None, :]
+class _Prelude(NamedTuple):
+    """The launch and the gears' start and end speeds of the run (before its
+    feasibility): the input of :func:`_segments` and of the compiled driver."""
+
+    ts: object
+    lau: object
+    w_l: object
+    slip: object
+    gears: object
+    v_lock: object
+    level: object
+    v_level: object
+    w_up: object
+    v_up: object
+    vb: object
+    v_after: object
+    x_shift: object
+    va: object
+
+
+def _prelude(car, shift_speed, shift_time, launch_speed, launch, nodes, weights):
+    """The launch (own or given), its levelling off, the upshift speeds (with
+    the early upshifts) and the coasts of the shifts (quadrature path)."""
+    nd = car.n.shape[0]
     ts = _shift_times(car, shift_time)
     # --- launch
     if launch is None:
@@ -355,6 +378,19 @@ def _segments(car, shift_speed, shift_time, launch_speed, launch, nodes, weights
     v_after, x_shift = _coast(vb[:, :-1], ts, car.m_coast, car.a0, car.c)
     va = np.concatenate([v_lock, v_after], axis=1)
     vb = np.maximum(vb, va)
+    return _Prelude(ts, lau, w_l, slip, gears, v_lock, level, v_level, w_up, v_up, vb,
+                    v_after, x_shift, va)
+
+
+def _segments(car, shift_speed, shift_time, launch_speed, launch, nodes, weights):
+    """Segment speeds, feasibility and integrals of the run (quadrature path)."""
+    nd, ng = car.n.shape
+    ns = ng + 1                     # segments: slip, gear 1 .. gear G
+    rows = np.arange(nd)
+    seg = np.arange(ns)[None, :]
+    pre = _prelude(car, shift_speed, shift_time, launch_speed, launch, nodes, weights)
+    ts, lau, w_l, slip, gears, v_lock, level, v_level = pre[:8]
+    v_up, vb, v_after, x_shift, va = pre[9:]
     # --- feasibility and stalls (segment s = gear index + 1)
     below_idle = car.n[:, 1:] * v_after / car.r < car.w_idle * (1 - 1e-9)
     stopped = v_after <= 0
@@ -568,6 +604,41 @@ def _run_general(car, shift_speed, shift_time, launch_speed, launch, target_spee
         passing_possible=possible, max_speed_attained=v_run_max,
         upshift_speeds=v_up, lockup_speed=lau.speed,
         feasible=np.isin(reason, _COMPLETE), reason=reason)
+
+
+def _run_compiled(car, shift_speed, shift_time, launch_speed, target_speed,
+                  target_distance, passing_speeds, nodes, weights):
+    """:func:`_run_general` (own launch) with its segments and events per
+    design in the compiled driver (:func:`drivetrain.performance._fast.run`,
+    numba), after the same :func:`_prelude`. The designs with a target inside
+    the launch, a shift or a gear approaching its balance speed go to
+    :func:`_run_general` as they are."""
+    nd = car.n.shape[0]
+    pre = _prelude(car, shift_speed, shift_time, launch_speed, None, nodes, weights)
+    v_t = _per_design(target_speed, "target_speed", nd)
+    x_t = _per_design(target_distance, "target_distance", nd)[:, 0]
+    v1, v2 = _passing_speeds(car, passing_speeds)
+    out, done = _fast.run(car, pre.gears, pre.vb, pre.v_after, pre.x_shift, pre.ts,
+                          pre.lau, pre.level, pre.v_level, v_t, x_t, v1, v2, nodes,
+                          weights)
+    reason = out[:, 9].astype(np.int64)
+    res = PerformanceMeasures(
+        time_to_speed=out[:, 0], speed_reached=out[:, 1] != 0,
+        time_to_distance=out[:, 2], distance_exit_speed=out[:, 3],
+        distance_reached=out[:, 4] != 0,
+        passing_time=out[:, 5], passing_gear=out[:, 6].astype(np.int64),
+        passing_possible=out[:, 7] != 0, max_speed_attained=out[:, 8],
+        upshift_speeds=pre.v_up, lockup_speed=pre.lau.speed,
+        feasible=np.isin(reason, _COMPLETE), reason=reason)
+    if not done.all():
+        idx = np.flatnonzero(~done)
+        # (the rule's engine speeds as given speeds; one gear has no upshift)
+        w_up = pre.w_up[idx] if car.n.shape[1] > 1 else "max_speed"
+        sub = _run_general(_rows(car, idx), w_up, pre.ts[idx], pre.w_l[idx],
+                           None, v_t[idx], x_t[idx], (v1[idx], v2[idx]), nodes, weights)
+        for name, arr in zip(res._fields, res, strict=True):
+            arr[idx] = getattr(sub, name)
+    return res
 
 
 def _run_cf(car, ts, w_l, w_up, v_t, x_t, v1, v2, nodes, weights):
