@@ -53,7 +53,7 @@ def _compile():
     one2, one1 = _readonly(np.ones((1, 1))), _readonly(np.ones(1))
     empty2 = _readonly(np.ones((1, 0)))
     k.run_2d(*([one2] * 5), empty2, empty2, *([one1] * 16), _readonly([True], bool),
-             _readonly([False], bool), one1, xs, cs, one1, one1, np.zeros((1, 10)),
+             _readonly([False], bool), one1, xs, cs, one1, one1, np.zeros((1, 20)),
              np.zeros(1, bool))
     return k
 
@@ -201,11 +201,16 @@ def run(car, gears, vb, v_after, x_shift, ts, lau, level, v_level, v_t, x_t, v1,
     (:func:`drivetrain.performance._kernels.run_design`), from the speeds of
     :func:`~drivetrain.performance.driver._prelude`.
 
-    Returns the measures (N, 10): time to speed, reached, time to distance,
+    Returns the measures (N, 20): time to speed, reached, time to distance,
     exit speed, reached, passing time, passing gear, possible, highest speed
-    and reason, and the mask of the designs done (the others, with a target
-    inside the launch, a shift or a gear approaching its balance speed, are
-    left to the numpy driver); None where the kernels do not apply."""
+    and reason; then the targets left to the numpy driver's solutions: the
+    speed reached in a gear approaching its balance speed (flag), the
+    distance covered there (1) or in a shift (2), the stalling gear, the
+    start times of those pieces, the distance left, the speed at the start
+    of the shift and the stalling gear's start, balance and kink speeds;
+    and the mask of the designs done (the others, with a target inside the
+    launch, are left to the numpy driver as a whole). None where the
+    kernels do not apply."""
     k = _applies(car)
     if k is None:
         return None
@@ -219,7 +224,7 @@ def run(car, gears, vb, v_after, x_shift, ts, lau, level, v_level, v_t, x_t, v1,
             lau.distance, lau.speed, v_level, v_t, x_t, v1, v2)]
     flags = [_readonly(np.broadcast_to(np.asarray(a).reshape(-1), (nd,)), bool)
              for a in (lau.feasible, level)]
-    out = np.zeros((nd, 10))
+    out = np.zeros((nd, 20))
     done = np.empty(nd, dtype=bool)
     pieces = car.pieces
     k.run_2d(*two, *shifts, *one, *flags, _readonly(car.breaks), pieces.breaks,

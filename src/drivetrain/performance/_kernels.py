@@ -112,7 +112,7 @@ _B = types.boolean
 
 
 @numba.njit(_F(_F, _F, _F, _F, _F, _B, _F, _F, _F, _F, _R1, _R2), cache=True,
-            inline="always", error_model="numpy")
+            error_model="numpy")
 def net_force(v, ws, kf, mass, wf, locked, a0, rc, fa, m, x, c):
     """:func:`~drivetrain.performance.car._net_force` at one speed [N]."""
     w = v * ws if locked else wf
@@ -124,7 +124,7 @@ def net_force(v, ws, kf, mass, wf, locked, a0, rc, fa, m, x, c):
 
 
 @numba.njit(_F(_F, _F, _F, _F, _F, _B, _F, _F, _F, _F, _R1, _R2), cache=True,
-            inline="always", error_model="numpy")
+            error_model="numpy")
 def kink_gap(v, ws, kf, mass, wf, locked, a0, rc, fa, m, x, c):
     """Engine force minus the adhesion limit (the kink's function) [N]."""
     w = v * ws if locked else wf
@@ -269,7 +269,7 @@ def _insertion_sort(a, n):
         a[j + 1] = key
 
 
-@numba.njit(cache=True, inline="always", error_model="numpy")
+@numba.njit(cache=True, error_model="numpy")
 def integral(lo, hi, vk, given_vk, skip, ratio, g_ws, g_kf, g_m, wf, locked, r0, rc, fa,
              mm, breaks, x, c, nodes, weights, pts, grade):
     """One entry of :func:`~drivetrain.performance.quadrature._integrals` (the
@@ -554,9 +554,22 @@ def run_design(i, n, ws, kf, m_lock, vb0, v_after, x_shift, a0, rc, fa, mm, r, w
             break
     t_speed = np.inf
     reached_v = k >= 0
-    if reached_v:
-        if k == 0 or (stalls and k == last):
-            return False
+    for col in range(10, 20):
+        out[i, col] = 0.0
+    if stall_g >= 0:
+        out[i, 12] = stall_g
+        out[i, 17] = va[stall_g]
+        out[i, 18] = vb[stall_g]
+        out[i, 19] = vk_g[stall_g]
+    if reached_v and k == 0:
+        return False
+    if reached_v and stalls and k == last:
+        # in a gear approaching its balance speed: left to the numpy driver's
+        # graded mesh (``_graded``), from the start time of the gear
+        out[i, 10] = 1.0
+        out[i, 13] = t_start[k]
+        t_speed = t_start[k]
+    elif reached_v:
         g = k - 1
         lo = va[g]
         t_p, _x, _k = integral(lo, max(v_t[i], lo), vk_g[g], True, False, 0.25,
@@ -577,9 +590,16 @@ def run_design(i, n, ws, kf, m_lock, vb0, v_after, x_shift, a0, rc, fa, mm, r, w
             break
     t_dist = np.inf
     v_exit = 0.0
-    if kd >= 0:
-        if kd == 0 or (stalls and kd == last):
-            return False
+    if kd == 0:
+        return False
+    if kd >= 1 and stalls and kd == last:
+        # in a gear approaching its balance speed: the numpy driver's Newton
+        # in the log of the gap (``_stall_distance``)
+        out[i, 11] = 1.0
+        out[i, 14] = t_start[kd]
+        out[i, 15] = x_t[i] - x_start[kd]
+        t_dist = t_start[kd]
+    elif kd >= 1:
         g = kd - 1
         lo, hi = va[g], vb[g]
         g_ws, g_kf, g_m = ws[i, g], kf[i, g], m_lock[i, g]
@@ -612,7 +632,12 @@ def run_design(i, n, ws, kf, m_lock, vb0, v_after, x_shift, a0, rc, fa, mm, r, w
             d_end = x_start[j + 1] + x_seg[j + 1]
             later = j + 1 >= last
             if not later and d_end < x_t[i] and d_end + x_shift[i, j] >= x_t[i]:
-                return False
+                out[i, 11] = 2.0
+                out[i, 14] = t_start[j + 1] + t_seg[j + 1]
+                out[i, 15] = x_t[i] - d_end
+                out[i, 16] = vb[j]
+                t_dist = out[i, 14]
+                break
     # beyond the end of a run that ends at the top gear's engine-speed limit
     t_end = t_start[ns - 1] + t_seg[ns - 1]
     x_end = x_start[ns - 1] + x_seg[ns - 1]

@@ -610,9 +610,10 @@ def _run_compiled(car, shift_speed, shift_time, launch_speed, target_speed,
                   target_distance, passing_speeds, nodes, weights):
     """:func:`_run_general` (own launch) with its segments and events per
     design in the compiled driver (:func:`drivetrain.performance._fast.run`,
-    numba), after the same :func:`_prelude`. The designs with a target inside
-    the launch, a shift or a gear approaching its balance speed go to
-    :func:`_run_general` as they are."""
+    numba), after the same :func:`_prelude`; the targets in a gear that
+    approaches its balance speed or in a shift are finished by the numpy
+    driver's own solutions (:func:`_finish_compiled`), and the designs with
+    a target inside the launch go to :func:`_run_general` as they are."""
     nd = car.n.shape[0]
     pre = _prelude(car, shift_speed, shift_time, launch_speed, None, nodes, weights)
     v_t = _per_design(target_speed, "target_speed", nd)
@@ -621,6 +622,7 @@ def _run_compiled(car, shift_speed, shift_time, launch_speed, target_speed,
     out, done = _fast.run(car, pre.gears, pre.vb, pre.v_after, pre.x_shift, pre.ts,
                           pre.lau, pre.level, pre.v_level, v_t, x_t, v1, v2, nodes,
                           weights)
+    _finish_compiled(car, pre, out, v_t, nodes, weights)
     reason = out[:, 9].astype(np.int64)
     res = PerformanceMeasures(
         time_to_speed=out[:, 0], speed_reached=out[:, 1] != 0,
@@ -639,6 +641,48 @@ def _run_compiled(car, shift_speed, shift_time, launch_speed, target_speed,
         for name, arr in zip(res._fields, res, strict=True):
             arr[idx] = getattr(sub, name)
     return res
+
+
+def _finish_compiled(car, pre, out, v_t, nodes, weights):
+    """The targets the compiled driver leaves to the solutions of
+    :func:`_run_general`, in place in its measures `out`: the target speed
+    or distance in a gear approaching its balance speed (``_graded``,
+    ``_stall_distance``) and a distance covered during a shift
+    (``_coast_time_to_distance``)."""
+    speed = np.flatnonzero(out[:, 10] != 0)
+    in_stall = np.flatnonzero(out[:, 11] == 1)
+    in_shift = np.flatnonzero(out[:, 11] == 2)
+    for ri, done in ((speed, "speed"), (in_stall, "stall"), (in_shift, "shift")):
+        if not ri.size:
+            continue
+        def col(j, ri=ri):
+            return out[ri, j][:, None]
+
+        if done == "shift":
+            tt, vv = _coast_time_to_distance(col(16), col(15), car.m_coast[ri],
+                                             car.a0[ri], car.c[ri])
+            out[ri, 2] = out[ri, 14] + tt[:, 0]
+            out[ri, 3] = vv[:, 0]
+            continue
+        gear = pre.gears.entries(ri, out[ri, 12].astype(np.intp))
+        if done == "speed":
+            t_g, _ = _graded(_rows(car, ri), col(17), v_t[ri], col(18), gear, col(19),
+                             nodes, weights)
+            out[ri, 0] = out[ri, 13] + t_g[:, 0]
+        else:
+            v_s, t_s = _stall_distance(_rows(car, ri), col(17), col(18), gear, col(19),
+                                       col(15), nodes, weights)
+            out[ri, 2] = out[ri, 14] + t_s[:, 0]
+            out[ri, 3] = v_s[:, 0]
+    if speed.size:
+        reached = np.isfinite(out[speed, 0])
+        out[speed, 1] = reached
+        out[speed, 0] = np.where(reached, out[speed, 0], np.inf)
+    dist = np.flatnonzero(out[:, 11] != 0)
+    if dist.size:
+        reached = np.isfinite(out[dist, 2])
+        out[dist, 4] = reached
+        out[dist, 3] = np.where(reached, out[dist, 3], out[dist, 8])
 
 
 def _run_cf(car, ts, w_l, w_up, v_t, x_t, v1, v2, nodes, weights):
