@@ -256,18 +256,24 @@ def test_compiled_driver_equals_numpy_driver(monkeypatch, shift, gears):
               target_speed=rng.choice([3.0, 15.0, 100 / 3.6, 45.0], n),
               target_distance=rng.choice([2.0, 60.0, 400.0, 1000.0], n),
               passing_speeds=(60 / 3.6, 100 / 3.6))
-    seen = []
+    seen, pending = [], []
     real_run = _fast.run
 
     def spy(*args):
         out = real_run(*args)
         seen.append(out[1])
+        pending.append(out[0][:, 10:12].copy())
         return out
 
     monkeypatch.setattr(driver._fast, "run", spy)
     fast = performance.acceleration_performance(ratios, **kw)
     done = np.concatenate(seen)
     assert done.any() and not done.all()          # both drivers ran
+    # and the targets finished by the numpy driver's solutions: the speed and
+    # the distance in a stalling gear, the distance in a shift
+    pending = np.concatenate(pending)[done]
+    assert (pending[:, 0] == 1).any() and (pending[:, 1] == 1).any()
+    assert gears == 1 or (pending[:, 1] == 2).any()
     _numpy_path(monkeypatch)
     ref = performance.acceleration_performance(ratios, **kw)
     reasons = set(ref.reason[done].tolist())

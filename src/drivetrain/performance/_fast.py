@@ -198,7 +198,7 @@ def _column(a, nd):
 def run(car, gears, vb, v_after, x_shift, ts, lau, level, v_level, v_t, x_t, v1, v2,
         nodes, weights):
     """The segments and events of the quadrature driver per design, compiled
-    (:func:`drivetrain.performance._kernels.run_design`), from the speeds of
+    (:func:`drivetrain.performance._kernels.run_designs`), from the speeds of
     :func:`~drivetrain.performance.driver._prelude`.
 
     Returns the measures (N, 20): time to speed, reached, time to distance,

@@ -134,6 +134,17 @@ def kink_gap(v, ws, kf, mass, wf, locked, a0, rc, fa, m, x, c):
 
 
 @numba.njit(cache=True, error_model="numpy")
+def net_and_gap(v, ws, kf, mass, m, a0, rc, fa, x, c):
+    """:func:`net_force` and :func:`kink_gap` of a locked gear at one speed
+    (one torque evaluation, the same arithmetic)."""
+    f_e = pchip(v * ws, x, c) * kf
+    res = a0 + rc * (v * v)
+    grip = res + (fa - res) * (mass / m)
+    f = f_e if f_e < grip else grip
+    return f - a0 - rc * (v * v), f_e - grip
+
+
+@numba.njit(cache=True, error_model="numpy")
 def _h(mode, v, ws, kf, mass, wf, locked, a0, rc, fa, m, ws2, kf2, x, c):
     if mode == 0:
         return net_force(v, ws, kf, mass, wf, locked, a0, rc, fa, m, x, c)
@@ -210,7 +221,9 @@ def _pieces(pts, n_pts, ws, kf, mass, wf, locked, a0, rc, fa, m, x, c, nodes, we
     st_all = 0.0
     sx_all = 0.0
     x_first, x_end = x[0], x[x.size - 1]
+    k_last = x.size - 2
     share = mass / m
+    idx = -1
     for p in range(n_pts - 1):
         a, b = pts[p], pts[p + 1]
         half = 0.5 * (b - a)
@@ -223,7 +236,12 @@ def _pieces(pts, n_pts, ws, kf, mass, wf, locked, a0, rc, fa, m, x, c, nodes, we
         if locked:
             w_mid = mid * ws
             w_mid = x_first if w_mid <= x_first else (x_end if w_mid >= x_end else w_mid)
-            idx = _interval(w_mid, x)
+            if idx < 0:
+                idx = _interval(w_mid, x)
+            else:
+                # the pieces ascend: walk on from the previous piece's interval
+                while idx < k_last and x[idx + 1] <= w_mid:
+                    idx += 1
             k_lo, k_hi = x[idx], x[idx + 1]
             c0, c1, c2, c3 = c[0, idx], c[1, idx], c[2, idx], c[3, idx]
         else:
@@ -259,26 +277,35 @@ def _pieces(pts, n_pts, ws, kf, mass, wf, locked, a0, rc, fa, m, x, c, nodes, we
 
 
 @numba.njit(cache=True, inline="always")
-def _insertion_sort(a, n):
-    for i in range(1, n):
-        key = a[i]
-        j = i - 1
-        while j >= 0 and a[j] > key:
-            a[j + 1] = a[j]
+def _merge(a, n, b, m):
+    """Merge the ascending b[:m] into the ascending a[:n], in place (a holds
+    n + m); returns n + m."""
+    i, j, k = n - 1, m - 1, n + m - 1
+    while j >= 0:
+        if i >= 0 and a[i] > b[j]:
+            a[k] = a[i]
+            i -= 1
+        else:
+            a[k] = b[j]
             j -= 1
-        a[j + 1] = key
+        k -= 1
+    return n + m
 
 
 @numba.njit(cache=True, error_model="numpy")
 def integral(lo, hi, vk, given_vk, skip, ratio, g_ws, g_kf, g_m, wf, locked, r0, rc, fa,
-             mm, breaks, x, c, nodes, weights, pts, grade):
+             mm, breaks, x, c, nodes, weights, pts, grade, given_ends=False, d_lo=0.0,
+             d_hi=0.0, h_lo=0.0, h_hi=0.0):
     """One entry of :func:`~drivetrain.performance.quadrature._integrals` (the
     quadrature path with a tabulated curve and a speed-independent adhesion
     limit): the kink (given as `vk`, or found by Illinois), the pieces
     between the kink and the curve's knots (`breaks`, locked gears only), and
     the mesh graded towards a balance speed of ``_near_balance`` unless
-    `skip` (`ratio` its threshold). `pts` is work space, `grade` holds
-    0.4**j. Returns t, x and the kink speed."""
+    `skip` (`ratio` its threshold). `pts` is work space (twice the knots
+    + 40), `grade` holds
+    0.4**j. With `given_ends`, the net forces `d_lo`, `d_hi` and the kink
+    gaps `h_lo`, `h_hi` at the ends are those given (as computed by
+    :func:`net_and_gap`). Returns t, x and the kink speed."""
     nb = breaks.size
     # --- the kink: engine force meets the adhesion limit
     if given_vk:
@@ -286,8 +313,11 @@ def integral(lo, hi, vk, given_vk, skip, ratio, g_ws, g_kf, g_m, wf, locked, r0,
         if not kink:
             vk = hi
     else:
-        ha = kink_gap(lo, g_ws, g_kf, g_m, wf, locked, r0, rc, fa, mm, x, c)
-        hb = kink_gap(hi, g_ws, g_kf, g_m, wf, locked, r0, rc, fa, mm, x, c)
+        if given_ends:
+            ha, hb = h_lo, h_hi
+        else:
+            ha = kink_gap(lo, g_ws, g_kf, g_m, wf, locked, r0, rc, fa, mm, x, c)
+            hb = kink_gap(hi, g_ws, g_kf, g_m, wf, locked, r0, rc, fa, mm, x, c)
         kink = (ha * hb < 0) and (hi > lo)
         vk = hi
         if kink:
@@ -320,31 +350,37 @@ def integral(lo, hi, vk, given_vk, skip, ratio, g_ws, g_kf, g_m, wf, locked, r0,
                      weights)
     # --- graded meshes near a balance speed
     if not skip and hi > lo:
-        d_a = net_force(lo, g_ws, g_kf, g_m, wf, locked, r0, rc, fa, mm, x, c)
-        d_b = net_force(hi, g_ws, g_kf, g_m, wf, locked, r0, rc, fa, mm, x, c)
+        if given_ends:
+            d_a, d_b = d_lo, d_hi
+        else:
+            d_a = net_force(lo, g_ws, g_kf, g_m, wf, locked, r0, rc, fa, mm, x, c)
+            d_b = net_force(hi, g_ws, g_kf, g_m, wf, locked, r0, rc, fa, mm, x, c)
         if d_a > 0 and d_b > 0 and (d_b < ratio * d_a or d_a < ratio * d_b):
             both = d_a < ratio * d_b
             span = hi - lo
+            # the points of ``_near_balance``, clipped to [lo, hi] and sorted:
+            # here merged from their ascending runs (the same sorted points)
+            run = pts[pts.size // 2:]
             n = 0
-            for g in range(16):
-                pts[n] = hi - span * grade[g]
+            for g in range(16):                  # towards the end, ascending
+                v = hi - span * grade[g]
+                pts[n] = lo if v < lo else (hi if v > hi else v)
                 n += 1
-            pts[n] = vk
-            n += 1
-            if both:
-                for g in range(1, 16):
-                    pts[n] = lo + span * grade[g]
-                    n += 1
+            if both:                             # towards the start, ascending
+                m = 0
+                for g in range(15, 0, -1):
+                    v = lo + span * grade[g]
+                    run[m] = lo if v < lo else (hi if v > hi else v)
+                    m += 1
+                n = _merge(pts, n, run, m)
             if nb and locked:
                 for b in range(nb):
-                    pts[n] = breaks[b] / g_ws
-                    n += 1
-            pts[n] = hi
-            n += 1
-            for p in range(n):
-                v = pts[p]
-                pts[p] = lo if v < lo else (hi if v > hi else v)
-            _insertion_sort(pts, n)
+                    v = breaks[b] / g_ws
+                    run[b] = lo if v < lo else (hi if v > hi else v)
+                n = _merge(pts, n, run, nb)
+            run[0] = lo if vk < lo else (hi if vk > hi else vk)
+            run[1] = hi
+            n = _merge(pts, n, run, 2)
             st, sx = _pieces(pts, n, g_ws, g_kf, g_m, wf, locked, r0, rc, fa, mm, x, c,
                              nodes, weights)
     return st, sx, vk
@@ -365,7 +401,7 @@ def integrals_3d(va, vb, vk_in, skip, ws, kf, mass, w_fixed, a0, c_aero, f_adh, 
                  vk_out):
     """:func:`integral` elementwise."""
     n0, n1, n2 = va.shape
-    pts = np.empty(breaks.size + 40)
+    pts = np.empty(2 * (breaks.size + 40))
     grade = _grades()
     for i in range(n0):
         for j in range(n1):
@@ -429,257 +465,269 @@ def _start_value(v):
 
 
 @numba.njit(cache=True, error_model="numpy")
-def run_design(i, n, ws, kf, m_lock, vb0, v_after, x_shift, a0, rc, fa, mm, r, w_idle,
+def run_designs(nd, n, ws, kf, m_lock, vb0, v_after, x_shift, a0, rc, fa, mm, r, w_idle,
                w_max, ts, lau_t, lau_x, v_lock, lau_ok, level, v_level, v_t, x_t, v1,
                v2, breaks, x, c, nodes, weights, pts, grade, va, vb, d_a, t_seg, x_seg,
-               t_start, x_start, vk_g, out):
-    """The segments and events of design `i` (``_segments`` and
-    ``_run_general`` of :mod:`drivetrain.performance.driver`, same rules in
-    the same order). Writes its measures into `out` (row i); returns False
-    where a target falls where this driver does not go (inside the launch, a
-    shift, or a gear approaching its balance speed): the numpy driver takes
-    those designs."""
-    ng = n.shape[1]
-    ns = ng + 1
-    nan = np.nan
-    # --- segment speeds and the run's feasibility
-    for g in range(ng):
-        va[g] = v_lock[i] if g == 0 else v_after[i, g - 1]
-        vb[g] = max(vb0[i, g], va[g])
-    for g in range(ng):
-        d_a[g] = net_force(va[g], ws[i, g], kf[i, g], m_lock[i, g], nan, True, a0[i],
-                           rc[i], fa[i], mm[i], x, c)
-    first_bad = ns
-    first_stall = ns
-    for s in range(ns):
-        if s == 0:
-            bad = not lau_ok[i]
-            stall = False
-        else:
-            g = s - 1
-            moving = vb[g] > va[g]
-            if s == 1:
-                bad = level[i]
+               t_start, x_start, vk_g, ends, out, done):
+    """The segments and events of designs 0 .. nd - 1, one after the other
+    (``_segments`` and ``_run_general`` of
+    :mod:`drivetrain.performance.driver`, same rules in the same order; one
+    loop, so that no call per design passes the arrays). Writes the
+    measures of design i into row i of `out` and, where a target falls in a
+    gear approaching its balance speed or in a shift, what the numpy
+    driver's solutions need to finish it (see
+    :func:`drivetrain.performance._fast.run`); ``done[i]`` is False where a
+    target falls inside the launch (the numpy driver takes the design)."""
+    for i in range(nd):
+        ng = n.shape[1]
+        ns = ng + 1
+        nan = np.nan
+        # --- segment speeds and the run's feasibility
+        for g in range(ng):
+            va[g] = v_lock[i] if g == 0 else v_after[i, g - 1]
+            vb[g] = max(vb0[i, g], va[g])
+        for g in range(ng):
+            d_a[g], ends[0, g] = net_and_gap(va[g], ws[i, g], kf[i, g], m_lock[i, g], mm[i],
+                                             a0[i], rc[i], fa[i], x, c)
+            ends[3, g] = 0.0                    # end values of gear g not known yet
+        first_bad = ns
+        first_stall = ns
+        for s in range(ns):
+            if s == 0:
+                bad = not lau_ok[i]
+                stall = False
             else:
-                bad = (n[i, g] * v_after[i, g - 1] / r[i] < w_idle[i] * (1 - 1e-9)
-                       or v_after[i, g - 1] <= 0)
-            bad = bad or (d_a[g] <= 0 and moving)
-            d_b = net_force(vb[g], ws[i, g], kf[i, g], m_lock[i, g], nan, True, a0[i],
-                            rc[i], fa[i], mm[i], x, c)
-            stall = d_b <= 0 and moving and not bad
-        if bad and first_bad == ns:
-            first_bad = s
-        if stall and first_stall == ns:
-            first_stall = s
-        if first_bad < ns and first_stall < ns:
-            break
-    stalls = first_stall < first_bad
-    last = first_stall if stalls else first_bad - 1
-    if ng > 1:
-        fb = min(max(first_bad, 2), ns - 1) - 2
-        if v_after[i, fb] <= 0:
-            code_bad = 3
-        elif n[i, fb + 1] * v_after[i, fb] / r[i] < w_idle[i] * (1 - 1e-9):
-            code_bad = 2
+                g = s - 1
+                moving = vb[g] > va[g]
+                if s == 1:
+                    bad = level[i]
+                else:
+                    bad = (n[i, g] * v_after[i, g - 1] / r[i] < w_idle[i] * (1 - 1e-9)
+                           or v_after[i, g - 1] <= 0)
+                bad = bad or (d_a[g] <= 0 and moving)
+                d_b, ends[2, g] = net_and_gap(vb[g], ws[i, g], kf[i, g], m_lock[i, g],
+                                              mm[i], a0[i], rc[i], fa[i], x, c)
+                ends[1, g] = d_b
+                ends[3, g] = 1.0
+                stall = d_b <= 0 and moving and not bad
+            if bad and first_bad == ns:
+                first_bad = s
+            if stall and first_stall == ns:
+                first_stall = s
+            if first_bad < ns and first_stall < ns:
+                break
+        stalls = first_stall < first_bad
+        last = first_stall if stalls else first_bad - 1
+        if ng > 1:
+            fb = min(max(first_bad, 2), ns - 1) - 2
+            if v_after[i, fb] <= 0:
+                code_bad = 3
+            elif n[i, fb + 1] * v_after[i, fb] / r[i] < w_idle[i] * (1 - 1e-9):
+                code_bad = 2
+            else:
+                code_bad = 4
         else:
             code_bad = 4
-    else:
-        code_bad = 4
-    if first_bad == 0:
-        code_bad = 1
-    elif first_bad == 1:
-        code_bad = 5 if level[i] else 4
-    if stalls:
-        reason = 4 if first_stall < ns - 1 else 0
-    else:
-        reason = code_bad if first_bad < ns else 0
-    stall_g = last - 1 if stalls else -1          # the gear that ends at a balance speed
-    if stall_g >= 0:
-        g = stall_g
-        f_lo = d_a[g]
-        f_hi = net_force(vb[g], ws[i, g], kf[i, g], m_lock[i, g], nan, True, a0[i],
-                         rc[i], fa[i], mm[i], x, c)
-        vb[g] = illinois(0, va[g], vb[g], f_lo, f_hi, 12, 1e-13, ws[i, g], kf[i, g],
-                         m_lock[i, g], nan, True, a0[i], rc[i], fa[i], mm[i], 0.0, 0.0,
-                         x, c)
-    # --- segment integrals, start times and distances
-    t_seg[0] = lau_t[i]
-    x_seg[0] = lau_x[i]
-    for g in range(ng):
-        driven = g + 1 <= last
-        if not driven:
-            vb[g] = va[g]
-        t, xx, vk = integral(va[g], vb[g], 0.0, False, g == stall_g or not driven, 0.25,
-                             ws[i, g], kf[i, g], m_lock[i, g], nan, True, a0[i], rc[i],
-                             fa[i], mm[i], breaks, x, c, nodes, weights, pts, grade)
-        vk_g[g] = vk
-        t_seg[g + 1] = t
-        x_seg[g + 1] = xx
-    for s in range(ns):
-        if s > last or (stalls and s == last):
-            t_seg[s] = np.inf
-            x_seg[s] = np.inf
-    t_start[0] = 0.0
-    x_start[0] = 0.0
-    if ns > 1:
-        t_start[1] = t_seg[0]
-        x_start[1] = x_seg[0]
-    for s in range(2, ns):
-        later = s - 1 >= last
-        t_start[s] = t_start[s - 1] + t_seg[s - 1] + (np.inf if later else ts[i])
-        x_start[s] = x_start[s - 1] + x_seg[s - 1] + (np.inf if later else
-                                                      x_shift[i, s - 2])
-    for s in range(ns):
-        t_start[s] = _start_value(t_start[s])
-        x_start[s] = _start_value(x_start[s])
-    shifted = last + (0 if stalls else 1)
-    v_run_max = 0.0
-    for s in range(ns):
-        vbs = v_level[i] if s == 0 else vb[s - 1]
-        vas = 0.0 if s == 0 else va[s - 1]
-        if s <= last and vbs > v_run_max:
-            v_run_max = vbs
-        if s <= shifted and vas > v_run_max:
-            v_run_max = vas
-    if level[i]:
-        v_run_max = v_level[i]
-    engine_limited_end = (not stalls) and last == ns - 1 and reason == 0
+        if first_bad == 0:
+            code_bad = 1
+        elif first_bad == 1:
+            code_bad = 5 if level[i] else 4
+        if stalls:
+            reason = 4 if first_stall < ns - 1 else 0
+        else:
+            reason = code_bad if first_bad < ns else 0
+        stall_g = last - 1 if stalls else -1          # the gear that ends at a balance speed
+        if stall_g >= 0:
+            g = stall_g
+            f_lo = d_a[g]
+            f_hi = net_force(vb[g], ws[i, g], kf[i, g], m_lock[i, g], nan, True, a0[i],
+                             rc[i], fa[i], mm[i], x, c)
+            vb[g] = illinois(0, va[g], vb[g], f_lo, f_hi, 12, 1e-13, ws[i, g], kf[i, g],
+                             m_lock[i, g], nan, True, a0[i], rc[i], fa[i], mm[i], 0.0, 0.0,
+                             x, c)
+        # --- segment integrals, start times and distances
+        t_seg[0] = lau_t[i]
+        x_seg[0] = lau_x[i]
+        for g in range(ng):
+            driven = g + 1 <= last
+            if not driven:
+                vb[g] = va[g]
+            # (the end values found above hold where the end speed is unchanged)
+            known = driven and g != stall_g and ends[3, g] != 0.0
+            t, xx, vk = integral(va[g], vb[g], 0.0, False, g == stall_g or not driven, 0.25,
+                                 ws[i, g], kf[i, g], m_lock[i, g], nan, True, a0[i], rc[i],
+                                 fa[i], mm[i], breaks, x, c, nodes, weights, pts, grade,
+                                 known, d_a[g], ends[1, g], ends[0, g], ends[2, g])
+            vk_g[g] = vk
+            t_seg[g + 1] = t
+            x_seg[g + 1] = xx
+        for s in range(ns):
+            if s > last or (stalls and s == last):
+                t_seg[s] = np.inf
+                x_seg[s] = np.inf
+        t_start[0] = 0.0
+        x_start[0] = 0.0
+        if ns > 1:
+            t_start[1] = t_seg[0]
+            x_start[1] = x_seg[0]
+        for s in range(2, ns):
+            later = s - 1 >= last
+            t_start[s] = t_start[s - 1] + t_seg[s - 1] + (np.inf if later else ts[i])
+            x_start[s] = x_start[s - 1] + x_seg[s - 1] + (np.inf if later else
+                                                          x_shift[i, s - 2])
+        for s in range(ns):
+            t_start[s] = _start_value(t_start[s])
+            x_start[s] = _start_value(x_start[s])
+        shifted = last + (0 if stalls else 1)
+        v_run_max = 0.0
+        for s in range(ns):
+            vbs = v_level[i] if s == 0 else vb[s - 1]
+            vas = 0.0 if s == 0 else va[s - 1]
+            if s <= last and vbs > v_run_max:
+                v_run_max = vbs
+            if s <= shifted and vas > v_run_max:
+                v_run_max = vas
+        if level[i]:
+            v_run_max = v_level[i]
+        engine_limited_end = (not stalls) and last == ns - 1 and reason == 0
 
-    # --- 0 to target speed: first segment whose end speed reaches it
-    k = -1
-    for s in range(ns):
-        vbs = v_level[i] if s == 0 else vb[s - 1]
-        if s <= last and vbs >= v_t[i]:
-            k = s
-            break
-    t_speed = np.inf
-    reached_v = k >= 0
-    for col in range(10, 20):
-        out[i, col] = 0.0
-    if stall_g >= 0:
-        out[i, 12] = stall_g
-        out[i, 17] = va[stall_g]
-        out[i, 18] = vb[stall_g]
-        out[i, 19] = vk_g[stall_g]
-    if reached_v and k == 0:
-        return False
-    if reached_v and stalls and k == last:
-        # in a gear approaching its balance speed: left to the numpy driver's
-        # graded mesh (``_graded``), from the start time of the gear
-        out[i, 10] = 1.0
-        out[i, 13] = t_start[k]
-        t_speed = t_start[k]
-    elif reached_v:
-        g = k - 1
-        lo = va[g]
-        t_p, _x, _k = integral(lo, max(v_t[i], lo), vk_g[g], True, False, 0.25,
-                               ws[i, g], kf[i, g], m_lock[i, g], nan, True, a0[i],
-                               rc[i], fa[i], mm[i], breaks, x, c, nodes, weights, pts,
-                               grade)
-        t_speed = t_start[k] + t_p
-        if not math.isfinite(t_speed):
-            reached_v = False
-            t_speed = np.inf
+        # --- 0 to target speed: first segment whose end speed reaches it
+        k = -1
+        for s in range(ns):
+            vbs = v_level[i] if s == 0 else vb[s - 1]
+            if s <= last and vbs >= v_t[i]:
+                k = s
+                break
+        t_speed = np.inf
+        reached_v = k >= 0
+        for col in range(10, 20):
+            out[i, col] = 0.0
+        if stall_g >= 0:
+            out[i, 12] = stall_g
+            out[i, 17] = va[stall_g]
+            out[i, 18] = vb[stall_g]
+            out[i, 19] = vk_g[stall_g]
+        if reached_v and k == 0:
+            done[i] = False
+            continue
+        if reached_v and stalls and k == last:
+            # in a gear approaching its balance speed: left to the numpy driver's
+            # graded mesh (``_graded``), from the start time of the gear
+            out[i, 10] = 1.0
+            out[i, 13] = t_start[k]
+            t_speed = t_start[k]
+        elif reached_v:
+            g = k - 1
+            lo = va[g]
+            t_p, _x, _k = integral(lo, max(v_t[i], lo), vk_g[g], True, False, 0.25,
+                                   ws[i, g], kf[i, g], m_lock[i, g], nan, True, a0[i],
+                                   rc[i], fa[i], mm[i], breaks, x, c, nodes, weights, pts,
+                                   grade)
+            t_speed = t_start[k] + t_p
+            if not math.isfinite(t_speed):
+                reached_v = False
+                t_speed = np.inf
 
-    # --- 0 to target distance
-    kd = -1
-    for s in range(ns):
-        d_end = x_start[s] + x_seg[s]
-        if s <= last and x_start[s] <= x_t[i] and d_end >= x_t[i]:
-            kd = s
-            break
-    t_dist = np.inf
-    v_exit = 0.0
-    if kd == 0:
-        return False
-    if kd >= 1 and stalls and kd == last:
-        # in a gear approaching its balance speed: the numpy driver's Newton
-        # in the log of the gap (``_stall_distance``)
-        out[i, 11] = 1.0
-        out[i, 14] = t_start[kd]
-        out[i, 15] = x_t[i] - x_start[kd]
-        t_dist = t_start[kd]
-    elif kd >= 1:
-        g = kd - 1
-        lo, hi = va[g], vb[g]
-        g_ws, g_kf, g_m = ws[i, g], kf[i, g], m_lock[i, g]
-        rem = x_t[i] - x_start[kd]
-        p0 = _nan_to_num(g_m * lo / d_a[g])
-        p1 = _nan_to_num(g_m * hi / net_force(hi, g_ws, g_kf, g_m, nan, True, a0[i],
-                                              rc[i], fa[i], mm[i], x, c))
-        u = hermite_inverse(x_seg[kd], p0, p1, hi - lo, rem)
-        v = lo + u * (hi - lo)
-        t_new = 0.0
-        for it in range(10):
-            t_p, x_p, _k = integral(lo, v, vk_g[g], True, False, 0.25, g_ws, g_kf, g_m,
-                                    nan, True, a0[i], rc[i], fa[i], mm[i], breaks, x, c,
-                                    nodes, weights, pts, grade)
-            d = net_force(v, g_ws, g_kf, g_m, nan, True, a0[i], rc[i], fa[i], mm[i], x,
-                          c)
-            miss = rem - x_p
-            dv = miss * d / (g_m * v) if v > 0 else 0.0
-            t_new = t_p + (miss / v if v > 0 else 0.0)
-            resid = abs(miss) / max(rem, 1.0)
-            v = v + _nan_to_num(dv)
-            v = lo if v < lo else (hi if v > hi else v)
-            if it >= 1 and not resid > 1e-5:
+        # --- 0 to target distance
+        kd = -1
+        for s in range(ns):
+            d_end = x_start[s] + x_seg[s]
+            if s <= last and x_start[s] <= x_t[i] and d_end >= x_t[i]:
+                kd = s
                 break
-        t_dist = t_start[kd] + t_new
-        v_exit = v
-    elif ng > 1:
-        # covered during a shift: the numpy driver's coast solution
-        for j in range(ng - 1):
-            d_end = x_start[j + 1] + x_seg[j + 1]
-            later = j + 1 >= last
-            if not later and d_end < x_t[i] and d_end + x_shift[i, j] >= x_t[i]:
-                out[i, 11] = 2.0
-                out[i, 14] = t_start[j + 1] + t_seg[j + 1]
-                out[i, 15] = x_t[i] - d_end
-                out[i, 16] = vb[j]
-                t_dist = out[i, 14]
-                break
-    # beyond the end of a run that ends at the top gear's engine-speed limit
-    t_end = t_start[ns - 1] + t_seg[ns - 1]
-    x_end = x_start[ns - 1] + x_seg[ns - 1]
-    if engine_limited_end and math.isfinite(x_end) and x_end < x_t[i]:
-        t_dist = t_end + (x_t[i] - x_end) / vb[ng - 1]
-        v_exit = vb[ng - 1]
-    reached_x = math.isfinite(t_dist)
-    if not reached_x:
-        v_exit = v_run_max
+        t_dist = np.inf
+        v_exit = 0.0
+        if kd == 0:
+            done[i] = False
+            continue
+        if kd >= 1 and stalls and kd == last:
+            # in a gear approaching its balance speed: the numpy driver's Newton
+            # in the log of the gap (``_stall_distance``)
+            out[i, 11] = 1.0
+            out[i, 14] = t_start[kd]
+            out[i, 15] = x_t[i] - x_start[kd]
+            t_dist = t_start[kd]
+        elif kd >= 1:
+            g = kd - 1
+            lo, hi = va[g], vb[g]
+            g_ws, g_kf, g_m = ws[i, g], kf[i, g], m_lock[i, g]
+            rem = x_t[i] - x_start[kd]
+            p0 = _nan_to_num(g_m * lo / d_a[g])
+            p1 = _nan_to_num(g_m * hi / net_force(hi, g_ws, g_kf, g_m, nan, True, a0[i],
+                                                  rc[i], fa[i], mm[i], x, c))
+            u = hermite_inverse(x_seg[kd], p0, p1, hi - lo, rem)
+            v = lo + u * (hi - lo)
+            t_new = 0.0
+            for it in range(10):
+                t_p, x_p, _k = integral(lo, v, vk_g[g], True, False, 0.25, g_ws, g_kf, g_m,
+                                        nan, True, a0[i], rc[i], fa[i], mm[i], breaks, x, c,
+                                        nodes, weights, pts, grade)
+                d = net_force(v, g_ws, g_kf, g_m, nan, True, a0[i], rc[i], fa[i], mm[i], x,
+                              c)
+                miss = rem - x_p
+                dv = miss * d / (g_m * v) if v > 0 else 0.0
+                t_new = t_p + (miss / v if v > 0 else 0.0)
+                resid = abs(miss) / max(rem, 1.0)
+                v = v + _nan_to_num(dv)
+                v = lo if v < lo else (hi if v > hi else v)
+                if it >= 1 and not resid > 1e-5:
+                    break
+            t_dist = t_start[kd] + t_new
+            v_exit = v
+        elif ng > 1:
+            # covered during a shift: the numpy driver's coast solution
+            for j in range(ng - 1):
+                d_end = x_start[j + 1] + x_seg[j + 1]
+                later = j + 1 >= last
+                if not later and d_end < x_t[i] and d_end + x_shift[i, j] >= x_t[i]:
+                    out[i, 11] = 2.0
+                    out[i, 14] = t_start[j + 1] + t_seg[j + 1]
+                    out[i, 15] = x_t[i] - d_end
+                    out[i, 16] = vb[j]
+                    t_dist = out[i, 14]
+                    break
+        # beyond the end of a run that ends at the top gear's engine-speed limit
+        t_end = t_start[ns - 1] + t_seg[ns - 1]
+        x_end = x_start[ns - 1] + x_seg[ns - 1]
+        if engine_limited_end and math.isfinite(x_end) and x_end < x_t[i]:
+            t_dist = t_end + (x_t[i] - x_end) / vb[ng - 1]
+            v_exit = vb[ng - 1]
+        reached_x = math.isfinite(t_dist)
+        if not reached_x:
+            v_exit = v_run_max
 
-    # --- kick-down passing (Example 4.3.9): the first gear within the speed
-    # range if it pulls at both speeds, else the first such gear that does
-    pg = -1
-    for g in range(ng):
-        w1 = n[i, g] * v1[i] / r[i]
-        w2 = n[i, g] * v2[i] / r[i]
-        if w2 <= w_max[i] * (1 + 1e-12) and w1 >= w_idle[i] * (1 - 1e-12):
-            if (net_force(v1[i], ws[i, g], kf[i, g], m_lock[i, g], nan, True, a0[i],
-                          rc[i], fa[i], mm[i], x, c) > 0
-                    and net_force(v2[i], ws[i, g], kf[i, g], m_lock[i, g], nan, True,
-                                  a0[i], rc[i], fa[i], mm[i], x, c) > 0):
-                pg = g
-                break
-    possible = pg >= 0
-    t_pass = np.inf
-    if possible:
-        g = pg
-        t_pass, _x, _k = integral(v1[i], v2[i], 0.0, False, False, 0.25, ws[i, g],
-                                  kf[i, g], m_lock[i, g], nan, True, a0[i], rc[i],
-                                  fa[i], mm[i], breaks, x, c, nodes, weights, pts, grade)
-        possible = math.isfinite(t_pass) and t_pass > 0
-    out[i, 0] = t_speed
-    out[i, 1] = 1.0 if reached_v else 0.0
-    out[i, 2] = t_dist
-    out[i, 3] = v_exit
-    out[i, 4] = 1.0 if reached_x else 0.0
-    out[i, 5] = t_pass if possible else np.inf
-    out[i, 6] = pg + 1 if possible else 0
-    out[i, 7] = 1.0 if possible else 0.0
-    out[i, 8] = v_run_max
-    out[i, 9] = reason
-    return True
+        # --- kick-down passing (Example 4.3.9): the first gear within the speed
+        # range if it pulls at both speeds, else the first such gear that does
+        pg = -1
+        for g in range(ng):
+            w1 = n[i, g] * v1[i] / r[i]
+            w2 = n[i, g] * v2[i] / r[i]
+            if w2 <= w_max[i] * (1 + 1e-12) and w1 >= w_idle[i] * (1 - 1e-12):
+                if (net_force(v1[i], ws[i, g], kf[i, g], m_lock[i, g], nan, True, a0[i],
+                              rc[i], fa[i], mm[i], x, c) > 0
+                        and net_force(v2[i], ws[i, g], kf[i, g], m_lock[i, g], nan, True,
+                                      a0[i], rc[i], fa[i], mm[i], x, c) > 0):
+                    pg = g
+                    break
+        possible = pg >= 0
+        t_pass = np.inf
+        if possible:
+            g = pg
+            t_pass, _x, _k = integral(v1[i], v2[i], 0.0, False, False, 0.25, ws[i, g],
+                                      kf[i, g], m_lock[i, g], nan, True, a0[i], rc[i],
+                                      fa[i], mm[i], breaks, x, c, nodes, weights, pts, grade)
+            possible = math.isfinite(t_pass) and t_pass > 0
+        out[i, 0] = t_speed
+        out[i, 1] = 1.0 if reached_v else 0.0
+        out[i, 2] = t_dist
+        out[i, 3] = v_exit
+        out[i, 4] = 1.0 if reached_x else 0.0
+        out[i, 5] = t_pass if possible else np.inf
+        out[i, 6] = pg + 1 if possible else 0
+        out[i, 7] = 1.0 if possible else 0.0
+        out[i, 8] = v_run_max
+        out[i, 9] = reason
+        done[i] = True
 
 
 @numba.njit(cache=True, inline="always")
@@ -712,10 +760,10 @@ _B1 = types.Array(types.boolean, 1, "C", readonly=True)
 def run_2d(n, ws, kf, m_lock, vb0, v_after, x_shift, a0, rc, fa, mm, r, w_idle, w_max,
            ts, lau_t, lau_x, v_lock, v_level, v_t, x_t, v1, v2, lau_ok, level, breaks, x,
            c, nodes, weights, out, done):
-    """:func:`run_design` for every design (rows of the (N, G) and (N, G - 1)
+    """:func:`run_designs` with its work arrays (rows of the (N, G) and (N, G - 1)
     arrays, entries of the (N,) ones)."""
     nd, ng = n.shape
-    pts = np.empty(breaks.size + 40)
+    pts = np.empty(2 * (breaks.size + 40))
     grade = _grades()
     va = np.empty(ng)
     vb = np.empty(ng)
@@ -725,9 +773,8 @@ def run_2d(n, ws, kf, m_lock, vb0, v_after, x_shift, a0, rc, fa, mm, r, w_idle, 
     x_seg = np.empty(ng + 1)
     t_start = np.empty(ng + 1)
     x_start = np.empty(ng + 1)
-    for i in range(nd):
-        done[i] = run_design(i, n, ws, kf, m_lock, vb0, v_after, x_shift, a0, rc, fa, mm,
-                             r, w_idle, w_max, ts, lau_t, lau_x, v_lock, lau_ok, level,
-                             v_level, v_t, x_t, v1, v2, breaks, x, c, nodes, weights, pts,
-                             grade, va, vb, d_a, t_seg, x_seg, t_start, x_start, vk_g,
-                             out)
+    ends = np.empty((4, ng))
+    run_designs(nd, n, ws, kf, m_lock, vb0, v_after, x_shift, a0, rc, fa, mm, r, w_idle,
+                w_max, ts, lau_t, lau_x, v_lock, lau_ok, level, v_level, v_t, x_t, v1, v2,
+                breaks, x, c, nodes, weights, pts, grade, va, vb, d_a, t_seg, x_seg,
+                t_start, x_start, vk_g, ends, out, done)
