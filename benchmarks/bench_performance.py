@@ -19,7 +19,10 @@ car (front drive, μ 0.9, launch at 3000 rpm, 0.5 s shifts):
   measured Geo Metro 1.0 L full-load shape fitted through the data-sheet
   peaks of a shipped car of similar size, eurosegment row 8183 (1.15 L
   petrol, 55 kW at 5500 rpm, 107 N·m at 4250 rpm; shape and assumptions in
-  :func:`_bench.full_load_table`): the quadrature path with 13 breakpoints.
+  :func:`_bench.full_load_table`): the quadrature path with 13 breakpoints;
+  with numba, its segments and events run in the compiled per-design driver
+  (``performance._kernels.run_designs``), and the same designs are also
+  timed on the pure-numpy path (``DRIVETRAIN_NUMBA=0``) in the same process.
 
 The designs are random 5- and 6-speed ratio sets (half each: lowest overall
 ratio 11–18, highest 2.7–3.7, steps perturbed ±8 %), of which about 10 % are

@@ -12,6 +12,16 @@ stays the definition (tests hold the two together). Without numba, or with
 the environment variable ``DRIVETRAIN_NUMBA=0``, every function here returns
 None and the numpy path runs.
 
+Beyond the Gauss sums, the kernels fuse the hot stages of the quadrature
+driver: a gear's whole integral (kink, pieces at the curve's knots, graded
+mesh near a balance speed: :func:`integrals`), the balance speeds and the
+crossings of two gears' forces (:func:`balance_speed`, :func:`crossing`),
+and -- after the shared numpy prelude (launch, upshift rule, early upshifts,
+coasts) -- the segments, targets and kick-down of every design in one
+compiled loop (:func:`run`, used by
+:func:`drivetrain.performance.driver._run_compiled`). Each is the numpy
+definition's arithmetic in the same order; tests hold them together to 1e-9.
+
 The kernels apply where the torque curve is a
 :class:`~drivetrain.engine.PiecewiseCubic` and the adhesion limit does not
 depend on speed (no aerodynamic lift term); elsewhere the numpy path runs.

@@ -7,7 +7,9 @@ definition: :class:`drivetrain.engine.PiecewiseCubic` for the torque and
 :func:`drivetrain.performance.quadrature._gauss` with
 :func:`~drivetrain.performance.car._net_force` for the integrals. The
 signatures are explicit, so the kernels compile once (cached on disk) and
-load in milliseconds afterwards.
+load in milliseconds afterwards. :func:`run_designs` is the per-design
+driver of the quadrature path (``_segments`` and ``_run_general`` of
+:mod:`drivetrain.performance.driver`, rule by rule).
 """
 
 from __future__ import annotations
