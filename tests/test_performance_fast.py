@@ -236,8 +236,13 @@ def _mixed_designs(rng, n, gears):
     return ratios, slope, mass
 
 
+def _ninety_percent(ctx):
+    """A callable shift rule: 90 % of the maximum engine speed."""
+    return 0.9 * np.broadcast_to(ctx.max_speed, ctx.upshift_shape)
+
+
 @needs_numba
-@pytest.mark.parametrize("shift", ["max_speed", "optimal", 5200 * RPM])
+@pytest.mark.parametrize("shift", ["max_speed", "optimal", 5200 * RPM, _ninety_percent])
 @pytest.mark.parametrize("gears", [1, 3, 5])
 def test_compiled_driver_equals_numpy_driver(monkeypatch, shift, gears):
     """The compiled per-design driver against the numpy driver on every
