@@ -138,3 +138,158 @@ def test_disabled_by_environment(monkeypatch):
     car = build_car([[12.0, 8.0]], e.torque, SPEEDS[0], SPEEDS[-1], 1100.0, 0.3,
                     0.015, 0.35, 0.9, 0.58, 0.3)
     assert _fast.torque(car, np.array([300.0])) is None
+
+
+def _random_table_car(rng, n, gears=4):
+    curve = table_torque_curve(SPEEDS, TORQUES)
+    ratios = -np.sort(-rng.uniform(2.5, 16.0, (n, gears)), axis=1)
+    return build_car(ratios, curve, SPEEDS[0], SPEEDS[-1], rng.uniform(800, 2500, (n, 1)),
+                     0.3, 0.015, 0.4, rng.uniform(0.15, 1.0, (n, 1)), 0.58, 0.3,
+                     slope=rng.uniform(-0.05, 0.2, (n, 1)), driveline_efficiency=0.9,
+                     engine_inertia=0.15, wheel_inertia=3.0)
+
+
+@needs_numba
+def test_fused_integrals_and_roots_equal_numpy(monkeypatch):
+    """_integrals (kink, knots, graded meshes near a balance speed), balance
+    speeds and crossings: the kernels against their numpy definition."""
+    from drivetrain.performance.car import _net_force
+    from drivetrain.performance.quadrature import _integrals
+    from drivetrain.performance.roots import _balance_speed, _crossing
+
+    rng = np.random.default_rng(11)
+    n = 500
+    car = _random_table_car(rng, n)
+    ws = car.n / car.r
+    gear = _Gear(ws, car.eta * ws, car.m_lock)
+    v_lo, v_hi = SPEEDS[0] / ws, SPEEDS[-1] / ws
+    lo = v_lo + rng.uniform(0.0, 0.8, (n, 4)) * (v_hi - v_lo)
+    hi = np.minimum(lo + rng.uniform(0.0, 0.6, (n, 4)) * (v_hi - v_lo), v_hi)
+    hi[:, 0] = lo[:, 0]                                   # empty intervals
+    # ends just below a balance speed (graded meshes) on some entries
+    d_lo, d_hi = _net_force(car, lo, gear), _net_force(car, hi, gear)
+    stall = (d_lo > 0) & (d_hi <= 0)
+    with monkeypatch.context() as mp:
+        _numpy_path(mp)
+        v_bal_ref = _balance_speed(car, lo, hi, gear)
+    v_bal = _balance_speed(car, lo, hi, gear)
+    np.testing.assert_allclose(v_bal[stall], v_bal_ref[stall], rtol=1e-12)
+    hi = np.where(stall, v_bal - 1e-7 * (v_bal - lo), hi)
+    # starts just above a root of the net force (steep at the start)
+    rise = (d_lo <= 0) & (d_hi > 0)
+    v_root = _balance_speed(car, lo, hi, gear)
+    lo = np.where(rise, v_root + 1e-6 * (hi - v_root), lo)
+    skip = rng.random((n, 4)) < 0.1
+    slip = _Gear(ws[:, :1], (car.eta * ws)[:, :1], car.m_slip,
+                 rng.uniform(SPEEDS[0], SPEEDS[-1], (n, 1)))
+    zero = np.zeros((n, 1))
+    v_lock = slip.w_fixed / slip.ws
+    nodes, weights = _leggauss(4)
+    cases = [(lo, hi, gear, None, None), (lo, hi, gear, None, skip),
+             (lo, hi, gear, 0.5 * (lo + hi), None), (zero, v_lock, slip, None, None)]
+    fast = [_integrals(car, a, b, g, nodes, weights, vk=k, skip=s)
+            for a, b, g, k, s in cases]
+    with monkeypatch.context() as mp:
+        _numpy_path(mp)
+        ref = [_integrals(car, a, b, g, nodes, weights, vk=k, skip=s)
+               for a, b, g, k, s in cases]
+        # the cases hold every branch: kinks, graded meshes, blocked pieces
+        d_a, d_b = _net_force(car, lo, gear), _net_force(car, hi, gear)
+        ok = (hi > lo) & (d_a > 0) & (d_b > 0)
+        assert (ok & (d_b < 0.25 * d_a)).sum() > 10
+        assert (ok & (d_a < 0.25 * d_b)).sum() > 3
+        assert ((ref[0][2] < hi) & (ref[0][2] > lo)).sum() > 10
+        assert np.isinf(ref[0][0]).any() and (ref[0][0] == 0).any()
+    for (tf, xf, kf_), (tr, xr, kr) in zip(fast, ref, strict=True):
+        assert np.array_equal(np.isinf(tf), np.isinf(tr))
+        fin = np.isfinite(tr)
+        np.testing.assert_allclose(tf[fin], tr[fin], rtol=1e-10, atol=0)
+        np.testing.assert_allclose(xf[fin], xr[fin], rtol=1e-10, atol=0)
+        np.testing.assert_allclose(kf_, kr, rtol=1e-8)
+    # the crossing of two gears' tractive forces (the 'optimal' upshift)
+    g1, g2 = gear.columns(slice(0, 1)), gear.columns(slice(1, 2))
+    a, b = lo[:, :1] * 0 + v_lo[:, 1:2], v_hi[:, :1]
+    fast_c = _crossing(car, g1, g2, a, b)
+    with monkeypatch.context() as mp:
+        _numpy_path(mp)
+        ref_c = _crossing(car, g1, g2, a, b)
+    assert ((ref_c > a) & (ref_c < b)).sum() > 10
+    np.testing.assert_allclose(fast_c, ref_c, rtol=1e-12)
+
+
+def _mixed_designs(rng, n, gears):
+    """Ratio sets with every outcome: normal runs, tall sets on a grade that
+    cannot launch (reason 1), crawler first gears after which the engine
+    falls below idle (reason 2) and heavy cars that end at a balance speed
+    (reason 4)."""
+    ratios = -np.sort(-np.geomspace(rng.uniform(11, 18, n), rng.uniform(2.7, 3.7, n),
+                                    gears).T * rng.uniform(0.93, 1.07, (n, gears)),
+                      axis=1)
+    kind = rng.integers(0, 4, n)
+    slope = np.where(kind == 1, np.arctan(0.25), rng.uniform(0.0, 0.04, n))
+    ratios[kind == 1] *= 0.45
+    if gears > 1:
+        ratios[kind == 2, 0] = 6.5 * ratios[kind == 2, 1]
+    else:
+        ratios[kind != 1] = rng.uniform(3.0, 6.0, ((kind != 1).sum(), 1))
+    mass = np.where(kind == 3, rng.uniform(2500.0, 4000.0, n), rng.uniform(900, 1600, n))
+    return ratios, slope, mass
+
+
+def _ninety_percent(ctx):
+    """A callable shift rule: 90 % of the maximum engine speed."""
+    return 0.9 * np.broadcast_to(ctx.max_speed, ctx.upshift_shape)
+
+
+@needs_numba
+@pytest.mark.parametrize("shift", ["max_speed", "optimal", 5200 * RPM, _ninety_percent])
+@pytest.mark.parametrize("gears", [1, 3, 5])
+def test_compiled_driver_equals_numpy_driver(monkeypatch, shift, gears):
+    """The compiled per-design driver against the numpy driver on every
+    outcome, with targets inside the launch, a shift and a stalling gear
+    (the designs it hands back to the numpy driver) among them."""
+    from drivetrain.performance import driver
+
+    rng = np.random.default_rng(17 + gears)
+    n = 400
+    ratios, slope, mass = _mixed_designs(rng, n, gears)
+    e = Engine.from_table(SPEEDS, TORQUES)
+    kw = dict(CAR, vehicle_mass=mass, torque_curve=e.torque, idle_speed=e.idle_speed,
+              max_speed=e.max_speed, shift_time=rng.uniform(0.2, 1.5, n),
+              launch_speed=rng.uniform(1500, 4000, n) * RPM, slope=slope,
+              shift_speed=shift, quadrature_order=4,
+              target_speed=rng.choice([3.0, 15.0, 100 / 3.6, 45.0], n),
+              target_distance=rng.choice([2.0, 60.0, 400.0, 1000.0], n),
+              passing_speeds=(60 / 3.6, 100 / 3.6))
+    seen, pending = [], []
+    real_run = _fast.run
+
+    def spy(*args):
+        out = real_run(*args)
+        seen.append(out[1])
+        pending.append(out[0][:, 10:12].copy())
+        return out
+
+    monkeypatch.setattr(driver._fast, "run", spy)
+    fast = performance.acceleration_performance(ratios, **kw)
+    done = np.concatenate(seen)
+    assert done.any() and not done.all()          # both drivers ran
+    # and the targets finished by the numpy driver's solutions: the speed and
+    # the distance in a stalling gear, the distance in a shift
+    pending = np.concatenate(pending)[done]
+    assert (pending[:, 0] == 1).any() and (pending[:, 1] == 1).any()
+    assert gears == 1 or (pending[:, 1] == 2).any()
+    _numpy_path(monkeypatch)
+    ref = performance.acceleration_performance(ratios, **kw)
+    reasons = set(ref.reason[done].tolist())
+    # (with one gear a balance speed is the top speed: reason 0)
+    assert ({0, 1} if gears == 1 else {0, 1, 2, 4}) <= reasons
+    assert ref.speed_reached[done].any() and ref.distance_reached[done].any()
+    assert ref.passing_possible[done].any() and not ref.passing_possible[done].all()
+    for name in ref._fields:
+        a, b = np.asarray(getattr(fast, name)), np.asarray(getattr(ref, name))
+        assert a.dtype == b.dtype, name
+        if a.dtype.kind == "f":
+            np.testing.assert_allclose(a, b, rtol=1e-9, atol=1e-12, err_msg=name)
+        else:
+            np.testing.assert_array_equal(a, b, err_msg=name)

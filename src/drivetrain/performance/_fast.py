@@ -12,6 +12,16 @@ stays the definition (tests hold the two together). Without numba, or with
 the environment variable ``DRIVETRAIN_NUMBA=0``, every function here returns
 None and the numpy path runs.
 
+Beyond the Gauss sums, the kernels fuse the hot stages of the quadrature
+driver: a gear's whole integral (kink, pieces at the curve's knots, graded
+mesh near a balance speed: :func:`integrals`), the balance speeds and the
+crossings of two gears' forces (:func:`balance_speed`, :func:`crossing`),
+and -- after the shared numpy prelude (launch, upshift rule, early upshifts,
+coasts) -- the segments, targets and kick-down of every design in one
+compiled loop (:func:`run`, used by
+:func:`drivetrain.performance.driver._run_compiled`). Each is the numpy
+definition's arithmetic in the same order; tests hold them together to 1e-9.
+
 The kernels apply where the torque curve is a
 :class:`~drivetrain.engine.PiecewiseCubic` and the adhesion limit does not
 depend on speed (no aerodynamic lift term); elsewhere the numpy path runs.
@@ -25,13 +35,13 @@ import os
 
 import numpy as np
 
-__all__ = ["available", "gauss", "torque"]
+__all__ = ["available", "balance_speed", "crossing", "gauss", "integrals", "run", "torque"]
 
 _STATE: dict = {"tried": False, "kernels": None, "error": None}
 
 
-def _readonly(a):
-    a = np.array(a, dtype=float)
+def _readonly(a, dtype=float):
+    a = np.array(a, dtype=dtype, order="C")
     a.flags.writeable = False
     return a
 
@@ -46,6 +56,15 @@ def _compile():
     out = np.empty((1, 1, 1))
     k.gauss_3d(*([one] * 10), xs, cs, _readonly(np.ones(1)), _readonly(np.ones(1)), out,
                out.copy())
+    k.integrals_3d(*([one] * 12), 0.25, _readonly(np.ones(1)), xs, cs,
+                   _readonly(np.ones(1)), _readonly(np.ones(1)), True, False, out,
+                   out.copy(), out.copy())
+    k.roots_3d(0, *([one] * 14), 1, 1e-9, True, xs, cs, out)
+    one2, one1 = _readonly(np.ones((1, 1))), _readonly(np.ones(1))
+    empty2 = _readonly(np.ones((1, 0)))
+    k.run_2d(*([one2] * 5), empty2, empty2, *([one1] * 16), _readonly([True], bool),
+             _readonly([False], bool), one1, xs, cs, one1, one1, np.zeros((1, 20)),
+             np.zeros(1, bool))
     return k
 
 
@@ -113,3 +132,111 @@ def gauss(car, lo, hi, gear, nodes, weights):
     k.gauss_3d(*args, pieces.breaks, pieces.coefficients,
                _readonly(nodes), _readonly(weights), t, x)
     return t.reshape(shape), x.reshape(shape)
+
+
+def _applies(car):
+    """The kernels in use for `car` (a tabulated curve, a speed-independent
+    adhesion limit, no closed form), or None."""
+    if car.pieces is None or car.adh_args is not None or car.poly is not None:
+        return None
+    return _kernels()
+
+
+def integrals(car, va, vb, gear, nodes, weights, vk=None, skip=None, ratio=0.25):
+    """Fused :func:`~drivetrain.performance.quadrature._integrals` (kink,
+    pieces at the curve's knots, graded meshes near a balance speed): t, x
+    and the kink speed, or None where the kernels do not apply."""
+    k = _applies(car)
+    if k is None:
+        return None
+    locked = gear.w_fixed is None
+    args, shape = _as_3d([va, vb, np.nan if vk is None else vk,
+                          0.0 if skip is None else np.asarray(skip, dtype=float),
+                          gear.ws, gear.kf, gear.mass,
+                          np.nan if locked else gear.w_fixed, car.a0, car.c, car.f_adh,
+                          car.m])
+    if args is None:
+        return None
+    t, x, v = (np.empty(args[0].shape) for _ in range(3))
+    pieces = car.pieces
+    k.integrals_3d(*args, float(ratio), _readonly(car.breaks), pieces.breaks,
+                   pieces.coefficients, _readonly(nodes), _readonly(weights), locked,
+                   vk is not None, t, x, v)
+    return t.reshape(shape), x.reshape(shape), v.reshape(shape)
+
+
+def _roots(mode, car, lo, hi, f_lo, f_hi, gear, iterations, rtol, gear2=None):
+    k = _applies(car)
+    if k is None:
+        return None
+    locked = gear.w_fixed is None
+    ws2, kf2 = (0.0, 0.0) if gear2 is None else (gear2.ws, gear2.kf)
+    args, shape = _as_3d([lo, hi, f_lo, f_hi, gear.ws, gear.kf, gear.mass,
+                          np.nan if locked else gear.w_fixed, car.a0, car.c, car.f_adh,
+                          car.m, ws2, kf2])
+    if args is None:
+        return None
+    out = np.empty(args[0].shape)
+    k.roots_3d(mode, *args, int(iterations), float(rtol), locked, car.pieces.breaks,
+               car.pieces.coefficients, out)
+    return out.reshape(shape)
+
+
+def balance_speed(car, lo, hi, f_lo, f_hi, gear, iterations, rtol):
+    """Illinois root of the net force on [lo, hi] per entry (the contract of
+    :func:`~drivetrain.performance.roots._illinois`), or None."""
+    return _roots(0, car, lo, hi, f_lo, f_hi, gear, iterations, rtol)
+
+
+def crossing(car, lo, hi, h_lo, h_hi, g_lo, g_hi, iterations, rtol):
+    """Illinois root on [lo, hi] of the engine force of `g_lo` minus that of
+    `g_hi` (locked gears), or None."""
+    if g_lo.w_fixed is not None or g_hi.w_fixed is not None:
+        return None
+    return _roots(2, car, lo, hi, h_lo, h_hi, g_lo, iterations, rtol, g_hi)
+
+
+def applies(car):
+    """True when the compiled per-design driver (:func:`run`) takes `car`."""
+    return _applies(car) is not None
+
+
+def _column(a, nd):
+    return _readonly(np.broadcast_to(np.asarray(a, dtype=float).reshape(-1), (nd,)))
+
+
+def run(car, gears, vb, v_after, x_shift, ts, lau, level, v_level, v_t, x_t, v1, v2,
+        nodes, weights):
+    """The segments and events of the quadrature driver per design, compiled
+    (:func:`drivetrain.performance._kernels.run_designs`), from the speeds of
+    :func:`~drivetrain.performance.driver._prelude`.
+
+    Returns the measures (N, 20): time to speed, reached, time to distance,
+    exit speed, reached, passing time, passing gear, possible, highest speed
+    and reason; then the targets left to the numpy driver's solutions: the
+    speed reached in a gear approaching its balance speed (flag), the
+    distance covered there (1) or in a shift (2), the stalling gear, the
+    start times of those pieces, the distance left, the speed at the start
+    of the shift and the stalling gear's start, balance and kink speeds;
+    and the mask of the designs done (the others, with a target inside the
+    launch, are left to the numpy driver as a whole). None where the
+    kernels do not apply."""
+    k = _applies(car)
+    if k is None:
+        return None
+    nd, ng = car.n.shape
+    full = (nd, ng)
+    two = [_readonly(np.broadcast_to(a, full)) for a in
+           (car.n, gears.ws, gears.kf, gears.mass, vb)]
+    shifts = [_readonly(np.broadcast_to(a, (nd, ng - 1))) for a in (v_after, x_shift)]
+    one = [_column(a, nd) for a in
+           (car.a0, car.c, car.f_adh, car.m, car.r, car.w_idle, car.w_max, ts, lau.time,
+            lau.distance, lau.speed, v_level, v_t, x_t, v1, v2)]
+    flags = [_readonly(np.broadcast_to(np.asarray(a).reshape(-1), (nd,)), bool)
+             for a in (lau.feasible, level)]
+    out = np.zeros((nd, 20))
+    done = np.empty(nd, dtype=bool)
+    pieces = car.pieces
+    k.run_2d(*two, *shifts, *one, *flags, _readonly(car.breaks), pieces.breaks,
+             pieces.coefficients, _readonly(nodes), _readonly(weights), out, done)
+    return out, done

@@ -7,10 +7,14 @@ definition: :class:`drivetrain.engine.PiecewiseCubic` for the torque and
 :func:`drivetrain.performance.quadrature._gauss` with
 :func:`~drivetrain.performance.car._net_force` for the integrals. The
 signatures are explicit, so the kernels compile once (cached on disk) and
-load in milliseconds afterwards.
+load in milliseconds afterwards. :func:`run_designs` is the per-design
+driver of the quadrature path (``_segments`` and ``_run_general`` of
+:mod:`drivetrain.performance.driver`, rule by rule).
 """
 
 from __future__ import annotations
+
+import math
 
 import numba
 import numpy as np
@@ -21,6 +25,7 @@ _R3 = types.Array(types.float64, 3, "A", readonly=True)
 _R1 = types.Array(types.float64, 1, "C", readonly=True)
 _R2 = types.Array(types.float64, 2, "C", readonly=True)
 _W3 = types.Array(types.float64, 3, "C")
+_W2 = types.Array(types.float64, 2, "C")
 
 
 @numba.njit(types.float64(types.float64, _R1, _R2), cache=True, inline="always")
@@ -96,3 +101,682 @@ def gauss_3d(lo, hi, ws, kf, mass, w_fixed, a0, c_aero, f_adh, m, x, c, nodes, w
                     scale = half * g_m
                     t_out[i, j, k] = st * scale
                     x_out[i, j, k] = sx * scale
+
+
+# --------------------------------------------------------------------------
+# fused segment integrals, kinks and roots (the hot stages of the quadrature
+# driver: :func:`~drivetrain.performance.quadrature._integrals`,
+# :func:`~drivetrain.performance.roots._balance_speed` and
+# :func:`~drivetrain.performance.roots._crossing`)
+# --------------------------------------------------------------------------
+_F = types.float64
+_B = types.boolean
+
+
+@numba.njit(_F(_F, _F, _F, _F, _F, _B, _F, _F, _F, _F, _R1, _R2), cache=True,
+            error_model="numpy")
+def net_force(v, ws, kf, mass, wf, locked, a0, rc, fa, m, x, c):
+    """:func:`~drivetrain.performance.car._net_force` at one speed [N]."""
+    w = v * ws if locked else wf
+    f_e = pchip(w, x, c) * kf
+    res = a0 + rc * (v * v)
+    grip = res + (fa - res) * (mass / m)
+    f = f_e if f_e < grip else grip
+    return f - a0 - rc * (v * v)
+
+
+@numba.njit(_F(_F, _F, _F, _F, _F, _B, _F, _F, _F, _F, _R1, _R2), cache=True,
+            error_model="numpy")
+def kink_gap(v, ws, kf, mass, wf, locked, a0, rc, fa, m, x, c):
+    """Engine force minus the adhesion limit (the kink's function) [N]."""
+    w = v * ws if locked else wf
+    f_e = pchip(w, x, c) * kf
+    res = a0 + rc * (v * v)
+    return f_e - (res + (fa - res) * (mass / m))
+
+
+@numba.njit(cache=True, error_model="numpy")
+def net_and_gap(v, ws, kf, mass, m, a0, rc, fa, x, c):
+    """:func:`net_force` and :func:`kink_gap` of a locked gear at one speed
+    (one torque evaluation, the same arithmetic)."""
+    f_e = pchip(v * ws, x, c) * kf
+    res = a0 + rc * (v * v)
+    grip = res + (fa - res) * (mass / m)
+    f = f_e if f_e < grip else grip
+    return f - a0 - rc * (v * v), f_e - grip
+
+
+@numba.njit(cache=True, error_model="numpy")
+def _h(mode, v, ws, kf, mass, wf, locked, a0, rc, fa, m, ws2, kf2, x, c):
+    if mode == 0:
+        return net_force(v, ws, kf, mass, wf, locked, a0, rc, fa, m, x, c)
+    if mode == 1:
+        return kink_gap(v, ws, kf, mass, wf, locked, a0, rc, fa, m, x, c)
+    # the engine force of one locked gear minus that of another
+    return pchip(v * ws, x, c) * kf - pchip(v * ws2, x, c) * kf2
+
+
+@numba.njit(cache=True, error_model="numpy")
+def illinois(mode, lo, hi, f_lo, f_hi, min_iterations, rtol, ws, kf, mass, wf, locked,
+             a0, rc, fa, m, ws2, kf2, x, c):
+    """One entry of :func:`drivetrain._roots.illinois` (same steps, the
+    bisection every eighth, converged to `rtol`) on the function `mode`:
+    0 the net force, 1 the kink gap, 2 a crossing of two gears' forces."""
+    side = 0
+    v = lo
+    sign_lo = f_lo > 0
+    for it in range(200):
+        v_old = v
+        v = (lo * f_hi - hi * f_lo) / (f_hi - f_lo)
+        a, b = (lo, hi) if lo <= hi else (hi, lo)
+        if math.isfinite(v):
+            v = a if v < a else (b if v > b else v)
+        else:
+            v = 0.5 * (lo + hi)
+        if it % 8 == 7:
+            v = 0.5 * (lo + hi)
+        fv = _h(mode, v, ws, kf, mass, wf, locked, a0, rc, fa, m, ws2, kf2, x, c)
+        same = (fv > 0) == sign_lo
+        if same:
+            lo = v
+            f_lo = fv
+            if side == 1:
+                f_hi = 0.5 * f_hi
+            side = 1
+        else:
+            hi = v
+            f_hi = fv
+            if side == -1:
+                f_lo = 0.5 * f_lo
+            side = -1
+        if it + 1 >= min_iterations:
+            tol = rtol * abs(v) + 1e-300
+            if (abs(v - v_old) <= tol or abs(hi - lo) <= tol or fv == 0
+                    or (f_lo > 0) == (f_hi > 0)):
+                break
+    return v
+
+
+@numba.njit(cache=True, inline="always")
+def _interval(w, x):
+    """Index of the cubic piece of :func:`pchip` that holds `w` (ends held)."""
+    k_last = x.size - 2
+    lo, hi = 0, k_last
+    while lo < hi:
+        mid = (lo + hi + 1) >> 1
+        if x[mid] <= w:
+            lo = mid
+        else:
+            hi = mid - 1
+    return lo
+
+
+@numba.njit(cache=True, inline="always", error_model="numpy")
+def _pieces(pts, n_pts, ws, kf, mass, wf, locked, a0, rc, fa, m, x, c, nodes, weights):
+    """Gauss sums over the consecutive pieces of the sorted points pts[:n_pts]
+    (:func:`~drivetrain.performance.quadrature._gauss`, summed in order).
+
+    The arithmetic of :func:`net_force` node by node; the cubic piece of the
+    torque curve is looked up once per piece (the pieces split at the
+    curve's knots, so all nodes share it unless the piece runs past an end
+    of the table, where the end value is held)."""
+    st_all = 0.0
+    sx_all = 0.0
+    x_first, x_end = x[0], x[x.size - 1]
+    k_last = x.size - 2
+    share = mass / m
+    idx = -1
+    for p in range(n_pts - 1):
+        a, b = pts[p], pts[p + 1]
+        half = 0.5 * (b - a)
+        if half <= 0.0:
+            continue
+        mid = 0.5 * (b + a)
+        st = 0.0
+        sx = 0.0
+        blocked = False
+        if locked:
+            w_mid = mid * ws
+            w_mid = x_first if w_mid <= x_first else (x_end if w_mid >= x_end else w_mid)
+            if idx < 0:
+                idx = _interval(w_mid, x)
+            else:
+                # the pieces ascend: walk on from the previous piece's interval
+                while idx < k_last and x[idx + 1] <= w_mid:
+                    idx += 1
+            k_lo, k_hi = x[idx], x[idx + 1]
+            c0, c1, c2, c3 = c[0, idx], c[1, idx], c[2, idx], c[3, idx]
+        else:
+            f_fixed = pchip(wf, x, c) * kf
+        for q in range(nodes.size):
+            v = mid + half * nodes[q]
+            if locked:
+                w = v * ws
+                if w >= k_lo and w <= k_hi and w > x_first and w < x_end:
+                    d = w - k_lo
+                    f_e = (((c0 * d + c1) * d + c2) * d + c3) * kf
+                else:
+                    f_e = pchip(w, x, c) * kf
+            else:
+                f_e = f_fixed
+            res = a0 + rc * (v * v)
+            grip = res + (fa - res) * share
+            f = f_e if f_e < grip else grip
+            d_net = f - a0 - rc * (v * v)
+            if d_net <= 0.0:
+                blocked = True
+            inv = 1.0 / d_net
+            st += weights[q] * inv
+            sx += weights[q] * (inv * v)
+        if blocked:
+            st_all += np.inf
+            sx_all += np.inf
+        else:
+            scale = half * mass
+            st_all += st * scale
+            sx_all += sx * scale
+    return st_all, sx_all
+
+
+@numba.njit(cache=True, inline="always")
+def _merge(a, n, b, m):
+    """Merge the ascending b[:m] into the ascending a[:n], in place (a holds
+    n + m); returns n + m."""
+    i, j, k = n - 1, m - 1, n + m - 1
+    while j >= 0:
+        if i >= 0 and a[i] > b[j]:
+            a[k] = a[i]
+            i -= 1
+        else:
+            a[k] = b[j]
+            j -= 1
+        k -= 1
+    return n + m
+
+
+@numba.njit(cache=True, error_model="numpy")
+def integral(lo, hi, vk, given_vk, skip, ratio, g_ws, g_kf, g_m, wf, locked, r0, rc, fa,
+             mm, breaks, x, c, nodes, weights, pts, grade, given_ends=False, d_lo=0.0,
+             d_hi=0.0, h_lo=0.0, h_hi=0.0):
+    """One entry of :func:`~drivetrain.performance.quadrature._integrals` (the
+    quadrature path with a tabulated curve and a speed-independent adhesion
+    limit): the kink (given as `vk`, or found by Illinois), the pieces
+    between the kink and the curve's knots (`breaks`, locked gears only), and
+    the mesh graded towards a balance speed of ``_near_balance`` unless
+    `skip` (`ratio` its threshold). `pts` is work space (twice the knots
+    + 40), `grade` holds
+    0.4**j. With `given_ends`, the net forces `d_lo`, `d_hi` and the kink
+    gaps `h_lo`, `h_hi` at the ends are those given (as computed by
+    :func:`net_and_gap`). Returns t, x and the kink speed."""
+    nb = breaks.size
+    # --- the kink: engine force meets the adhesion limit
+    if given_vk:
+        kink = (vk > lo) and (vk < hi)
+        if not kink:
+            vk = hi
+    else:
+        if given_ends:
+            ha, hb = h_lo, h_hi
+        else:
+            ha = kink_gap(lo, g_ws, g_kf, g_m, wf, locked, r0, rc, fa, mm, x, c)
+            hb = kink_gap(hi, g_ws, g_kf, g_m, wf, locked, r0, rc, fa, mm, x, c)
+        kink = (ha * hb < 0) and (hi > lo)
+        vk = hi
+        if kink:
+            vk = illinois(1, lo, hi, ha, hb, 5, 1e-9, g_ws, g_kf, g_m, wf, locked, r0,
+                          rc, fa, mm, 0.0, 0.0, x, c)
+    # --- pieces: start, kink, knots inside, end
+    n = 0
+    pts[n] = lo
+    n += 1
+    if nb and locked:
+        placed = False
+        for b in range(nb):
+            cut = breaks[b] / g_ws
+            cut = lo if cut < lo else (hi if cut > hi else cut)
+            if not placed and vk <= cut:
+                pts[n] = vk
+                n += 1
+                placed = True
+            pts[n] = cut
+            n += 1
+        if not placed:
+            pts[n] = vk
+            n += 1
+    else:
+        pts[n] = vk
+        n += 1
+    pts[n] = hi
+    n += 1
+    st, sx = _pieces(pts, n, g_ws, g_kf, g_m, wf, locked, r0, rc, fa, mm, x, c, nodes,
+                     weights)
+    # --- graded meshes near a balance speed
+    if not skip and hi > lo:
+        if given_ends:
+            d_a, d_b = d_lo, d_hi
+        else:
+            d_a = net_force(lo, g_ws, g_kf, g_m, wf, locked, r0, rc, fa, mm, x, c)
+            d_b = net_force(hi, g_ws, g_kf, g_m, wf, locked, r0, rc, fa, mm, x, c)
+        if d_a > 0 and d_b > 0 and (d_b < ratio * d_a or d_a < ratio * d_b):
+            both = d_a < ratio * d_b
+            span = hi - lo
+            # the points of ``_near_balance``, clipped to [lo, hi] and sorted:
+            # here merged from their ascending runs (the same sorted points)
+            run = pts[pts.size // 2:]
+            n = 0
+            for g in range(16):                  # towards the end, ascending
+                v = hi - span * grade[g]
+                pts[n] = lo if v < lo else (hi if v > hi else v)
+                n += 1
+            if both:                             # towards the start, ascending
+                m = 0
+                for g in range(15, 0, -1):
+                    v = lo + span * grade[g]
+                    run[m] = lo if v < lo else (hi if v > hi else v)
+                    m += 1
+                n = _merge(pts, n, run, m)
+            if nb and locked:
+                for b in range(nb):
+                    v = breaks[b] / g_ws
+                    run[b] = lo if v < lo else (hi if v > hi else v)
+                n = _merge(pts, n, run, nb)
+            run[0] = lo if vk < lo else (hi if vk > hi else vk)
+            run[1] = hi
+            n = _merge(pts, n, run, 2)
+            st, sx = _pieces(pts, n, g_ws, g_kf, g_m, wf, locked, r0, rc, fa, mm, x, c,
+                             nodes, weights)
+    return st, sx, vk
+
+
+@numba.njit(cache=True)
+def _grades():
+    grade = np.empty(16)
+    for j in range(16):
+        grade[j] = 0.4 ** j
+    return grade
+
+
+@numba.njit(types.void(*([_R3] * 12), _F, _R1, _R1, _R2, _R1, _R1, _B, _B, _W3, _W3, _W3),
+            cache=True, error_model="numpy")
+def integrals_3d(va, vb, vk_in, skip, ws, kf, mass, w_fixed, a0, c_aero, f_adh, m,
+                 ratio, breaks, x, c, nodes, weights, locked, given_vk, t_out, x_out,
+                 vk_out):
+    """:func:`integral` elementwise."""
+    n0, n1, n2 = va.shape
+    pts = np.empty(2 * (breaks.size + 40))
+    grade = _grades()
+    for i in range(n0):
+        for j in range(n1):
+            for k in range(n2):
+                t, xx, vk = integral(
+                    va[i, j, k], vb[i, j, k], vk_in[i, j, k], given_vk,
+                    skip[i, j, k] != 0.0, ratio, ws[i, j, k], kf[i, j, k],
+                    mass[i, j, k], w_fixed[i, j, k], locked, a0[i, j, k],
+                    c_aero[i, j, k], f_adh[i, j, k], m[i, j, k], breaks, x, c, nodes,
+                    weights, pts, grade)
+                t_out[i, j, k] = t
+                x_out[i, j, k] = xx
+                vk_out[i, j, k] = vk
+
+
+@numba.njit(types.void(types.int64, *([_R3] * 14), types.int64, _F, _B, _R1, _R2, _W3),
+            cache=True, error_model="numpy")
+def roots_3d(mode, lo, hi, f_lo, f_hi, ws, kf, mass, w_fixed, a0, c_aero, f_adh, m,
+             ws2, kf2, min_iterations, rtol, locked, x, c, out):
+    """:func:`illinois` elementwise on the function `mode` (0 net force,
+    1 kink gap, 2 crossing of the forces of gears (ws, kf) and (ws2, kf2))."""
+    n0, n1, n2 = lo.shape
+    for i in range(n0):
+        for j in range(n1):
+            for k in range(n2):
+                out[i, j, k] = illinois(
+                    mode, lo[i, j, k], hi[i, j, k], f_lo[i, j, k], f_hi[i, j, k],
+                    min_iterations, rtol, ws[i, j, k], kf[i, j, k], mass[i, j, k],
+                    w_fixed[i, j, k], locked, a0[i, j, k], c_aero[i, j, k],
+                    f_adh[i, j, k], m[i, j, k], ws2[i, j, k], kf2[i, j, k], x, c)
+
+
+# --------------------------------------------------------------------------
+# the per-design driver of the quadrature path (segments and events)
+# --------------------------------------------------------------------------
+_BIG = 1.7976931348623157e308     # what np.nan_to_num makes of inf
+
+
+@numba.njit(cache=True, inline="always")
+def _nan_to_num(v):
+    """np.nan_to_num of one value (nan -> 0, +-inf -> +-max)."""
+    if v != v:
+        return 0.0
+    if v == np.inf:
+        return _BIG
+    if v == -np.inf:
+        return -_BIG
+    return v
+
+
+@numba.njit(cache=True, inline="always")
+def _start_value(v):
+    """np.nan_to_num(v, nan=inf) of the cumulative start times/distances."""
+    if v != v:
+        return np.inf
+    if v == np.inf:
+        return _BIG
+    if v == -np.inf:
+        return -_BIG
+    return v
+
+
+@numba.njit(cache=True, error_model="numpy")
+def run_designs(nd, n, ws, kf, m_lock, vb0, v_after, x_shift, a0, rc, fa, mm, r, w_idle,
+               w_max, ts, lau_t, lau_x, v_lock, lau_ok, level, v_level, v_t, x_t, v1,
+               v2, breaks, x, c, nodes, weights, pts, grade, va, vb, d_a, t_seg, x_seg,
+               t_start, x_start, vk_g, ends, out, done):
+    """The segments and events of designs 0 .. nd - 1, one after the other
+    (``_segments`` and ``_run_general`` of
+    :mod:`drivetrain.performance.driver`, same rules in the same order; one
+    loop, so that no call per design passes the arrays). Writes the
+    measures of design i into row i of `out` and, where a target falls in a
+    gear approaching its balance speed or in a shift, what the numpy
+    driver's solutions need to finish it (see
+    :func:`drivetrain.performance._fast.run`); ``done[i]`` is False where a
+    target falls inside the launch (the numpy driver takes the design)."""
+    for i in range(nd):
+        ng = n.shape[1]
+        ns = ng + 1
+        nan = np.nan
+        # --- segment speeds and the run's feasibility
+        for g in range(ng):
+            va[g] = v_lock[i] if g == 0 else v_after[i, g - 1]
+            vb[g] = max(vb0[i, g], va[g])
+        for g in range(ng):
+            d_a[g], ends[0, g] = net_and_gap(va[g], ws[i, g], kf[i, g], m_lock[i, g], mm[i],
+                                             a0[i], rc[i], fa[i], x, c)
+            ends[3, g] = 0.0                    # end values of gear g not known yet
+        first_bad = ns
+        first_stall = ns
+        for s in range(ns):
+            if s == 0:
+                bad = not lau_ok[i]
+                stall = False
+            else:
+                g = s - 1
+                moving = vb[g] > va[g]
+                if s == 1:
+                    bad = level[i]
+                else:
+                    bad = (n[i, g] * v_after[i, g - 1] / r[i] < w_idle[i] * (1 - 1e-9)
+                           or v_after[i, g - 1] <= 0)
+                bad = bad or (d_a[g] <= 0 and moving)
+                d_b, ends[2, g] = net_and_gap(vb[g], ws[i, g], kf[i, g], m_lock[i, g],
+                                              mm[i], a0[i], rc[i], fa[i], x, c)
+                ends[1, g] = d_b
+                ends[3, g] = 1.0
+                stall = d_b <= 0 and moving and not bad
+            if bad and first_bad == ns:
+                first_bad = s
+            if stall and first_stall == ns:
+                first_stall = s
+            if first_bad < ns and first_stall < ns:
+                break
+        stalls = first_stall < first_bad
+        last = first_stall if stalls else first_bad - 1
+        if ng > 1:
+            fb = min(max(first_bad, 2), ns - 1) - 2
+            if v_after[i, fb] <= 0:
+                code_bad = 3
+            elif n[i, fb + 1] * v_after[i, fb] / r[i] < w_idle[i] * (1 - 1e-9):
+                code_bad = 2
+            else:
+                code_bad = 4
+        else:
+            code_bad = 4
+        if first_bad == 0:
+            code_bad = 1
+        elif first_bad == 1:
+            code_bad = 5 if level[i] else 4
+        if stalls:
+            reason = 4 if first_stall < ns - 1 else 0
+        else:
+            reason = code_bad if first_bad < ns else 0
+        stall_g = last - 1 if stalls else -1          # the gear that ends at a balance speed
+        if stall_g >= 0:
+            g = stall_g
+            f_lo = d_a[g]
+            f_hi = net_force(vb[g], ws[i, g], kf[i, g], m_lock[i, g], nan, True, a0[i],
+                             rc[i], fa[i], mm[i], x, c)
+            vb[g] = illinois(0, va[g], vb[g], f_lo, f_hi, 12, 1e-13, ws[i, g], kf[i, g],
+                             m_lock[i, g], nan, True, a0[i], rc[i], fa[i], mm[i], 0.0, 0.0,
+                             x, c)
+        # --- segment integrals, start times and distances
+        t_seg[0] = lau_t[i]
+        x_seg[0] = lau_x[i]
+        for g in range(ng):
+            driven = g + 1 <= last
+            if not driven:
+                vb[g] = va[g]
+            # (the end values found above hold where the end speed is unchanged)
+            known = driven and g != stall_g and ends[3, g] != 0.0
+            t, xx, vk = integral(va[g], vb[g], 0.0, False, g == stall_g or not driven, 0.25,
+                                 ws[i, g], kf[i, g], m_lock[i, g], nan, True, a0[i], rc[i],
+                                 fa[i], mm[i], breaks, x, c, nodes, weights, pts, grade,
+                                 known, d_a[g], ends[1, g], ends[0, g], ends[2, g])
+            vk_g[g] = vk
+            t_seg[g + 1] = t
+            x_seg[g + 1] = xx
+        for s in range(ns):
+            if s > last or (stalls and s == last):
+                t_seg[s] = np.inf
+                x_seg[s] = np.inf
+        t_start[0] = 0.0
+        x_start[0] = 0.0
+        if ns > 1:
+            t_start[1] = t_seg[0]
+            x_start[1] = x_seg[0]
+        for s in range(2, ns):
+            later = s - 1 >= last
+            t_start[s] = t_start[s - 1] + t_seg[s - 1] + (np.inf if later else ts[i])
+            x_start[s] = x_start[s - 1] + x_seg[s - 1] + (np.inf if later else
+                                                          x_shift[i, s - 2])
+        for s in range(ns):
+            t_start[s] = _start_value(t_start[s])
+            x_start[s] = _start_value(x_start[s])
+        shifted = last + (0 if stalls else 1)
+        v_run_max = 0.0
+        for s in range(ns):
+            vbs = v_level[i] if s == 0 else vb[s - 1]
+            vas = 0.0 if s == 0 else va[s - 1]
+            if s <= last and vbs > v_run_max:
+                v_run_max = vbs
+            if s <= shifted and vas > v_run_max:
+                v_run_max = vas
+        if level[i]:
+            v_run_max = v_level[i]
+        engine_limited_end = (not stalls) and last == ns - 1 and reason == 0
+
+        # --- 0 to target speed: first segment whose end speed reaches it
+        k = -1
+        for s in range(ns):
+            vbs = v_level[i] if s == 0 else vb[s - 1]
+            if s <= last and vbs >= v_t[i]:
+                k = s
+                break
+        t_speed = np.inf
+        reached_v = k >= 0
+        for col in range(10, 20):
+            out[i, col] = 0.0
+        if stall_g >= 0:
+            out[i, 12] = stall_g
+            out[i, 17] = va[stall_g]
+            out[i, 18] = vb[stall_g]
+            out[i, 19] = vk_g[stall_g]
+        if reached_v and k == 0:
+            done[i] = False
+            continue
+        if reached_v and stalls and k == last:
+            # in a gear approaching its balance speed: left to the numpy driver's
+            # graded mesh (``_graded``), from the start time of the gear
+            out[i, 10] = 1.0
+            out[i, 13] = t_start[k]
+            t_speed = t_start[k]
+        elif reached_v:
+            g = k - 1
+            lo = va[g]
+            t_p, _x, _k = integral(lo, max(v_t[i], lo), vk_g[g], True, False, 0.25,
+                                   ws[i, g], kf[i, g], m_lock[i, g], nan, True, a0[i],
+                                   rc[i], fa[i], mm[i], breaks, x, c, nodes, weights, pts,
+                                   grade)
+            t_speed = t_start[k] + t_p
+            if not math.isfinite(t_speed):
+                reached_v = False
+                t_speed = np.inf
+
+        # --- 0 to target distance
+        kd = -1
+        for s in range(ns):
+            d_end = x_start[s] + x_seg[s]
+            if s <= last and x_start[s] <= x_t[i] and d_end >= x_t[i]:
+                kd = s
+                break
+        t_dist = np.inf
+        v_exit = 0.0
+        if kd == 0:
+            done[i] = False
+            continue
+        if kd >= 1 and stalls and kd == last:
+            # in a gear approaching its balance speed: the numpy driver's Newton
+            # in the log of the gap (``_stall_distance``)
+            out[i, 11] = 1.0
+            out[i, 14] = t_start[kd]
+            out[i, 15] = x_t[i] - x_start[kd]
+            t_dist = t_start[kd]
+        elif kd >= 1:
+            g = kd - 1
+            lo, hi = va[g], vb[g]
+            g_ws, g_kf, g_m = ws[i, g], kf[i, g], m_lock[i, g]
+            rem = x_t[i] - x_start[kd]
+            p0 = _nan_to_num(g_m * lo / d_a[g])
+            p1 = _nan_to_num(g_m * hi / net_force(hi, g_ws, g_kf, g_m, nan, True, a0[i],
+                                                  rc[i], fa[i], mm[i], x, c))
+            u = hermite_inverse(x_seg[kd], p0, p1, hi - lo, rem)
+            v = lo + u * (hi - lo)
+            t_new = 0.0
+            for it in range(10):
+                t_p, x_p, _k = integral(lo, v, vk_g[g], True, False, 0.25, g_ws, g_kf, g_m,
+                                        nan, True, a0[i], rc[i], fa[i], mm[i], breaks, x, c,
+                                        nodes, weights, pts, grade)
+                d = net_force(v, g_ws, g_kf, g_m, nan, True, a0[i], rc[i], fa[i], mm[i], x,
+                              c)
+                miss = rem - x_p
+                dv = miss * d / (g_m * v) if v > 0 else 0.0
+                t_new = t_p + (miss / v if v > 0 else 0.0)
+                resid = abs(miss) / max(rem, 1.0)
+                v = v + _nan_to_num(dv)
+                v = lo if v < lo else (hi if v > hi else v)
+                if it >= 1 and not resid > 1e-5:
+                    break
+            t_dist = t_start[kd] + t_new
+            v_exit = v
+        elif ng > 1:
+            # covered during a shift: the numpy driver's coast solution
+            for j in range(ng - 1):
+                d_end = x_start[j + 1] + x_seg[j + 1]
+                later = j + 1 >= last
+                if not later and d_end < x_t[i] and d_end + x_shift[i, j] >= x_t[i]:
+                    out[i, 11] = 2.0
+                    out[i, 14] = t_start[j + 1] + t_seg[j + 1]
+                    out[i, 15] = x_t[i] - d_end
+                    out[i, 16] = vb[j]
+                    t_dist = out[i, 14]
+                    break
+        # beyond the end of a run that ends at the top gear's engine-speed limit
+        t_end = t_start[ns - 1] + t_seg[ns - 1]
+        x_end = x_start[ns - 1] + x_seg[ns - 1]
+        if engine_limited_end and math.isfinite(x_end) and x_end < x_t[i]:
+            t_dist = t_end + (x_t[i] - x_end) / vb[ng - 1]
+            v_exit = vb[ng - 1]
+        reached_x = math.isfinite(t_dist)
+        if not reached_x:
+            v_exit = v_run_max
+
+        # --- kick-down passing (Example 4.3.9): the first gear within the speed
+        # range if it pulls at both speeds, else the first such gear that does
+        pg = -1
+        for g in range(ng):
+            w1 = n[i, g] * v1[i] / r[i]
+            w2 = n[i, g] * v2[i] / r[i]
+            if w2 <= w_max[i] * (1 + 1e-12) and w1 >= w_idle[i] * (1 - 1e-12):
+                if (net_force(v1[i], ws[i, g], kf[i, g], m_lock[i, g], nan, True, a0[i],
+                              rc[i], fa[i], mm[i], x, c) > 0
+                        and net_force(v2[i], ws[i, g], kf[i, g], m_lock[i, g], nan, True,
+                                      a0[i], rc[i], fa[i], mm[i], x, c) > 0):
+                    pg = g
+                    break
+        possible = pg >= 0
+        t_pass = np.inf
+        if possible:
+            g = pg
+            t_pass, _x, _k = integral(v1[i], v2[i], 0.0, False, False, 0.25, ws[i, g],
+                                      kf[i, g], m_lock[i, g], nan, True, a0[i], rc[i],
+                                      fa[i], mm[i], breaks, x, c, nodes, weights, pts, grade)
+            possible = math.isfinite(t_pass) and t_pass > 0
+        out[i, 0] = t_speed
+        out[i, 1] = 1.0 if reached_v else 0.0
+        out[i, 2] = t_dist
+        out[i, 3] = v_exit
+        out[i, 4] = 1.0 if reached_x else 0.0
+        out[i, 5] = t_pass if possible else np.inf
+        out[i, 6] = pg + 1 if possible else 0
+        out[i, 7] = 1.0 if possible else 0.0
+        out[i, 8] = v_run_max
+        out[i, 9] = reason
+        done[i] = True
+
+
+@numba.njit(cache=True, inline="always")
+def hermite_inverse(x_end, p0, p1, span, rem):
+    """One entry of :func:`~drivetrain.performance.roots._hermite_inverse`."""
+    d0, d1 = p0 * span, p1 * span
+    u = rem / x_end if x_end > 0 else 0.5
+    u = 0.0 if u < 0.0 else (1.0 if u > 1.0 else u)
+    for _ in range(4):
+        u2 = u * u
+        u3 = u2 * u
+        h10 = u3 - 2 * u2 + u
+        h01 = -2 * u3 + 3 * u2
+        h11 = u3 - u2
+        f = h10 * d0 + h01 * x_end + h11 * d1 - rem
+        df = ((6 * u2 - 6 * u) * (0 - x_end) + (3 * u2 - 4 * u + 1) * d0
+              + (3 * u2 - 2 * u) * d1)
+        u = u - (f / df if df > 0 else 0.0)
+        u = 0.0 if u < 0.0 else (1.0 if u > 1.0 else u)
+    return 0.5 if u != u else u
+
+
+_R2A = types.Array(types.float64, 2, "C", readonly=True)
+_B1 = types.Array(types.boolean, 1, "C", readonly=True)
+
+
+@numba.njit(types.void(*([_R2A] * 7), *([_R1] * 16), _B1, _B1, _R1, _R1, _R2, _R1, _R1,
+                       _W2, types.Array(types.boolean, 1, "C")),
+            cache=True, error_model="numpy")
+def run_2d(n, ws, kf, m_lock, vb0, v_after, x_shift, a0, rc, fa, mm, r, w_idle, w_max,
+           ts, lau_t, lau_x, v_lock, v_level, v_t, x_t, v1, v2, lau_ok, level, breaks, x,
+           c, nodes, weights, out, done):
+    """:func:`run_designs` with its work arrays (rows of the (N, G) and (N, G - 1)
+    arrays, entries of the (N,) ones)."""
+    nd, ng = n.shape
+    pts = np.empty(2 * (breaks.size + 40))
+    grade = _grades()
+    va = np.empty(ng)
+    vb = np.empty(ng)
+    d_a = np.empty(ng)
+    vk_g = np.empty(ng)
+    t_seg = np.empty(ng + 1)
+    x_seg = np.empty(ng + 1)
+    t_start = np.empty(ng + 1)
+    x_start = np.empty(ng + 1)
+    ends = np.empty((4, ng))
+    run_designs(nd, n, ws, kf, m_lock, vb0, v_after, x_shift, a0, rc, fa, mm, r, w_idle,
+                w_max, ts, lau_t, lau_x, v_lock, lau_ok, level, v_level, v_t, x_t, v1, v2,
+                breaks, x, c, nodes, weights, pts, grade, va, vb, d_a, t_seg, x_seg,
+                t_start, x_start, vk_g, ends, out, done)
