@@ -86,14 +86,56 @@ def available() -> bool:
     return _kernels() is not None
 
 
+#: at most this many elements per argument, the kernels' inputs are copied into
+#: fresh arrays instead of broadcast views: for one design that is cheaper
+#: than ``np.broadcast_to`` (whose set-up costs more than copying a few values)
+_COPY_SIZE = 256
+
+
+def _broadcast_shape(shapes):
+    """``np.broadcast_shapes(*shapes)`` (ValueError where they do not
+    broadcast), without the set-up cost of numpy's for a few small shapes."""
+    nd = max(len(s) for s in shapes)
+    out = [1] * nd
+    for s in shapes:
+        off = nd - len(s)
+        for i, d in enumerate(s):
+            j = off + i
+            o = out[j]
+            if d != o:
+                if o == 1:
+                    out[j] = d
+                elif d != 1:
+                    raise ValueError(f"shapes {shapes} do not broadcast")
+    return tuple(out)
+
+
 def _as_3d(arrays):
-    """Broadcast views of `arrays` with three axes (no copies), or None."""
-    shape = np.broadcast_shapes(*(np.shape(a) for a in arrays))
+    """`arrays` broadcast to one shape with three axes, or (None, shape)
+    where that shape has more than three.
+
+    Large inputs become read-only broadcast views (no copies); small ones
+    (at most :data:`_COPY_SIZE` elements, e.g. one design) are copied into
+    fresh arrays, which costs less than building the views. The kernels take
+    both: their signatures are read-only arrays of any layout."""
+    arrays = [a if type(a) is np.ndarray and a.dtype == np.float64 else
+              np.asarray(a, dtype=float) for a in arrays]
+    shape = _broadcast_shape([a.shape for a in arrays])
     if len(shape) > 3:
         return None, shape
     shape3 = (1,) * (3 - len(shape)) + shape
+    size = 1
+    for d in shape3:
+        size *= d
+    if size <= _COPY_SIZE:
+        out = []
+        for a in arrays:
+            b = np.empty(shape3)
+            b[...] = a
+            out.append(b)
+        return out, shape
     # read-only views throughout: the kernels take one array type
-    return [np.broadcast_to(np.asarray(a, dtype=float), shape3) for a in arrays], shape
+    return [np.broadcast_to(a, shape3) for a in arrays], shape
 
 
 def torque(car, w):
@@ -104,9 +146,10 @@ def torque(car, w):
     k = _kernels()
     if k is None:
         return None
-    (w3,), shape = _as_3d([w])
-    if w3 is None:
+    args, shape = _as_3d([w])
+    if args is None:
         return None
+    w3 = args[0]
     out = np.empty(w3.shape)
     k.torque_3d(w3, pieces.breaks, pieces.coefficients, out)
     return out.reshape(shape)
