@@ -212,3 +212,41 @@ def test_the_quadratic_probe_is_kept_for_frozen_components_only():
     for _ in range(2):
         assert car_mod._quadratic_fit(curve, lo, hi) is not None
     assert len(calls) == 2 and len(car_mod._FITS) == 2
+
+
+@pytest.mark.parametrize("numba", ["1", "0"])
+@pytest.mark.parametrize("name", list(STUDIES))
+def test_the_driver_segments_reused_give_the_same_history_bitwise(name, numba,
+                                                                  monkeypatch):
+    """full_throttle_run hands the general driver's segments to the history
+    instead of computing them again: the history is the same to the bit as
+    the one from freshly computed segments, and so are the measures."""
+    from drivetrain.performance import api
+    from drivetrain.performance.driver import _run
+
+    monkeypatch.setenv("DRIVETRAIN_NUMBA", numba)
+    study = STUDIES[name]
+    pt = study.powertrain
+    kw, opts = _inputs(study)
+    car = build_car(pt.overall_ratios, **kw, torque_breakpoints=opts["torque_breakpoints"],
+                    closed_form_rows=True)
+    nodes, weights = _nodes(6)
+    args = (car, opts["shift_speed"], opts["shift_time"], pt.launch_speed, None,
+            opts["target_speed"], opts["target_distance"], study.passing_speeds, nodes,
+            weights)
+    m, sg = _run(*args, return_segments=True)
+    m_plain = _run(*args)
+    for field in m_plain._fields:
+        np.testing.assert_array_equal(getattr(m, field), getattr(m_plain, field))
+    hist = [api._history_of(car, opts["shift_speed"], opts["shift_time"],
+                            pt.launch_speed, opts["target_speed"], opts["target_distance"],
+                            11, 6, None, None, segments=s) for s in (sg, None)]
+    for field in hist[1].TABLE_FIELDS:
+        a, b = getattr(hist[0], field), getattr(hist[1], field)
+        assert a.dtype == b.dtype and a.tobytes() == b.tobytes(), field
+    assert hist[0].events == hist[1].events
+    if numba == "0" and car.poly is None:
+        # the quadrature path without the compiled driver: segments reused
+        assert sg is not None
+    elif car.poly is not None:
+        assert sg is None           # the closed-form driver has none to give

@@ -388,13 +388,17 @@ def _measures(overall_ratios, torque_curve, idle_speed, max_speed, vehicle_mass,
 
 
 def _measures_of(car, shift_speed, shift_time, launch_speed, launch, target_speed,
-                 target_distance, passing_speeds, quadrature_order):
-    """The measures of :func:`acceleration_performance` from built arrays `car`."""
+                 target_distance, passing_speeds, quadrature_order,
+                 return_segments=False):
+    """The measures of :func:`acceleration_performance` from built arrays `car`
+    (with `return_segments`, and the driver's segments or None: see
+    :func:`~drivetrain.performance.driver._run`)."""
     if launch_speed is None and launch is None:
         launch_speed = _default_launch_speed(car)
     nodes, weights = _nodes(quadrature_order)
     return _run(car, shift_speed, shift_time, launch_speed, launch, target_speed,
-                target_distance, passing_speeds, nodes, weights)
+                target_distance, passing_speeds, nodes, weights,
+                return_segments=return_segments)
 
 
 acceleration_performance.__doc__ = acceleration_performance.__doc__.replace(
@@ -727,17 +731,28 @@ def time_history(overall_ratios, torque_curve, idle_speed, max_speed, vehicle_ma
 
 
 def _history_of(car, shift_speed, shift_time, launch_speed, target_speed,
-                target_distance, samples, quadrature_order, launch, launch_history):
-    """:func:`time_history` from built arrays `car` (one design)."""
+                target_distance, samples, quadrature_order, launch, launch_history,
+                segments=None):
+    """:func:`time_history` from built arrays `car` (one design).
+
+    `segments`, the :class:`~drivetrain.performance.driver._Segments` the
+    measures' driver computed on this same `car` with these same options
+    (``_run(..., return_segments=True)``), are used as they are instead of
+    computing them again: the same function of the same inputs, so the
+    history is the same to the bit."""
     if car.n.shape[0] != 1:
         raise ParameterError(
             f"time_history takes one design, got {car.n.shape[0]} rows of ratios")
-    if launch_speed is None and launch is None:
-        launch_speed = _default_launch_speed(car)
     nodes, weights = _nodes(quadrature_order)
-    if car.cf_bad is not None and bool(car.cf_bad[0, 0]):
-        car = car._replace(poly=None, cf_bad=None)
-    sg = _segments(car, shift_speed, shift_time, launch_speed, launch, nodes, weights)
+    if segments is None:
+        if launch_speed is None and launch is None:
+            launch_speed = _default_launch_speed(car)
+        if car.cf_bad is not None and bool(car.cf_bad[0, 0]):
+            car = car._replace(poly=None, cf_bad=None)
+        sg = _segments(car, shift_speed, shift_time, launch_speed, launch, nodes,
+                       weights)
+    else:
+        sg = segments
     return _sampled_history(car, sg, float(target_speed), float(target_distance),
                             nodes, weights, samples,
                             launch_history if launch is not None else None)
@@ -827,15 +842,17 @@ def full_throttle_run(overall_ratios, torque_curve, idle_speed, max_speed,
         raise ParameterError(
             f"overall_ratios of full_throttle_run must be one design, got "
             f"{car.n.shape[0]} rows", "overall_ratios", car.n.shape, "one design")
-    measures = _measures_of(car, shift_speed, shift_time, launch_speed, launch,
-                            target_speed, target_distance, passing_speeds,
-                            quadrature_order)
+    # the segments of the general driver, where it runs, are the history's too
+    measures, segments = _measures_of(car, shift_speed, shift_time, launch_speed,
+                                      launch, target_speed, target_distance,
+                                      passing_speeds, quadrature_order,
+                                      return_segments=True)
     # one design: closed_form_rows leaves cf_bad None (all or nothing), so the
     # arrays are those passing_times_per_gear builds without it
     per_gear = _passing_of(car, passing_speeds, quadrature_order)[0]
     history = _history_of(car, shift_speed, shift_time, launch_speed, target_speed,
                           target_distance, samples, quadrature_order, launch,
-                          launch_history)
+                          launch_history, segments=segments)
     return measures, per_gear, history
 
 

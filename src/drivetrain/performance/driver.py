@@ -214,20 +214,26 @@ def _after_the_run(t_start, x_start, t_seg, x_seg, v_end, x_t, limited, t_dist,
 # the drivers
 # --------------------------------------------------------------------------
 def _run(car, shift_speed, shift_time, launch_speed, launch, target_speed,
-         target_distance, passing_speeds, nodes, weights):
+         target_distance, passing_speeds, nodes, weights, return_segments=False):
     """The batch engine: closed form where it applies (:func:`_run_cf`),
-    the general speed-domain quadrature otherwise (:func:`_run_general`)."""
+    the general speed-domain quadrature otherwise (:func:`_run_general`).
+
+    With `return_segments`, returns ``(measures, segments)``: the
+    :class:`_Segments` of :func:`_segments` where the general driver ran on
+    `car` as it is (the time history reuses them), else None."""
     if car.cf_bad is not None:
-        return _run_split(car, shift_speed, shift_time, launch_speed, launch,
-                          target_speed, target_distance, passing_speeds, nodes, weights)
+        res = _run_split(car, shift_speed, shift_time, launch_speed, launch,
+                         target_speed, target_distance, passing_speeds, nodes, weights)
+        return (res, None) if return_segments else res
     if car.poly is None or launch is not None:
         if launch is None and _fast.applies(car):
-            return _run_compiled(car, shift_speed, shift_time, launch_speed,
-                                 target_speed, target_distance, passing_speeds, nodes,
-                                 weights)
+            res = _run_compiled(car, shift_speed, shift_time, launch_speed,
+                                target_speed, target_distance, passing_speeds, nodes,
+                                weights)
+            return (res, None) if return_segments else res
         return _run_general(car, shift_speed, shift_time, launch_speed, launch,
                             target_speed, target_distance, passing_speeds, nodes,
-                            weights)
+                            weights, return_segments=return_segments)
     nd = car.n.shape[0]
     ts = _shift_times(car, shift_time)
     w_l = _launch_speeds(car, launch_speed)
@@ -243,7 +249,7 @@ def _run(car, shift_speed, shift_time, launch_speed, launch, target_speed,
                            v_t[idx], x_t[idx], (v1[idx], v2[idx]), nodes, weights)
         for name, arr in zip(res._fields, res, strict=True):
             arr[idx] = getattr(sub, name)
-    return res
+    return (res, None) if return_segments else res
 
 
 def _run_split(car, shift_speed, shift_time, launch_speed, launch, target_speed,
@@ -462,9 +468,12 @@ def _segments(car, shift_speed, shift_time, launch_speed, launch, nodes, weights
 
 
 def _run_general(car, shift_speed, shift_time, launch_speed, launch, target_speed,
-                 target_distance, passing_speeds, nodes, weights):
+                 target_distance, passing_speeds, nodes, weights,
+                 return_segments=False):
     """The batch engine by Gauss–Legendre quadrature: any torque curve, the
-    own launch or one of another model (`launch`)."""
+    own launch or one of another model (`launch`). With `return_segments`,
+    returns ``(measures, segments)`` (the :class:`_Segments` its events came
+    from)."""
     sg = _segments(car, shift_speed, shift_time, launch_speed, launch, nodes, weights)
     nd, rows, seg, lau = sg.nd, sg.rows, sg.seg, sg.lau
     slip, gears, v_lock, level = sg.slip, sg.gears, sg.v_lock, sg.level
@@ -596,7 +605,7 @@ def _run_general(car, shift_speed, shift_time, launch_speed, launch, target_spee
     v1, v2 = _passing_speeds(car, passing_speeds)
     t_pass, pg, possible = _kickdown(car, gears, v1, v2, nodes, weights)
 
-    return PerformanceMeasures(
+    res = PerformanceMeasures(
         time_to_speed=t_speed, speed_reached=reached_v,
         time_to_distance=t_dist, distance_exit_speed=v_exit,
         distance_reached=reached_x,
@@ -604,6 +613,7 @@ def _run_general(car, shift_speed, shift_time, launch_speed, launch, target_spee
         passing_possible=possible, max_speed_attained=v_run_max,
         upshift_speeds=v_up, lockup_speed=lau.speed,
         feasible=np.isin(reason, _COMPLETE), reason=reason)
+    return (res, sg) if return_segments else res
 
 
 def _run_compiled(car, shift_speed, shift_time, launch_speed, target_speed,
