@@ -18,10 +18,10 @@ import numpy as np
 
 from drivetrain import axle_loads
 from drivetrain._registry import Registry
+from drivetrain._roots import illinois
 from drivetrain._validation import check_fraction, scalar_or_array
 from drivetrain.constants import STANDARD_GRAVITY
 from drivetrain.exceptions import ParameterError
-from drivetrain.shifting.rules import bracketed_root
 from drivetrain.units import KPH
 
 g = STANDARD_GRAVITY
@@ -755,14 +755,14 @@ def top_speed_in_gear(
     c = np.asarray(aerodynamic_coefficient, dtype=float)[..., None]
     eta = np.asarray(driveline_efficiency, dtype=float)[..., None]
     th = np.asarray(slope, dtype=float)[..., None]
+    # the factors that do not depend on the engine speed, once (the same
+    # operations in the same order as the force balance evaluated whole)
+    eta_n = eta * n
+    load = m * g * (f * np.cos(th) + np.sin(th))
 
-    def excess(w):
+    def excess(w, eta_n=eta_n, n=n, r=r, c=c, load=load):
         v = r * w / n
-        return (
-            eta * n * np.asarray(torque_curve(w)) / r
-            - m * g * (f * np.cos(th) + np.sin(th))
-            - c * v * v
-        )
+        return eta_n * np.asarray(torque_curve(w)) / r - load - c * v * v
 
     grid = np.linspace(idle_speed, max_speed, grid_points)
     e = excess(grid)  # shape (..., grid_points)
@@ -771,24 +771,32 @@ def top_speed_in_gear(
     # index of the last grid point with positive excess force
     last = grid_points - 1 - np.argmax(positive[..., ::-1], axis=-1)
     at_max = last == grid_points - 1
-    lo = grid[np.minimum(last, grid_points - 2)]
-    hi = grid[np.minimum(last + 1, grid_points - 1)]
-    lo = lo[..., None]
-    hi = hi[..., None]
-    # the root of the excess force in [lo, hi]: regula falsi (Illinois) with a
-    # bisection safeguard, converged to 1e-13 of the speed; brackets without
-    # a sign change (at the speed limit, or no positive excess) get a dummy
-    # root at their middle and are masked below
-    solve = (any_pos & ~at_max)[..., None]
-    lo, hi = np.broadcast_arrays(lo, hi, solve)[:2]
-    mid0 = 0.5 * (lo + hi)
+    solve = any_pos & ~at_max
+    w_top = np.where(at_max, max_speed, 0.0)
+    if solve.any():
+        # the root of the excess force in the grid bracket [lo, hi] of the
+        # entries whose balance lies inside the speed range (not at the
+        # speed limit, some positive excess), and of those only: regula falsi
+        # (Illinois) with a bisection safeguard, converged to 1e-13 of the speed
+        # (the excess at the bracket ends is that of the scan)
+        shape = solve.shape
+        idx = np.flatnonzero(solve)
+        i_lo = last.reshape(-1)[idx]
+        lo, hi = grid[i_lo][:, None], grid[i_lo + 1][:, None]
+        e_rows = e.reshape(-1, grid_points)[idx]
+        k = np.arange(idx.size)
+        f_lo, f_hi = e_rows[k, i_lo][:, None], e_rows[k, i_lo + 1][:, None]
 
-    def bracketed_excess(w):
-        return np.where(solve, excess(w), mid0 - w)
+        def entries(x):
+            return np.broadcast_to(x, (*shape, 1)).reshape(-1, 1)[idx]
 
-    w_root = bracketed_root(bracketed_excess, lo, hi, 1e-13 * np.maximum(hi, 1.0),
-                            max_iterations=max(int(iterations), 1) + 150)
-    w_top = np.where(at_max, max_speed, w_root[..., 0])
+        sub = dict(eta_n=entries(eta_n), n=entries(n), r=entries(r), c=entries(c),
+                   load=entries(load))
+        w_root = illinois(lambda w: excess(w, **sub), lo, hi, f_lo, f_hi,
+                          xtol=1e-13 * np.maximum(hi, 1.0),
+                          max_iterations=max(int(iterations), 1) + 150)
+        w_top = np.array(np.broadcast_to(w_top, shape))
+        w_top.reshape(-1)[idx] = w_root[:, 0]
     w_top = np.where(any_pos, w_top, 0.0)
     v = r[..., 0] * w_top / n[..., 0]
     return scalar_or_array(v)
