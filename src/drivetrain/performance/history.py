@@ -57,10 +57,18 @@ class FullThrottleHistory(Result):
     REPR_FIELDS: ClassVar[tuple] = ("time", "events")
 
 
+def _filled(a, shape):
+    """`a` broadcast to `shape`, as a fresh array: for the few values of one
+    design cheaper than the set-up of ``np.broadcast_to`` (same values)."""
+    out = np.empty(shape)
+    out[...] = a
+    return out
+
+
 def _wide(gear, k, shape=None):
     """The factors of a one-design gear broadcast to (1, k) columns (or `shape`)."""
     shape = (1, k) if shape is None else shape
-    return _Gear(*(None if a is None else np.broadcast_to(a, shape) for a in gear))
+    return _Gear(*(None if a is None else _filled(a, shape) for a in gear))
 
 
 def _drive_samples(car, gear, va, vb, stall, k, nodes, weights):
@@ -69,7 +77,7 @@ def _drive_samples(car, gear, va, vb, stall, k, nodes, weights):
     A segment that ends at its balance speed is sampled in the log of the
     gap to it (the speed approaches it exponentially in time), up to where
     the acceleration falls to :data:`BALANCE_ACCELERATION`."""
-    lo = np.full((1, k), va)
+    lo = _filled(va, (1, k))
     g = _wide(gear, k)
     if stall:
         # the graded quadrature works on (M, 1) columns: one row per sample
@@ -96,7 +104,8 @@ def _drive_state(car, gear, v):
     shape = (1, v.size)
     g = _wide(gear, v.size) if np.shape(gear.ws) != shape else gear
     f, cap, net = _drive_forces(car, vv, g)
-    return net[0] / np.broadcast_to(g.mass, shape)[0], f[0] > cap[0]
+    mass = g.mass if np.shape(g.mass) == shape else _filled(g.mass, shape)
+    return net[0] / mass[0], f[0] > cap[0]
 
 
 def _grid(lo, hi, k):
@@ -117,7 +126,8 @@ def _columns(gears, idx, k):
     each repeated `k` times: one (1, len(idx) k) row of columns."""
     ng = np.shape(gears.ws)[-1]
     return _Gear(*(None if a is None else
-                   np.repeat(np.broadcast_to(a, (1, ng))[0, idx], k)[None, :]
+                   np.repeat((a if np.shape(a) == (1, ng) else
+                              _filled(a, (1, ng)))[0, idx], k)[None, :]
                    for a in gears))
 
 
