@@ -62,7 +62,7 @@ def _mutate(tmp_path, edit):
         2, {"upshift_kph": [24, 49, 94], "downshift_kph": [17, 34, 74]}),
      "skipped unintentionally"),
     (lambda d: d["automatic"]["elements"].__setitem__("3", ["A", "F"]),
-     "automatic.elements.3 = ['A', 'F']: shift element 'F' is not in train zf_6hp26"),
+     'automatic.elements.3 = ["A", "F"]: shift element \'F\' is not in train zf_6hp26'),
     (lambda d: d["schedule"].__setitem__("throttle", [0.0, 0.7, 0.5]),
      "schedule.throttle[1] = 0.7 must be below schedule.throttle[2] = 0.5 (the "
      "throttle points increase strictly from 0 to 1)"),

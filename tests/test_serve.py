@@ -165,7 +165,7 @@ def test_ratio_overrides_replace_the_designed_ratio(default_values):
 
 
 @pytest.mark.parametrize(("overrides", "rule"), [
-    ([None, 5.0], "gearbox.gear_ratios[1] = 5: must be below the gear before it"),
+    ([None, 5.0], "gearbox.gear_ratios[1] = 5.0 must be below gearbox.gear_ratios[0] = "),
     ([None, 100.0], "gearbox.gear_ratios[1] = 100.0: must be in [0.1, 25]"),
     ([None, "x"], "gearbox.gear_ratios[1] = 'x': must be a number"),
 ])

@@ -399,3 +399,174 @@ def test_every_json_token_parses_to_the_value_json_reads(path):
         assert set(tokens) == set(values) - {()}
         for key, token in tokens.items():
             assert json.loads(token) == values[key], (key, token)
+
+
+# -- the last call sites: shift, fleet, schedule [automatic], the design page -----------
+def _shift_error(tmp_path, edits, example="shift_dct_upshift.toml"):
+    from drivetrain.io.shift import load_shift
+
+    text = (EXAMPLES / example).read_text()
+    for old, new in edits:
+        assert old in text
+        text = text.replace(old, new, 1)
+    path = tmp_path / "shift.toml"
+    path.write_text(text)
+    with pytest.raises(InputFileError) as exc:
+        load_shift(path)
+    msg = str(exc.value)
+    assert "\n" not in msg and msg.startswith(f"{path}: ")
+    return msg.removeprefix(f"{path}: ")
+
+
+def test_shift_friction_names_both_coefficients(tmp_path):
+    msg = _shift_error(tmp_path, [("static_friction = 0.4", "static_friction = 0.40"),
+                                  ("kinetic_friction = 0.3", "kinetic_friction = 4.5e-1")])
+    assert msg == ("transmission.kinetic_friction = 4.5e-1 must not exceed "
+                   "transmission.static_friction = 0.40 (the kinetic friction "
+                   "coefficient is at most the static one)")
+
+
+def test_shift_friction_against_the_default_static_coefficient(tmp_path):
+    msg = _shift_error(tmp_path, [("static_friction = 0.4\n", ""),
+                                  ("kinetic_friction = 0.3", "kinetic_friction = 0.5")])
+    # the static coefficient is not in the file: its default, as the check saw it
+    assert msg.startswith("transmission.kinetic_friction = 0.5 must not exceed "
+                          "transmission.static_friction = 0.4 ("), msg
+
+
+def test_shift_friction_equal_coefficients_are_accepted(tmp_path):
+    from drivetrain.io.shift import load_shift
+
+    text = (EXAMPLES / "shift_dct_upshift.toml").read_text()
+    path = tmp_path / "shift.toml"
+    path.write_text(text.replace("kinetic_friction = 0.3", "kinetic_friction = 0.4"))
+    load_shift(path)  # kinetic == static: allowed (<=)
+
+
+def test_shift_gears_name_both_keys(tmp_path):
+    msg = _shift_error(tmp_path, [("to_gear = 2", "to_gear = 0x1")])
+    assert msg == ("transmission.to_gear = 0x1 must differ from "
+                   "transmission.from_gear = 1")
+
+
+def _fleet_row_edit(tmp_path, edits):
+    """The bundled fleet table with cells of its first data row replaced."""
+    from drivetrain import library
+    from drivetrain.io.fleet import load_fleet
+
+    text = library.path("fleets", "eurosegment_cars").read_text(encoding="utf-8")
+    lines = text.splitlines(keepends=True)
+    head = next(i for i, ln in enumerate(lines) if not ln.startswith("#"))
+    header = next(csv.reader([lines[head]]))
+    row = next(csv.reader([lines[head + 1]]))
+    for column, cell in edits.items():
+        row[header.index(column)] = cell
+    buf = io.StringIO()
+    csv.writer(buf, quoting=csv.QUOTE_ALL, lineterminator="\n").writerow(row)
+    lines[head + 1] = buf.getvalue()
+    path = tmp_path / "fleet.csv"
+    path.write_text("".join(lines), encoding="utf-8")
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", RangeWarning)
+        table = load_fleet(path)
+    assert table.skipped, "the edited row was not skipped"
+    assert table.skipped[0].startswith(f"{path}: row 1 (line {head + 2}, ")
+    assert any(table.skipped[0] == str(w.message) for w in caught)
+    return table.skipped[0]
+
+
+def test_fleet_torque_speed_names_both_cells_as_written(tmp_path):
+    msg = _fleet_row_edit(tmp_path, {"Fuel Engine-Max torque RPM": "4.5e3",
+                                     "Fuel Engine-Max power RPM": "4500.0"})
+    assert msg.endswith(
+        "): Fuel Engine-Max torque RPM = '\"4.5e3\"' must be below "
+        "Fuel Engine-Max power RPM = '\"4500.0\"': row skipped"), msg
+
+
+def test_fleet_torque_speed_above_the_power_speed(tmp_path):
+    msg = _fleet_row_edit(tmp_path, {"Fuel Engine-Max torque RPM": " 6000 ",
+                                     "Fuel Engine-Max power RPM": "5_500"})
+    # '5_500' parses (Python's float) but is not below 6000; both cells are named
+    assert "Fuel Engine-Max torque RPM = '\" 6000 \"' must be below " \
+           "Fuel Engine-Max power RPM = '\"5_500\"'" in msg, msg
+
+
+def _schedule_file_error(tmp_path, old, new):
+    from drivetrain.io.schedule import load_schedule
+
+    text = (EXAMPLES / "schedule_zf6hp26.toml").read_text()
+    assert old in text
+    path = tmp_path / "s.toml"
+    path.write_text(text.replace(old, new, 1))
+    with pytest.raises(InputFileError) as exc:
+        load_schedule(path)
+    msg = str(exc.value)
+    assert "\n" not in msg and msg.startswith(f"{path}: ")
+    return msg.removeprefix(f"{path}: ")
+
+
+def test_schedule_train_is_shown_as_written(tmp_path):
+    msg = _schedule_file_error(tmp_path, 'train = "zf_6hp26"', "train = 'zf_6hp2'")
+    assert msg.startswith("automatic.train = 'zf_6hp2': "), msg
+    assert "not in the library" in msg
+    msg = _schedule_file_error(tmp_path, 'train = "zf_6hp26"', 'train = "zf 6"')
+    assert msg.startswith('automatic.train = "zf 6": '), msg
+
+
+def test_schedule_elements_are_shown_as_written(tmp_path):
+    msg = _schedule_file_error(tmp_path, '"3" = ["A", "B"]', "\"3\" = ['A',  \"F\"]")
+    assert msg == ("automatic.elements.3 = ['A',  \"F\"]: shift element 'F' is not in "
+                   "train zf_6hp26 (elements ['A', 'B', 'E', 'C', 'D'])"), msg
+
+
+def test_schedule_dict_input_shows_the_dicts_value():
+    from drivetrain import library
+    from drivetrain.schemas.schedule import schedule_from_dict
+
+    data = tomllib.loads((EXAMPLES / "schedule_zf6hp26.toml").read_text())
+    data["automatic"]["elements"]["3"] = ["A", "F"]
+    with pytest.raises(InputFileError) as exc:
+        schedule_from_dict(data, "<schedule dict>", library.train)
+    assert str(exc.value).startswith(
+        "<schedule dict>: automatic.elements.3 = ['A', 'F']: shift element 'F'")
+
+
+@pytest.fixture
+def form_values():
+    from drivetrain.io.vehicle import default_inputs, inputs_to_dict
+    from drivetrain.serve import form
+
+    return form.form_values(inputs_to_dict(default_inputs()))
+
+
+@pytest.mark.parametrize("typed, shown", [(5, "5"), (5.0, "5.0"), (7.25, "7.25")])
+def test_a_ratio_override_is_shown_as_given(form_values, typed, shown):
+    from drivetrain.serve import model
+
+    values, kind = form_values
+    with pytest.raises(InputFileError) as exc:
+        model.evaluate(values, kind, [None, typed])
+    designed = model.evaluate(values, kind).project.ratio_design.gearbox_ratios[0]
+    assert str(exc.value) == (
+        f"form: gearbox.gear_ratios[1] = {shown} must be below "
+        f"gearbox.gear_ratios[0] = {float(f'{designed:.6g}')!r} "
+        "(the gear before it; gear 1 as designed)")
+
+
+def test_two_ratio_overrides_name_both_as_given(form_values):
+    from drivetrain.serve import model
+
+    values, kind = form_values
+    with pytest.raises(InputFileError) as exc:
+        model.evaluate(values, kind, [3, 3.0])
+    assert str(exc.value) == ("form: gearbox.gear_ratios[1] = 3.0 must be below "
+                              "gearbox.gear_ratios[0] = 3 (the gear before it)")
+
+
+def test_a_ratio_override_that_is_no_number(form_values):
+    from drivetrain.serve import model
+
+    values, kind = form_values
+    with pytest.raises(InputFileError) as exc:
+        model.evaluate(values, kind, [None, "2,5"])
+    assert str(exc.value) == "form: gearbox.gear_ratios[1] = '2,5': must be a number"

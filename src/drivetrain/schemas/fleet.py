@@ -175,9 +175,24 @@ class FleetTable:
 
 
 class _RowError(Exception):
-    def __init__(self, column, value, rule):
-        super().__init__(f"{column} = {value!r}: {rule}")
-        self.column, self.value, self.rule = column, value, rule
+    """A bad cell: its column, its text and the rule; a rule between two cells
+    also names the `other` column with its text."""
+
+    def __init__(self, column, value, rule, other=None):
+        shown = f"{column} = {value!r}"
+        if other is None:
+            super().__init__(f"{shown}: {rule}")
+        else:
+            super().__init__(f"{shown} {rule} {other[0]} = {other[1]!r}")
+        self.column, self.value, self.rule, self.other = column, value, rule, other
+
+    def message(self, source, line) -> str:
+        """``column = 'cell'[ rule other = 'cell']: rule`` with the cells as written."""
+        shown = f"{self.column} = {csv_cell(source, line, self.column, self.value)}"
+        if self.other is None:
+            return f"{shown}: {self.rule}"
+        column, value = self.other
+        return f"{shown} {self.rule} {column} = {csv_cell(source, line, column, value)}"
 
 
 _SPLIT = re.compile(r"[-,;/\s]+")
@@ -410,9 +425,10 @@ def _car(rec, row, rules):
         raise _RowError(col_gb, val["gear_ratios"],
                         "must decrease, or be two decreasing sets (two shafts)")
     if val["max_torque_speed"] >= val["max_power_speed"]:
-        raise _RowError(COLUMNS["max_torque_speed"][0],
-                        rec.get(COLUMNS["max_torque_speed"][0]),
-                        "must be below the speed of maximum power")
+        torque_column, power_column = (COLUMNS[k][0] for k in
+                                       ("max_torque_speed", "max_power_speed"))
+        raise _RowError(torque_column, rec[torque_column].strip(), "must be below",
+                        (power_column, rec[power_column].strip()))
     fd = val["final_drive_ratio"]
     est = {}
     if len(sets) == 2:
@@ -537,9 +553,8 @@ def parse_fleet(text: str, source: str = "<table>", rules: FleetRules | None = N
                             RangeWarning, stacklevel=2)
                     continue
                 except _RowError as exc:
-                    msg = (f"{source}: row {n} (line {line}, id {ident}): {exc.column}"
-                           f" = {csv_cell(source, line, exc.column, exc.value)}: "
-                           f"{exc.rule}: row skipped")
+                    msg = (f"{source}: row {n} (line {line}, id {ident}): "
+                           f"{exc.message(source, line)}: row skipped")
             skipped.append(msg)
             warnings.warn(msg, RangeWarning, stacklevel=2)
     except csv.Error as exc:

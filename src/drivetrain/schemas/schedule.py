@@ -44,7 +44,7 @@ from drivetrain.components.gear_train import GearTrain
 from drivetrain.components.shift_schedule import ShiftSchedule
 from drivetrain.exceptions import InputFileError, ParameterError
 from drivetrain.schemas._base import Schema, build, validate
-from drivetrain.schemas._checks import check_schedule_lines
+from drivetrain.schemas._checks import _bad, check_schedule_lines
 from drivetrain.units import KPH
 
 Number = float | int
@@ -183,20 +183,20 @@ def _kph(msg: str) -> str:
 
 def _automatic(a: AutomaticSchema, source: str, train_lookup) -> AutomaticGearbox:
     if train_lookup is None:
-        raise InputFileError(f"{source}: automatic.train = {a.train!r}: no train "
-                             "library to look it up in")
+        raise _bad(source, "automatic.train", a.train,
+                   "no train library to look it up in")
     try:
         train = train_lookup(a.train)
     except ParameterError as exc:
-        raise InputFileError(f"{source}: automatic.train = {a.train!r}: {exc}") from None
+        raise _bad(source, "automatic.train", a.train, str(exc)) from None
     if a.elements is not None:
         known = [e.name for e in train.elements]
         for gear, engaged in a.elements.items():
             missing = [e for e in engaged if e not in known]
             if missing:
-                raise InputFileError(
-                    f"{source}: automatic.elements.{gear} = {engaged!r}: shift element "
-                    f"{missing[0]!r} is not in train {train.name} (elements {known})")
+                raise _bad(source, f"automatic.elements.{gear}", engaged,
+                           f"shift element {missing[0]!r} is not in train "
+                           f"{train.name} (elements {known})")
         train = build(GearTrain, source, "automatic.elements", name=train.name,
                       sets=train.sets, elements=train.elements,
                       input_member=train.input_member, output_member=train.output_member,

@@ -96,7 +96,7 @@ from pydantic import Field
 from drivetrain.dynamics.dct import DualClutch, shaft_of
 from drivetrain.exceptions import InputFileError
 from drivetrain.schemas._base import Schema, build, validate
-from drivetrain.schemas._checks import _bad
+from drivetrain.schemas._checks import _bad, _relation, check_order
 from drivetrain.schemas._limits import resource_limit
 from drivetrain.schemas.vehicle import (
     EngineSchema,
@@ -258,8 +258,8 @@ def validate_shift_file(data: dict, source: str = "<input>") -> ShiftFile:
     t = f.transmission
     up = t.to_gear > t.from_gear
     if t.to_gear == t.from_gear:
-        raise _bad(source, "transmission.to_gear", t.to_gear,
-                   f"must differ from from_gear ({t.from_gear})")
+        raise _relation(source, "transmission.to_gear", t.to_gear, "must differ from",
+                        "transmission.from_gear", t.from_gear)
     if t.kind == "amt":
         return _validate_amt(f, data, source)
     if f.amt is not None:
@@ -281,9 +281,10 @@ def validate_shift_file(data: dict, source: str = "<input>") -> ShiftFile:
         key = "torque_factors" if t.torque_factors is None else "capacity_factors_m"
         raise InputFileError(f"{source}: transmission.{key} is missing (required with "
                              "kind = 'planetary': one value per gear)")
-    if t.kinetic_friction > t.static_friction:
-        raise _bad(source, "transmission.kinetic_friction", t.kinetic_friction,
-                   f"must be <= static_friction ({t.static_friction!r})")
+    check_order(source, "transmission.kinetic_friction", t.kinetic_friction,
+                "transmission.static_friction", t.static_friction,
+                " (the kinetic friction coefficient is at most the static one)",
+                strict=False)
     if f.compliance is not None and t.output_inertia_kg_m2 <= 0.0:
         raise _bad(source, "transmission.output_inertia_kg_m2", t.output_inertia_kg_m2,
                    "must be > 0 kg·m² with a [compliance] table (the shaft's gearbox side)")

@@ -23,9 +23,11 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from drivetrain.components import Gearbox
-from drivetrain.exceptions import DrivetrainError, InputFileError, RangeWarning
+from drivetrain.exceptions import DrivetrainError, RangeWarning
 from drivetrain.progression import spaced_ratios
+from drivetrain.schemas._checks import _bad, _relation
 from drivetrain.schemas._limits import check_value
+from drivetrain.schemas._source import remember_data
 from drivetrain.serve.form import MAX_GEARS, SOURCE, file_dict
 from drivetrain.units import DEG, KPH, RPM
 
@@ -123,14 +125,29 @@ def parse_overrides(values, number_of_gears: int) -> tuple:
             out.append(None)
             continue
         if isinstance(x, bool) or not isinstance(x, (int, float)):
-            raise InputFileError(f"{SOURCE}: gearbox.gear_ratios[{i}] = {x!r}: must be "
-                                 "a number")
+            raise _bad(SOURCE, f"gearbox.gear_ratios[{i}]", x, "must be a number")
         check_value(SOURCE, f"gearbox.gear_ratios[{i}]", "gearbox.gear_ratios", x)
         out.append(float(x))
     out = out[:number_of_gears]
     while out and out[-1] is None:
         out.pop()
     return tuple(out)
+
+
+def _ratio_order_error(overrides, box, i):
+    """The error of gearbox ratio `i` not below ratio ``i - 1``, as a file's
+    [gearbox] rule names it: both keys, a typed ratio as typed (the form's
+    value, kept by :func:`evaluate`), a designed one to 6 digits."""
+    def shown(j):
+        typed = j < len(overrides) and overrides[j] is not None
+        return box[j] if typed else float(f"{box[j]:.6g}")
+
+    designed = [f"gear {j + 1}" for j in (i, i - 1)
+                if j >= len(overrides) or overrides[j] is None]
+    why = f"; {' and '.join(designed)} as designed" if designed else ""
+    return _relation(SOURCE, f"gearbox.gear_ratios[{i}]", shown(i), "must be below",
+                     f"gearbox.gear_ratios[{i - 1}]", shown(i - 1),
+                     f" (the gear before it{why})")
 
 
 def _run(inputs, file_tables, overrides, full=True):
@@ -151,9 +168,7 @@ def _run(inputs, file_tables, overrides, full=True):
         box += list(designed.ratio_design.gearbox_ratios[len(box):])
         for i in range(1, len(box)):  # the rule of a file's [gearbox] table
             if not box[i] < box[i - 1]:
-                raise InputFileError(
-                    f"{SOURCE}: gearbox.gear_ratios[{i}] = {box[i]:.6g}: must be below "
-                    f"the gear before it ({box[i - 1]:.6g})")
+                raise _ratio_order_error(overrides, box, i)
         d = inputs.design
         spacing = OverriddenSpacing(
             d.get("spacing", "geometric"),
@@ -231,6 +246,9 @@ def evaluate(values: dict, source_kind: str = "engine", overrides=(),
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always", RangeWarning)
             inputs = inputs_from_dict(tables, SOURCE)
+            # messages about a typed ratio show it as the form gave it
+            remember_data(SOURCE, {**tables, "gearbox": {
+                "gear_ratios": list(overrides or ())[:MAX_GEARS]}})
             n = int(inputs.design.get("number_of_gears", 5))
             ov = parse_overrides(overrides, n)
             inputs, project = _run(inputs, tables, ov, full)
