@@ -1,5 +1,6 @@
-r"""numba kernels of the engine–converter matching (imported only by
-:mod:`drivetrain._converter_match`, lazily; this module needs numba).
+r"""numba kernels of the engine–converter matching (this module needs numba; it is
+loaded lazily for :mod:`drivetrain._converter_match` by a
+:class:`drivetrain._numba.KernelLoader`, never on ``import drivetrain``).
 
 :func:`fixed_ratio_roots` is the fixed-speed-ratio solve of
 :meth:`~drivetrain._converter_match.EngineMatch.at_speed_ratio` (the
@@ -20,10 +21,10 @@ from __future__ import annotations
 
 import math
 
-import numba
+from drivetrain._numba import njit
 
 
-@numba.njit(cache=True, error_model="numpy")
+@njit
 def _curve(w, x, c):
     """Value and slope of a PiecewiseCubic at `w` (ends held, slope 0 outside)."""
     last = x.size - 2
@@ -44,7 +45,7 @@ def _curve(w, x, c):
     return t, (3.0 * c[0, lo] * d + 2.0 * c[1, lo]) * d + c[2, lo]
 
 
-@numba.njit(cache=True, error_model="numpy")
+@njit
 def _engine(w, theta, law, w_p, x, c):
     """Part-throttle torque and its speed slope."""
     t, dt = _curve(w, x, c)
@@ -58,7 +59,7 @@ def _engine(w, theta, law, w_p, x, c):
     return t * a / b, dt * (a / b) - t * dg * q / ww
 
 
-@numba.njit(cache=True, error_model="numpy")
+@njit
 def match_roots(w_t, theta, var, lo, hi, f_lo, f_hi, grid, c_knots, c_coef, nu_max, tol,
                 law, w_p, ex, ec, out):
     """out[i] = the pump speed of the torque balance on [lo[i], hi[i]]."""
@@ -127,7 +128,7 @@ def match_roots(w_t, theta, var, lo, hi, f_lo, f_hi, grid, c_knots, c_coef, nu_m
         out[i] = root
 
 
-@numba.njit(cache=True, error_model="numpy")
+@njit
 def fixed_ratio_roots(c, theta, lo, hi, f_lo, tol, law, w_p, ex, ec, out):
     """out[i] = the pump speed where T_e(w, theta[i]) = c[i] w**2 on [lo[i], hi[i]]
     (the safeguarded Newton of :func:`drivetrain._roots.newton_bracketed` on

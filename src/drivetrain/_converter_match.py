@@ -15,11 +15,11 @@ vectorized evaluation in place of the first, bisecting, Newton steps).
 
 from __future__ import annotations
 
-import os
 from typing import NamedTuple
 
 import numpy as np
 
+from drivetrain._numba import KernelLoader
 from drivetrain._roots import newton_bracketed
 from drivetrain.engine import PiecewiseCubic
 from drivetrain.exceptions import ParameterError
@@ -29,8 +29,6 @@ from drivetrain.throttle import DEFAULT_PROGRESSION_SPEED, PART_THROTTLE_MODELS
 #: batches from this many points on use the compiled kernel (numba imported,
 #: and the kernel loaded from its cache, at the first such call)
 FAST_MIN_POINTS = 20_000
-
-_KERNELS: dict = {"tried": False, "module": None}
 
 #: interior speeds of the grid that narrows each bracket before the root
 #: search (one vectorized evaluation in place of the first, bisecting, steps)
@@ -231,19 +229,9 @@ class EngineSide:
         return t_e, (t2 - t_e) / h
 
 
-def _kernels():
-    """The numba kernel module, or None (numba absent, or DRIVETRAIN_NUMBA=0)."""
-    if os.environ.get("DRIVETRAIN_NUMBA", "1").strip().lower() in ("0", "no", "false",
-                                                                   "off"):
-        return None
-    if not _KERNELS["tried"]:
-        _KERNELS["tried"] = True
-        try:
-            from drivetrain import _converter_kernels
-            _KERNELS["module"] = _converter_kernels
-        except Exception:  # numba absent or broken: the numpy path runs
-            _KERNELS["module"] = None
-    return _KERNELS["module"]
+#: The numba kernel module (:mod:`drivetrain._converter_kernels`) when called,
+#: or None (numba absent or broken, or DRIVETRAIN_NUMBA=0): :mod:`drivetrain._numba`.
+_kernels = KernelLoader("drivetrain._converter_kernels")
 
 
 def _fixed_ratio_kernel(engine, points, compiled):

@@ -1,0 +1,120 @@
+"""Optional numba: the one loader of the package's compiled kernel modules.
+
+numba is an optional dependency (the extra ``drivetrain[fast]``). Modules of
+kernels (``@njit`` functions) import it at their top and are themselves
+imported only here, lazily, at the first call that can use them -- never on
+``import drivetrain``. A :class:`KernelLoader` does that once and remembers
+the outcome; without numba, when the kernels fail to import or compile, or
+with the environment variable ``DRIVETRAIN_NUMBA=0`` (also ``no``, ``false``,
+``off``; read at every call) it returns None and the caller runs its numpy
+definition. :func:`njit` is numba's decorator with the package's options:
+``cache=True`` (compiled code kept on disk, so later processes load it instead
+of compiling again) and ``error_model="numpy"`` (a division by zero gives
+inf/NaN as in numpy, without an exception check per division).
+
+Examples
+--------
+>>> loader = KernelLoader("drivetrain._converter_kernels")
+>>> loader
+KernelLoader('drivetrain._converter_kernels': not loaded)
+"""
+
+from __future__ import annotations
+
+import importlib
+import os
+import threading
+
+__all__ = ["DISABLED", "KernelLoader", "available", "enabled", "njit"]
+
+#: values of DRIVETRAIN_NUMBA that switch the compiled kernels off
+DISABLED = ("0", "no", "false", "off")
+#: options of every compiled kernel (see the module docstring)
+NJIT_OPTIONS = {"cache": True, "error_model": "numpy"}
+
+_NUMBA: dict = {"tried": False, "module": None, "error": None}
+
+
+def enabled() -> bool:
+    """False when the environment variable ``DRIVETRAIN_NUMBA`` switches numba off."""
+    return os.environ.get("DRIVETRAIN_NUMBA", "1").strip().lower() not in DISABLED
+
+
+def _numba():
+    if not _NUMBA["tried"]:
+        _NUMBA["tried"] = True
+        try:
+            import numba
+        except Exception as exc:  # absent, or broken (a numpy it does not support)
+            _NUMBA["error"] = f"{type(exc).__name__}: {exc}"
+        else:
+            _NUMBA["module"] = numba
+    return _NUMBA["module"]
+
+
+def available() -> bool:
+    """True when numba is enabled (:func:`enabled`) and imports."""
+    return enabled() and _numba() is not None
+
+
+def njit(func=None, **options):
+    """numba's ``njit`` with :data:`NJIT_OPTIONS` (for kernel modules only).
+
+    ``@njit`` or ``@njit(fastmath=True)``; `options` add to or override the
+    defaults. Imports numba: use it in modules that :class:`KernelLoader` loads.
+    """
+    import numba
+
+    jit = numba.njit(**{**NJIT_OPTIONS, **options})
+    return jit if func is None else jit(func)
+
+
+class KernelLoader:
+    """A module of compiled kernels, imported (and warmed up) at the first call.
+
+    Parameters
+    ----------
+    module : str or callable
+        The kernel module's dotted name, or a callable without arguments that
+        imports it, compiles what it needs and returns it (so that a failure
+        to compile shows at the first call, not in the middle of a run).
+
+    Calling the loader returns the module, or None where the numpy path must
+    run: numba switched off (:func:`enabled`, checked at every call), absent,
+    or the import or warm-up failed (:attr:`error` says why; tried once).
+    """
+
+    def __init__(self, module):
+        self._source = module
+        self._module = None
+        self._tried = False
+        self._lock = threading.Lock()
+        self.error: str | None = None
+
+    def __call__(self):
+        if not enabled():
+            return None
+        if not self._tried:
+            with self._lock:
+                if not self._tried:
+                    self._load()
+                    self._tried = True
+        return self._module
+
+    def _load(self):
+        if _numba() is None:
+            self.error = _NUMBA["error"]
+            return
+        try:
+            source = self._source
+            self._module = (importlib.import_module(source) if isinstance(source, str)
+                            else source())
+        except Exception as exc:  # numba broken for these kernels: numpy path
+            self.error = f"{type(exc).__name__}: {exc}"
+
+    def __repr__(self) -> str:
+        name = self._source if isinstance(self._source, str) else getattr(
+            self._source, "__qualname__", repr(self._source))
+        state = ("not loaded" if not self._tried else
+                 "loaded" if self._module is not None else f"unavailable ({self.error})")
+        return f"KernelLoader({name!r}: {state})"

@@ -1,0 +1,152 @@
+"""The one loader of compiled kernel modules (drivetrain._numba).
+
+DRIVETRAIN_NUMBA=0 gives the numpy path (the converter matching with
+``compiled=True`` then runs its numpy definition); with numba the kernel
+module is loaded once and used; a module that fails to import or warm up
+leaves the numpy path with the reason kept.
+"""
+
+import importlib.util
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from drivetrain import _converter_match as cm
+from drivetrain import _numba, library
+from drivetrain import converter as tc
+
+HAVE_NUMBA = importlib.util.find_spec("numba") is not None
+needs_numba = pytest.mark.skipif(not HAVE_NUMBA, reason="numba not installed")
+
+
+@pytest.mark.parametrize("value", ["0", "no", "False", " off "])
+def test_the_environment_switches_numba_off(monkeypatch, value):
+    monkeypatch.setenv("DRIVETRAIN_NUMBA", value)
+    assert not _numba.enabled() and not _numba.available()
+    loader = _numba.KernelLoader("drivetrain._converter_kernels")
+    assert loader() is None
+    assert cm._kernels() is None
+
+
+@pytest.mark.parametrize("value", ["1", "yes", ""])
+def test_other_values_leave_it_on(monkeypatch, value):
+    monkeypatch.setenv("DRIVETRAIN_NUMBA", value)
+    assert _numba.enabled()
+    assert _numba.available() == HAVE_NUMBA
+
+
+def test_a_failing_module_leaves_the_numpy_path_with_the_reason(monkeypatch):
+    monkeypatch.delenv("DRIVETRAIN_NUMBA", raising=False)
+    calls = []
+
+    def broken():
+        calls.append(1)
+        raise RuntimeError("cannot compile")
+
+    loader = _numba.KernelLoader(broken)
+    assert loader() is None and loader() is None
+    assert calls == ([1] if HAVE_NUMBA else [])  # tried once, and only with numba
+    assert loader.error is not None
+    if HAVE_NUMBA:
+        assert loader.error == "RuntimeError: cannot compile"
+        assert "unavailable (RuntimeError: cannot compile)" in repr(loader)
+
+
+@needs_numba
+def test_a_loader_imports_its_module_once(monkeypatch):
+    monkeypatch.delenv("DRIVETRAIN_NUMBA", raising=False)
+    made = []
+
+    def make():
+        import types
+
+        made.append(1)
+        return types.SimpleNamespace(name="kernels")
+
+    loader = _numba.KernelLoader(make)
+    assert "not loaded" in repr(loader)
+    first = loader()
+    assert first is loader() and first.name == "kernels" and made == [1]
+    # switched off after loading: None, and on again: the same module
+    monkeypatch.setenv("DRIVETRAIN_NUMBA", "0")
+    assert loader() is None
+    monkeypatch.setenv("DRIVETRAIN_NUMBA", "1")
+    assert loader() is first and made == [1]
+
+
+@needs_numba
+def test_njit_compiles_with_the_package_options():
+    import numba
+
+    def reciprocal(x):
+        return 1.0 / x
+
+    kernel = _numba.njit(reciprocal)
+    assert isinstance(kernel, numba.core.registry.CPUDispatcher)
+    assert type(kernel._cache).__name__ == "FunctionCache"  # cache=True: kept on disk
+    assert kernel.targetoptions["error_model"] == "numpy"
+    assert kernel(0.0) == np.inf  # error_model="numpy": no ZeroDivisionError
+    assert type(_numba.njit(cache=False)(reciprocal)._cache).__name__ == "NullCache"
+    assert _numba.njit(fastmath=True)(lambda x: x + 1.0)(1.0) == 2.0
+
+
+def test_import_drivetrain_does_not_import_numba():
+    code = ("import sys, drivetrain, drivetrain._numba, drivetrain._converter_match; "
+            "print('numba' in sys.modules)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True)
+    assert out.stdout.strip() == "False"
+
+
+def _match_case():
+    ch = library.converter("passenger_car_4speed_automatic").characteristic
+    eng = library.default_engine()
+    rng = np.random.default_rng(3)
+    w_t = rng.uniform(0.0, 500.0, 200)
+    theta = rng.uniform(0.2, 1.0, 200)
+    return tc.EngineMatch(ch, eng.torque, "linear"), w_t, theta, eng
+
+
+def _uses_kernel(monkeypatch, match, w_t, theta, eng):
+    calls = []
+    real = cm._fast_roots
+
+    def spy(*args, **kwargs):
+        out = real(*args, **kwargs)
+        calls.append(out is not None)
+        return out
+
+    monkeypatch.setattr(cm, "_fast_roots", spy)
+    point = match(w_t, theta, eng.idle_speed, eng.max_speed, compiled=True)
+    monkeypatch.setattr(cm, "_fast_roots", real)
+    return point, calls
+
+
+def test_numba_off_runs_the_numpy_matching(monkeypatch):
+    match, w_t, theta, eng = _match_case()
+    ref = match(w_t, theta, eng.idle_speed, eng.max_speed, compiled=False)
+    monkeypatch.setenv("DRIVETRAIN_NUMBA", "0")
+    got, calls = _uses_kernel(monkeypatch, match, w_t, theta, eng)
+    assert calls and not any(calls)  # asked for the kernel, got the numpy path
+    np.testing.assert_array_equal(got.status, ref.status)
+    ok = ref.feasible
+    assert ok.sum() > 50
+    # compiled=True skips the bracket narrowing of small calls: the same roots
+    # to the speed tolerance
+    np.testing.assert_allclose(got.pump_speed[ok], ref.pump_speed[ok], rtol=0, atol=1e-9)
+
+
+@needs_numba
+def test_with_numba_the_kernel_runs_the_matching(monkeypatch):
+    monkeypatch.delenv("DRIVETRAIN_NUMBA", raising=False)
+    match, w_t, theta, eng = _match_case()
+    ref = match(w_t, theta, eng.idle_speed, eng.max_speed, compiled=False)
+    got, calls = _uses_kernel(monkeypatch, match, w_t, theta, eng)
+    assert calls and all(calls)
+    assert cm._kernels() is sys.modules["drivetrain._converter_kernels"]
+    np.testing.assert_array_equal(got.status, ref.status)
+    ok = ref.feasible
+    assert ok.sum() > 50
+    np.testing.assert_allclose(got.pump_speed[ok], ref.pump_speed[ok], rtol=0, atol=1e-9)
