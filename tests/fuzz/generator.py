@@ -445,7 +445,8 @@ def _swap_unit(key):
 
 
 def _op_conflict(rng, data, kind):
-    options = [c for c in CONFLICTS.get(kind, []) if c[0] in data]
+    # a table an earlier mutation replaced by a scalar takes no key
+    options = [c for c in CONFLICTS.get(kind, []) if isinstance(data.get(c[0]), dict)]
     # only a real conflict: the table exists and the key is not already there
     options = [c for c in options if c[1] not in data[c[0]]
                and _conflicts(data, kind, c)]

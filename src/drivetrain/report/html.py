@@ -11,6 +11,7 @@ import base64
 import html
 import io
 import math
+import warnings
 from dataclasses import dataclass, field
 
 from jinja2 import Environment, PackageLoader, select_autoescape
@@ -82,7 +83,12 @@ class Section:
         Vector graphics: sharp at any zoom in a report, about a third faster
         to render than a 100 dpi PNG and less than half its size."""
         buf = io.BytesIO()
-        fig.savefig(buf, format="svg", metadata={"Date": None})
+        with warnings.catch_warnings():
+            # a name from an input file in a title may hold characters the font
+            # lacks (drawn as boxes; the report's text shows them): no warning
+            warnings.filterwarnings("ignore", r"Glyph \d+ .* missing from font",
+                                    UserWarning)
+            fig.savefig(buf, format="svg", metadata={"Date": None})
         if getattr(fig, "number", None) is not None:  # created through pyplot
             import matplotlib.pyplot as plt
 
