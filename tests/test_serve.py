@@ -291,6 +291,72 @@ def test_curves_are_thinned_for_the_page_keeping_ends_and_breaks(default_values)
     assert np.all(np.diff(where) > 0)
 
 
+def test_figures_are_drawn_for_a_cheap_redraw(default_values):
+    """No plotly legend (the page draws figures.legend as HTML), one trace per
+    line style, and set axis ranges that hold every point drawn."""
+    import numpy as np
+
+    from drivetrain.serve import figures
+
+    values, kind = default_values
+    project = model.evaluate(values, kind, []).project
+    pinned = model.evaluate({**values, "design.number_of_gears": 6}, kind, []).project
+    r = project.ratio_design
+    set_here = {("speed", "x"), ("power", "y"), ("accel", "x"), ("accel", "y")}
+    for name, make in figures.FIGURES.items():
+        fig = make(project, pinned)
+        assert fig["layout"]["showlegend"] is False, name
+        names = [t["name"] for t in fig["data"]]
+        assert names.count("pinned design") == 1, name
+        entries = figures.legend(fig)
+        assert [e["name"] for e in entries] == [
+            t["name"] for t in fig["data"] if t.get("showlegend", True)]
+        for axis in ("x", "y"):
+            lo, hi = fig["layout"][axis + "axis"]["range"]
+            drawn = np.array([v for t in fig["data"] for v in t[axis] if v is not None])
+            assert lo == 0 and drawn.min() >= 0, (name, axis)
+            if (name, axis) in set_here:  # the others: as the report draws them
+                assert drawn.max() <= hi * (1 + 1e-3), (name, axis)  # display rounding
+    traction = figures.traction_figure(project, pinned)
+    road, = [t for t in traction["data"] if t["name"] == "road load at grade"]
+    assert road["y"].count(None) == len(r.road_slopes) - 1  # one line per grade
+    ends = [y for y, nxt in zip(road["y"], [*road["y"][1:], None], strict=True)
+            if y is not None and nxt is None]
+    assert ends == pytest.approx([float(f[-1]) / 1e3 for f in r.road_load], rel=1e-3)
+    pin, = [t for t in traction["data"] if t["name"] == "pinned design"]
+    assert pin["y"].count(None) == 6 - 1  # the pinned design's six gears
+    labels = [e["name"] for e in figures.legend(figures.speed_figure(project))]
+    assert labels[:2] == [f"gear {i + 1} (n = {n:.2f})"
+                          for i, n in enumerate(r.overall_ratios[:2])]
+
+
+@needs_dash
+def test_a_legend_is_sent_only_where_it_changed(default_values):
+    from dash import no_update
+
+    from drivetrain.serve import figures
+    from drivetrain.serve.app import _figure_update
+
+    values, kind = default_values
+    light = model.evaluate({**values, "vehicle.mass_kg": 1100}, kind, []).project
+    heavy = model.evaluate({**values, "vehicle.mass_kg": 1300}, kind, []).project
+    six = model.evaluate({**values, "design.number_of_gears": 6}, kind, []).project
+    shown = figures.fingerprint(figures.traction_figure(light))
+    # the first draw: the whole legend, one entry per named trace
+    _, legend, _ = _figure_update(figures.traction_figure(light), None)
+    assert len(legend) == len(figures.legend(figures.traction_figure(light)))
+    # another mass: the same entries, only the top speed's name is patched
+    _, legend, now = _figure_update(figures.traction_figure(heavy), shown)
+    ops = legend.to_plotly_json()["operations"]
+    assert heavy.ratio_design.top_speed != light.ratio_design.top_speed
+    assert [op["params"]["value"] for op in ops] == [
+        f"top speed {heavy.ratio_design.top_speed * 3.6:.1f} km/h"]
+    # the same figure again: nothing; a sixth gear: the whole legend
+    assert _figure_update(figures.traction_figure(heavy), now)[1] is no_update
+    _, legend, _ = _figure_update(figures.traction_figure(six), now)
+    assert isinstance(legend, list) and "gear 6" in str(legend)
+
+
 def _apply(fig, ops):
     import copy
 

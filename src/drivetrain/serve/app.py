@@ -103,6 +103,12 @@ table.res td:first-child, table.res th:first-child { text-align: left; }
 .later p { font-size: 12px; max-width: 1000px; }
 .graphs > div { background: #fff; border: 1px solid #dde; border-radius: 4px;
                 min-width: 0; }
+.legend { display: flex; flex-wrap: wrap; gap: 2px 14px; padding: 0 12px 8px 64px;
+          font-size: 11px; color: #333; min-height: 30px; align-content: flex-start; }
+.legend .item { display: inline-flex; align-items: center; gap: 5px; white-space: nowrap; }
+.legend .line { display: inline-block; width: 24px; height: 0; }
+.legend .mark { font-size: 12px; line-height: 1; margin-left: -16px; margin-right: 4px; }
+.legend .mark:first-child { margin-left: 0; }
 """
 
 
@@ -242,7 +248,8 @@ def layout(values: dict, source_kind: str, source: str):
         html.Div("Blank: designed ratio (shown grey). The final drive stays the "
                  "design's; set ratios go to the [gearbox] table of the download.",
                  className="unit")]))
-    graphs = [dcc.Graph(id=f"graph-{name}", config={"displayModeBar": False})
+    graphs = [[dcc.Graph(id=f"graph-{name}", config={"displayModeBar": False}),
+               html.Div(id=f"legend-{name}", className="legend")]
               for name in figures.FIGURES]
     tabs = [dcc.Tab(label="closed", value=CLOSED)] + [
         dcc.Tab(label=title, value=key) for key, title in model.SECTIONS.items()]
@@ -394,6 +401,7 @@ def create_app(inputs=None, source: str = "built-in default vehicle (Example 4.3
         Output({"type": "ratio-box", "index": ALL}, "style"),
         Output({"type": "ratio", "index": ALL}, "placeholder"),
         *[Output(f"graph-{n}", "figure") for n in names_],
+        *[Output(f"legend-{n}", "children") for n in names_],
         *[Output(f"shown-{n}", "data") for n in names_],
         Output("later-state", "data"),
         Input("good", "data"), Input("hints", "data"),
@@ -409,19 +417,20 @@ def create_app(inputs=None, source: str = "built-in default vehicle (Example 4.3
                      for i in range(MAX_GEARS)]
             holders = hints.get("holders") or holders
         figs = [no_update] * len(names_)
+        legends = [no_update] * len(names_)
         marks = [no_update] * len(names_)
         if good and "good" in triggers:
             for i, name in enumerate(names_):
                 try:
-                    figs[i], marks[i] = _figure_update(figure(name, good, pinned),
-                                                       shown[i])
+                    figs[i], legends[i], marks[i] = _figure_update(
+                        figure(name, good, pinned), shown[i])
                 except DrivetrainError:  # busy: keep the figure shown
                     pass
         # the open later section follows the design after the figures; a
         # closed tab is neither computed nor sent
         later = good if good and "good" in triggers and tab in model.SECTIONS \
             else no_update
-        return (boxes, holders, *figs, *marks, later)
+        return (boxes, holders, *figs, *legends, *marks, later)
 
     # 5. the later section of the open tab
     @app.callback(Output("later", "children"), Input("later-tabs", "value"),
@@ -465,22 +474,71 @@ def create_app(inputs=None, source: str = "built-in default vehicle (Example 4.3
 
 
 def _figure_update(fig: dict, shown):
-    """(what to send, its fingerprint) for the page's figure `shown` to become `fig`:
-    the whole figure, a ``dash.Patch`` of the parts that changed, or no_update."""
+    """(figure, legend, fingerprint) to send for the page's figure `shown` to
+    become `fig`: the whole figure, a ``dash.Patch`` of the parts that changed,
+    or no_update; its HTML legend (:func:`figures.legend`) or no_update if the
+    legend on the page is the same."""
     from dash import Patch, no_update
 
     ops, now = figures.changes(fig, shown)
+    legend = _legend_update(figures.legend(fig), now["legend"],
+                            (shown or {}).get("legend"))
     if ops is None:
-        return fig, now
+        return fig, legend, now
     if not ops:
-        return no_update, no_update  # the same figure: no bytes, no redraw
+        return no_update, legend, (no_update if legend is no_update else now)
     patch = Patch()
     for path, value in ops:
         target = patch
         for key in path[:-1]:
             target = target[key]
         target[path[-1]] = value
-    return patch, now
+    return patch, legend, now
+
+
+#: Text marks of plotly's marker symbols in the HTML legend.
+_SYMBOLS = {"star": "\u2605", "triangle-up": "\u25b2", "circle": "\u25cf"}
+_BORDER = {"dash": "dashed", "dot": "dotted", "dashdot": "dashed"}
+
+
+def _legend_update(items, now, shown):
+    """The HTML legend to send: all of it, a ``dash.Patch`` of the names that
+    changed (the same entries in the same styles) or no_update."""
+    from dash import Patch, no_update
+
+    if now == shown:
+        return no_update
+    if not shown or [s for s, _ in shown] != [s for s, _ in now]:
+        return _legend(items)
+    patch = Patch()
+    for i, ((_, name), (_, was)) in enumerate(zip(now, shown, strict=True)):
+        if name != was:
+            # the name is the entry's last child, after its samples
+            patch[i]["props"]["children"][_n_samples(items[i])] = name
+    return patch
+
+
+def _n_samples(item) -> int:
+    return (item["dash"] is not None) + (item["symbol"] is not None)
+
+
+def _legend(items):
+    """HTML legend entries: a line (and marker) sample in the trace's style, its name."""
+    from dash import html
+
+    out = []
+    for it in items:
+        sample = []
+        if it["dash"] is not None:
+            width = max(1, round(float(it["width"])))
+            sample.append(html.Span(className="line", style={
+                "borderTop": f"{width}px {_BORDER.get(it['dash'], 'solid')} "
+                             f"{it['colour']}"}))
+        if it["symbol"] is not None:
+            sample.append(html.Span(_SYMBOLS.get(it["symbol"], "\u25cf"),
+                                    className="mark", style={"color": it["colour"]}))
+        out.append(html.Span([*sample, it["name"]], className="item"))
+    return out
 
 
 # -- request guards ----------------------------------------------------------------------

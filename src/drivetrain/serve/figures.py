@@ -11,6 +11,13 @@ For the browser, each curve is thinned to at most :data:`MAX_POINTS` points
 parts of a figure differ from the one the page shows (by
 :func:`fingerprint`), so that the page is sent only those parts (a
 ``dash.Patch``) and plotly redraws only figures that changed.
+
+plotly's redraw costs grow with every trace and every legend entry (each
+entry's text is measured on each redraw), so the figures are drawn for a
+cheap redraw: lines of one style (the road loads at all grades, the pinned
+design's gears) are one trace broken by gaps, the axis ranges are set (no
+autorange pass) and plotly draws no legend; :func:`legend` lists the entries
+for the page to show as HTML beside the figure.
 """
 
 from __future__ import annotations
@@ -38,17 +45,17 @@ def _colour(i: int) -> str:
 def _layout(title: str, xlabel: str, ylabel: str, **axes) -> dict:
     return dict(
         title=dict(text=title, x=0.02, xanchor="left", font=dict(size=14)),
-        font=FONT, template="plotly_white", height=430,
-        margin=dict(l=64, r=16, t=40, b=56),
+        font=FONT, template="plotly_white", height=360,
+        margin=dict(l=64, r=16, t=40, b=48),
         # ticklabeloverflow 'allow': the margins hold the labels, and plotly's
         # default check ('hide past div') measures every label on every redraw
         xaxis=dict(title=dict(text=xlabel, standoff=6), rangemode="tozero", zeroline=False,
                    ticklabeloverflow="allow", **axes.get("x", {})),
         yaxis=dict(title=dict(text=ylabel), rangemode="tozero", zeroline=False,
                    ticklabeloverflow="allow", **axes.get("y", {})),
-        # the legend below the axes: it never hides a curve or a label
-        legend=dict(font=dict(size=10), orientation="h", x=0, xanchor="left",
-                    y=-0.22, yanchor="top"),
+        # no plotly legend (its entries are measured on every redraw): the page
+        # shows legend(figure) as HTML below the axes
+        showlegend=False,
         uirevision="keep",
     )
 
@@ -117,17 +124,64 @@ def _line(x, y, name, colour, dash="solid", width=1.6, group=None, **kw) -> dict
                 legendgroup=group or name, **kw)
 
 
+def _lines(pieces, name, colour, dash="solid", width=1.6, group=None, **kw) -> dict:
+    """One trace of several lines of one style, each (x, y) piece broken from
+    the next by a gap, thinned together (:func:`thin`)."""
+    gap = np.array([np.nan])
+    x = np.concatenate([c for px, _ in pieces for c in (gap, np.asarray(px, float))][1:])
+    y = np.concatenate([c for _, py in pieces for c in (gap, np.asarray(py, float))][1:])
+    return _line(x, y, name, colour, dash, width, group, **kw)
+
+
+def _set_ranges(figure: dict, pad: float = 1.05) -> dict:
+    """Give each axis without a range ``[0, pad × largest value drawn]``, so
+    plotly skips its autorange pass on a redraw (the axes start at zero)."""
+    for axis, key in (("xaxis", "x"), ("yaxis", "y")):
+        ax = figure["layout"][axis]
+        if "range" in ax:
+            continue
+        top = max((v for t in figure["data"] for v in t[key] if v is not None),
+                  default=1.0)
+        ax["range"] = [0, (pad if axis == "yaxis" else 1.0) * top]
+    return figure
+
+
+def legend(figure: dict) -> list[dict]:
+    """The legend entries of `figure`, for the page to draw in HTML.
+
+    Returns
+    -------
+    list of dict
+        Per trace shown in a legend (``showlegend`` not False), in order:
+        ``name``, ``colour``, ``dash`` (plotly's line dash or None for markers
+        only), ``width`` [px] and ``symbol`` (the marker symbol or None).
+    """
+    out = []
+    for t in figure["data"]:
+        if t.get("showlegend", True) is False:
+            continue
+        mode = t.get("mode", "lines")
+        line, marker = t.get("line") or {}, t.get("marker") or {}
+        symbol = marker.get("symbol", "circle") if "markers" in mode else None
+        if isinstance(symbol, list | tuple):
+            symbol = symbol[-1]
+        out.append(dict(name=t.get("name", ""),
+                        colour=line.get("color") or marker.get("color") or "#444",
+                        dash=line.get("dash", "solid") if "lines" in mode else None,
+                        width=line.get("width", 2), symbol=symbol))
+    return out
+
+
 def _speed_traces(r, pinned: bool) -> list[dict]:
     w_max = r.inputs["engine"]["max_speed"] / RPM
     v_end = np.asarray(r.speed_at_max_engine_speed) / KPH
-    out = []
-    for i, v in enumerate(v_end):
-        out.append(_line(
-            [0.0, v], [0.0, w_max],
-            "pinned design" if pinned else
-            f"gear {i + 1} (n = {r.overall_ratios[i]:.2f})",
-            PINNED if pinned else _colour(i), "dash" if pinned else "solid",
-            group="pinned" if pinned else None, showlegend=not pinned or i == 0))
+    if pinned:  # one grey trace for all the pinned gears
+        out = [_lines([([0.0, v], [0.0, w_max]) for v in v_end], "pinned design",
+                      PINNED, "dash", group="pinned")]
+    else:
+        out = [_line([0.0, v], [0.0, w_max],
+                     f"gear {i + 1} (n = {r.overall_ratios[i]:.2f})", _colour(i))
+               for i, v in enumerate(v_end)]
     xs, ys = [], []
     for i in range(len(v_end) - 1):
         xs += [v_end[i], v_end[i], None]
@@ -163,7 +217,7 @@ def speed_figure(project, pinned=None) -> dict:
                      y={"range": [0, 1.12 * w_max]})
     layout["shapes"] = [dict(type="line", xref="paper", x0=0, x1=1, y0=w_max, y1=w_max,
                              line=dict(color="#999", dash="dash", width=1))]
-    return dict(data=traces, layout=layout)
+    return _set_ranges(dict(data=traces, layout=layout))
 
 
 def _path(perf):
@@ -186,10 +240,9 @@ def traction_figure(project, pinned=None) -> dict:
     r = project.ratio_design
     traces = []
     if pinned is not None:
-        for i, c in enumerate(pinned.ratio_design.curves):
-            traces.append(_line(c.vehicle_speed / KPH, c.tractive_force / 1e3,
-                                "pinned design", PINNED, "dash", group="pinned",
-                                showlegend=i == 0))
+        traces.append(_lines([(c.vehicle_speed / KPH, c.tractive_force / 1e3)
+                              for c in pinned.ratio_design.curves],
+                             "pinned design", PINNED, "dash", group="pinned"))
         if pinned.performance is not None:
             v, f = _path(pinned.performance.results)
             traces.append(_line(v, f, "pinned full-throttle path", PINNED, "dot", 2.5,
@@ -197,11 +250,10 @@ def traction_figure(project, pinned=None) -> dict:
     for i, c in enumerate(r.curves):
         traces.append(_line(c.vehicle_speed / KPH, c.tractive_force / 1e3,
                             f"gear {c.gear}", _colour(i)))
+    traces.append(_lines([(r.road_speed / KPH, load / 1e3) for load in r.road_load],
+                         "road load at grade", "#666", "dash", 1.0, group="road"))
     annotations = []
     for j, th in enumerate(r.road_slopes):
-        traces.append(_line(r.road_speed / KPH, r.road_load[j] / 1e3,
-                            "road load at grade", "#666", "dash", 1.0,
-                            group="road", showlegend=j == 0))
         annotations.append(dict(
             x=float(r.road_speed[-1] / KPH), y=float(r.road_load[j][-1] / 1e3),
             text=f"{100 * np.tan(th):.0f} %", showarrow=False, xanchor="right",
@@ -231,10 +283,9 @@ def power_figure(project, pinned=None) -> dict:
     r = project.ratio_design
     traces = []
     if pinned is not None:
-        for i, c in enumerate(pinned.ratio_design.curves):
-            traces.append(_line(c.vehicle_speed / KPH, c.wheel_power / 1e3,
-                                "pinned design", PINNED, "dash", group="pinned",
-                                showlegend=i == 0))
+        traces.append(_lines([(c.vehicle_speed / KPH, c.wheel_power / 1e3)
+                              for c in pinned.ratio_design.curves],
+                             "pinned design", PINNED, "dash", group="pinned"))
     for i, c in enumerate(r.curves):
         traces.append(_line(c.vehicle_speed / KPH, c.wheel_power / 1e3,
                             f"gear {c.gear}", _colour(i)))
@@ -257,7 +308,7 @@ def power_figure(project, pinned=None) -> dict:
     layout = _layout(f"Power and reserve power (at {vr:.0f} km/h)",
                      "Vehicle speed [km/h]", "Power at the wheels [kW]",
                      x={"range": [0, float(r.road_speed[-1] / KPH)]})
-    return dict(data=traces, layout=layout)
+    return _set_ranges(dict(data=traces, layout=layout))
 
 
 def acceleration_figure(project, pinned=None) -> dict:
@@ -275,7 +326,7 @@ def acceleration_figure(project, pinned=None) -> dict:
                 y=[p.target_speed / KPH], marker=dict(size=8, color=colour),
                 name=f"{p.target_speed / KPH:.0f} km/h in {p.time_0_100:.2f} s"))
     layout = _layout("Full-throttle standing start", "Time [s]", "Speed [km/h]")
-    return dict(data=traces, layout=layout)
+    return _set_ranges(dict(data=traces, layout=layout))
 
 
 #: The page's figures by name (the ``graph-<name>`` element of the page).
@@ -289,12 +340,16 @@ def _digest(obj) -> str:
 
 
 def fingerprint(figure: dict) -> dict:
-    """Digests of a figure's parts: per trace its style and its x and y data, and
-    each layout key (a few hundred bytes the page keeps beside the figure)."""
+    """Digests of a figure's parts: per trace its style and its x and y data,
+    each layout key and its :func:`legend` (a few hundred bytes the page keeps
+    beside the figure)."""
     return {
         "traces": [[_digest({k: v for k, v in t.items() if k not in ("x", "y")}),
                     _digest(t.get("x")), _digest(t.get("y"))] for t in figure["data"]],
         "layout": {k: _digest(v) for k, v in figure["layout"].items()},
+        # per entry: its style, its name (names change alone, e.g. the top speed)
+        "legend": [[_digest({k: v for k, v in it.items() if k != "name"}), it["name"]]
+                   for it in legend(figure)],
     }
 
 
