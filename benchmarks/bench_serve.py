@@ -9,9 +9,10 @@ after one untimed warm-up change. For every change it measures
 * in the browser (the page's own clock, ``performance.now()``): from the Tab
   key that commits the field to the first frame after the performance table
   changed ("table"), and to the first frame after the last figure was redrawn
-  ("figures"); and, to see where the time goes, to the moment the table's
-  callback request was sent and its response came in (a wrapper of
-  ``window.fetch``);
+  ("figures"); and, to see where the time goes, to the moment the table's and
+  the figures' callback requests were sent and their responses came in (a
+  wrapper of ``window.fetch``), and the time plotly's redraws took (the
+  synchronous part of each ``Plotly.react``, summed);
 * the Selenium wall time from the first keystroke to the new table seen by
   polling (what ``/tmp/latency.py`` measured: it includes the typing);
 * on the server, a WSGI wrapper around the Flask app: the time of the
@@ -19,8 +20,8 @@ after one untimed warm-up change. For every change it measures
   of the change (summed; they may overlap) and the bytes of their responses
   and requests.
 
-It prints each figure per change and their medians. Target: table <= 200 ms
-(median). Exits 0 with a message, measuring nothing, where Chromium, its
+It prints each figure per change and their medians. Targets (medians): table
+<= 200 ms, last figure <= 200 ms. Exits 0 with a message, measuring nothing, where Chromium, its
 driver, Selenium or Dash is missing. Never run by the tests.
 """
 
@@ -49,7 +50,9 @@ QUIET = 0.4
 PROBE = """
 const d = window.__bench = {commit: null, seen: {}, fetches: []};
 document.addEventListener('keydown', e => {
-  if (e.key === 'Tab') { d.commit = performance.now(); d.seen = {}; d.fetches = []; }
+  if (e.key === 'Tab') {
+    d.commit = performance.now(); d.seen = {}; d.fetches = []; d.react = [];
+  }
 }, true);
 const fetch0 = window.fetch;
 window.fetch = function (url, init) {
@@ -66,6 +69,15 @@ const watch = (id, el) => new MutationObserver(() => {
 }).observe(el, {subtree: true, childList: true, characterData: true, attributes: true});
 watch('table', document.getElementById('measure-table'));
 document.querySelectorAll('[id^="graph-"]').forEach(g => watch(g.id, g));
+// the synchronous part of each Plotly.react (the page's Graph components call it)
+d.react = [];
+const react0 = window.Plotly.react;
+window.Plotly.react = function () {
+  const t0 = performance.now();
+  const out = react0.apply(this, arguments);
+  d.react.push(performance.now() - t0);
+  return out;
+};
 """
 
 
@@ -180,6 +192,7 @@ def change_mass(driver, recorder, mass):
     graphs = [t for k, t in seen.items() if k.startswith("graph-")]
     table_calls = [c for c in calls if "measure-table.children" in c[0]]
     table_fetch = [f for f in probe["fetches"] if "measure-table.children" in f[0]]
+    figure_fetch = [f for f in probe["fetches"] if "graph-speed.figure" in f[0]]
     return {
         "table": (seen["table"] - commit) / 1e3,
         "figures": (max(graphs) - commit) / 1e3 if graphs else float("nan"),
@@ -188,6 +201,11 @@ def change_mass(driver, recorder, mass):
         # the table's request: sent after the Tab key, answered after the Tab key
         "sent": (table_fetch[0][1] - commit) / 1e3 if table_fetch else float("nan"),
         "answered": (table_fetch[0][2] - commit) / 1e3 if table_fetch else float("nan"),
+        # the figures' request: sent, answered; plotly's redraws (summed)
+        "fig_sent": (figure_fetch[0][1] - commit) / 1e3 if figure_fetch else float("nan"),
+        "fig_answered": ((figure_fetch[0][2] - commit) / 1e3 if figure_fetch
+                         else float("nan")),
+        "plotly": sum(probe["react"]) / 1e3,
         "server_table": table_calls[0][1] if table_calls else float("nan"),
         "server_all": sum(c[1] for c in calls),
         "requests": len(calls),
@@ -249,6 +267,9 @@ def main(argv=None):
     for key, label in (("sent", "browser: Tab -> the table's request sent"),
                        ("answered", "browser: Tab -> the table's response in"),
                        ("table", "browser: Tab -> table painted"),
+                       ("fig_sent", "browser: Tab -> the figures' request sent"),
+                       ("fig_answered", "browser: Tab -> the figures' response in"),
+                       ("plotly", "browser: Plotly.react of the figures, summed"),
                        ("figures", "browser: Tab -> last figure painted"),
                        ("wall", "Selenium wall: typing -> table seen"),
                        ("server_table", "server: the table's callback request"),
@@ -262,7 +283,9 @@ def main(argv=None):
                           "headless Chromium 1400 px)")
     summ.add("browser: Tab -> table painted", 1e3 * med("table"), "ms", "<= 200 ms",
              1e3 * med("table") <= 200)
-    summ.add("browser: Tab -> last figure painted", 1e3 * med("figures"), "ms")
+    summ.add("browser: Tab -> last figure painted", 1e3 * med("figures"), "ms",
+             "<= 200 ms", 1e3 * med("figures") <= 200)
+    summ.add("browser: Plotly.react, summed", 1e3 * med("plotly"), "ms")
     summ.add("Selenium wall: typing -> table seen", 1e3 * med("wall"), "ms")
     summ.add("server: the table's callback", 1e3 * med("server_table"), "ms")
     summ.add("server: all callbacks (summed)", 1e3 * med("server_all"), "ms")

@@ -390,47 +390,46 @@ def create_app(inputs=None, source: str = "built-in default vehicle (Example 4.3
                 *[None if source_kind == t else {"display": "none"}
                   for t in ("engine", "motor")])
 
-    # 4. what follows the tables, in one request once they are on the page: the
-    #    ratio boxes and the figures (only the parts that changed, as a Patch; an
-    #    unchanged figure is neither sent nor redrawn). The renderer drops the
-    #    answer of a request that a newer one of the same callback supersedes,
-    #    so the `shown-*` fingerprints always describe the figures on the page.
+    # 4. what follows the tables once they are on the page, each in its own
+    #    request (sent together): the figures, only the parts that changed (a
+    #    Patch; an unchanged figure is neither sent nor redrawn), and the ratio
+    #    boxes. The renderer drops the answer of a request that a newer one of
+    #    the same callback supersedes, so the `shown-*` fingerprints always
+    #    describe the figures on the page.
     names_ = list(figures.FIGURES)
 
     @app.callback(
-        Output({"type": "ratio-box", "index": ALL}, "style"),
-        Output({"type": "ratio", "index": ALL}, "placeholder"),
         *[Output(f"graph-{n}", "figure") for n in names_],
         *[Output(f"legend-{n}", "children") for n in names_],
         *[Output(f"shown-{n}", "data") for n in names_],
         Output("later-state", "data"),
-        Input("good", "data"), Input("hints", "data"),
-        State("pinned", "data"), State("later-tabs", "value"),
+        Input("good", "data"), State("pinned", "data"), State("later-tabs", "value"),
         *[State(f"shown-{n}", "data") for n in names_])
-    def _views(good, hints, pinned, tab, *shown):
-        triggers = {t["prop_id"].split(".")[0] for t in ctx.triggered if t["prop_id"]}
-        if not triggers:  # the first call
-            triggers = {"good", "hints"}
-        boxes = holders = [no_update] * MAX_GEARS
-        if hints and "hints" in triggers:
-            boxes = [None if i < hints["boxes"] else {"display": "none"}
-                     for i in range(MAX_GEARS)]
-            holders = hints.get("holders") or holders
-        figs = [no_update] * len(names_)
-        legends = [no_update] * len(names_)
-        marks = [no_update] * len(names_)
-        if good and "good" in triggers:
-            for i, name in enumerate(names_):
-                try:
-                    figs[i], legends[i], marks[i] = _figure_update(
-                        figure(name, good, pinned), shown[i])
-                except DrivetrainError:  # busy: keep the figure shown
-                    pass
+    def _views(good, pinned, tab, *shown):
+        k = len(names_)
+        out = [no_update] * (3 * k)
+        if not good:
+            return (*out, no_update)
+        for i, name in enumerate(names_):
+            try:
+                out[i], out[k + i], out[2 * k + i] = _figure_update(
+                    figure(name, good, pinned), shown[i])
+            except DrivetrainError:  # busy: keep the figure shown
+                pass
         # the open later section follows the design after the figures; a
         # closed tab is neither computed nor sent
-        later = good if good and "good" in triggers and tab in model.SECTIONS \
-            else no_update
-        return (boxes, holders, *figs, *legends, *marks, later)
+        return (*out, good if tab in model.SECTIONS else no_update)
+
+    @app.callback(
+        Output({"type": "ratio-box", "index": ALL}, "style"),
+        Output({"type": "ratio", "index": ALL}, "placeholder"),
+        Input("hints", "data"))
+    def _boxes(hints):
+        if not hints:
+            return [no_update] * MAX_GEARS, [no_update] * MAX_GEARS
+        boxes = [None if i < hints["boxes"] else {"display": "none"}
+                 for i in range(MAX_GEARS)]
+        return boxes, hints.get("holders") or [no_update] * MAX_GEARS
 
     # 5. the later section of the open tab
     @app.callback(Output("later", "children"), Input("later-tabs", "value"),

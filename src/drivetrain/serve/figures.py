@@ -7,7 +7,8 @@ and dashed), converts to display units (km/h, rpm, kN, kW) at the last moment
 and returns the figure as a dict. Nothing here computes physics.
 
 For the browser, each curve is thinned to at most :data:`MAX_POINTS` points
-(what the eye resolves on a half-page plot) and :func:`changes` says which
+(what the eye resolves on a half-page plot; :data:`CURVE_POINTS` for a smooth
+curve) and :func:`changes` says which
 parts of a figure differ from the one the page shows (by
 :func:`fingerprint`), so that the page is sent only those parts (a
 ``dash.Patch``) and plotly redraws only figures that changed.
@@ -36,6 +37,10 @@ PINNED = "#888888"
 FONT = dict(family="DejaVu Sans, Arial, sans-serif", size=12)
 #: Most points of one curve sent to the page (a plot is about 560 px wide).
 MAX_POINTS = 200
+#: Points of one smooth curve (a gear's full-load curve, the road load): a
+#: polynomial in speed, at most half a plot wide; the full-throttle path, with
+#: its kinks at the shifts, keeps MAX_POINTS.
+CURVE_POINTS = 60
 
 
 def _colour(i: int) -> str:
@@ -117,8 +122,9 @@ def thin(x, y, n: int = MAX_POINTS):
     return xs, ys
 
 
-def _line(x, y, name, colour, dash="solid", width=1.6, group=None, **kw) -> dict:
-    x, y = thin(x, y)
+def _line(x, y, name, colour, dash="solid", width=1.6, group=None, n=MAX_POINTS,
+          **kw) -> dict:
+    x, y = thin(x, y, n)
     return dict(type="scatter", mode="lines", x=_display(x), y=_display(y), name=name,
                 line=dict(color=colour, dash=dash, width=width),
                 legendgroup=group or name, **kw)
@@ -249,7 +255,7 @@ def traction_figure(project, pinned=None) -> dict:
                                 group="pinned"))
     for i, c in enumerate(r.curves):
         traces.append(_line(c.vehicle_speed / KPH, c.tractive_force / 1e3,
-                            f"gear {c.gear}", _colour(i)))
+                            f"gear {c.gear}", _colour(i), n=CURVE_POINTS))
     traces.append(_lines([(r.road_speed / KPH, load / 1e3) for load in r.road_load],
                          "road load at grade", "#666", "dash", 1.0, group="road"))
     annotations = []
@@ -288,10 +294,10 @@ def power_figure(project, pinned=None) -> dict:
                              "pinned design", PINNED, "dash", group="pinned"))
     for i, c in enumerate(r.curves):
         traces.append(_line(c.vehicle_speed / KPH, c.wheel_power / 1e3,
-                            f"gear {c.gear}", _colour(i)))
+                            f"gear {c.gear}", _colour(i), n=CURVE_POINTS))
     p_road = r.road_load[0] * r.road_speed  # the road-load power as the report draws it
     traces.append(_line(r.road_speed / KPH, p_road / 1e3, "road load, level", "black",
-                        "dash", 1.2))
+                        "dash", 1.2, n=CURVE_POINTS))
     vr = r.reserve_speed / KPH
     p_r = float(np.interp(r.reserve_speed, r.road_speed, p_road)) / 1e3
     n = len(r.curves)
