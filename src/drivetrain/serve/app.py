@@ -13,16 +13,21 @@ the file reader's schema and runs the design project through
 the result. When the form is invalid the field is marked with the reader's
 one-line message and the last good result stays on the page.
 
-A change of the form is answered in two requests, so that the tables are
+A change of the form is answered in two steps, so that the tables are
 painted within about 100 ms (``benchmarks/bench_serve.py``): the first
-returns only the status, the two tables and small stores (the good state,
-the error to mark, the ratio boxes); the second, fired by those stores,
-returns the ratio boxes, each figure in its own output as a ``dash.Patch``
-of the traces and layout keys that changed (:func:`figures.changes`; an
-unchanged figure is neither sent nor redrawn). The later section of an open
-tab follows in a third request (a closed tab is neither computed nor sent:
-the tables and figures need only the ratio design and the full-throttle run,
-``model.evaluate(..., full=False)``). Marking an invalid
+request returns only the status, the two tables and small stores (the good
+state, the error to mark, the ratio boxes); fired by those stores, the next
+requests return the ratio boxes and the figures, each figure in its own
+output as a ``dash.Patch`` of the traces and layout keys that changed
+(:func:`figures.changes`; an unchanged figure is neither sent nor redrawn)
+with its HTML legend beside it (:func:`figures.legend`: plotly draws none,
+as it measures every entry on every redraw; only names that changed are
+sent). Requesting the figures beside the tables rather than after them
+(one round trip less) was measured and dropped: their redraw then lands
+before the tables' paint and delays it. The later
+section of an open tab follows in a third request (a closed tab is neither
+computed nor sent: the tables and figures need only the ratio design and the
+full-throttle run, ``model.evaluate(..., full=False)``). Marking an invalid
 field and hiding the rows a rule ignores are callbacks of their own that run
 only when the error or those rules change.
 """
