@@ -13,16 +13,21 @@ the file reader's schema and runs the design project through
 the result. When the form is invalid the field is marked with the reader's
 one-line message and the last good result stays on the page.
 
-A change of the form is answered in two requests, so that the tables are
+A change of the form is answered in two steps, so that the tables are
 painted within about 100 ms (``benchmarks/bench_serve.py``): the first
-returns only the status, the two tables and small stores (the good state,
-the error to mark, the ratio boxes); the second, fired by those stores,
-returns the ratio boxes, each figure in its own output as a ``dash.Patch``
-of the traces and layout keys that changed (:func:`figures.changes`; an
-unchanged figure is neither sent nor redrawn). The later section of an open
-tab follows in a third request (a closed tab is neither computed nor sent:
-the tables and figures need only the ratio design and the full-throttle run,
-``model.evaluate(..., full=False)``). Marking an invalid
+request returns only the status, the two tables and small stores (the good
+state, the error to mark, the ratio boxes); fired by those stores, the next
+requests return the ratio boxes and the figures, each figure in its own
+output as a ``dash.Patch`` of the traces and layout keys that changed
+(:func:`figures.changes`; an unchanged figure is neither sent nor redrawn)
+with its HTML legend beside it (:func:`figures.legend`: plotly draws none,
+as it measures every entry on every redraw; only names that changed are
+sent). Requesting the figures beside the tables rather than after them
+(one round trip less) was measured and dropped: their redraw then lands
+before the tables' paint and delays it. The later
+section of an open tab follows in a third request (a closed tab is neither
+computed nor sent: the tables and figures need only the ratio design and the
+full-throttle run, ``model.evaluate(..., full=False)``). Marking an invalid
 field and hiding the rows a rule ignores are callbacks of their own that run
 only when the error or those rules change.
 """
@@ -103,6 +108,12 @@ table.res td:first-child, table.res th:first-child { text-align: left; }
 .later p { font-size: 12px; max-width: 1000px; }
 .graphs > div { background: #fff; border: 1px solid #dde; border-radius: 4px;
                 min-width: 0; }
+.legend { display: flex; flex-wrap: wrap; gap: 2px 14px; padding: 0 12px 8px 64px;
+          font-size: 11px; color: #333; min-height: 30px; align-content: flex-start; }
+.legend .item { display: inline-flex; align-items: center; gap: 5px; white-space: nowrap; }
+.legend .line { display: inline-block; width: 24px; height: 0; }
+.legend .mark { font-size: 12px; line-height: 1; margin-left: -16px; margin-right: 4px; }
+.legend .mark:first-child { margin-left: 0; }
 """
 
 
@@ -242,7 +253,8 @@ def layout(values: dict, source_kind: str, source: str):
         html.Div("Blank: designed ratio (shown grey). The final drive stays the "
                  "design's; set ratios go to the [gearbox] table of the download.",
                  className="unit")]))
-    graphs = [dcc.Graph(id=f"graph-{name}", config={"displayModeBar": False})
+    graphs = [[dcc.Graph(id=f"graph-{name}", config={"displayModeBar": False}),
+               html.Div(id=f"legend-{name}", className="legend")]
               for name in figures.FIGURES]
     tabs = [dcc.Tab(label="closed", value=CLOSED)] + [
         dcc.Tab(label=title, value=key) for key, title in model.SECTIONS.items()]
@@ -383,45 +395,46 @@ def create_app(inputs=None, source: str = "built-in default vehicle (Example 4.3
                 *[None if source_kind == t else {"display": "none"}
                   for t in ("engine", "motor")])
 
-    # 4. what follows the tables, in one request once they are on the page: the
-    #    ratio boxes and the figures (only the parts that changed, as a Patch; an
-    #    unchanged figure is neither sent nor redrawn). The renderer drops the
-    #    answer of a request that a newer one of the same callback supersedes,
-    #    so the `shown-*` fingerprints always describe the figures on the page.
+    # 4. what follows the tables once they are on the page, each in its own
+    #    request (sent together): the figures, only the parts that changed (a
+    #    Patch; an unchanged figure is neither sent nor redrawn), and the ratio
+    #    boxes. The renderer drops the answer of a request that a newer one of
+    #    the same callback supersedes, so the `shown-*` fingerprints always
+    #    describe the figures on the page.
     names_ = list(figures.FIGURES)
+
+    @app.callback(
+        *[Output(f"graph-{n}", "figure") for n in names_],
+        *[Output(f"legend-{n}", "children") for n in names_],
+        *[Output(f"shown-{n}", "data") for n in names_],
+        Output("later-state", "data"),
+        Input("good", "data"), State("pinned", "data"), State("later-tabs", "value"),
+        *[State(f"shown-{n}", "data") for n in names_])
+    def _views(good, pinned, tab, *shown):
+        k = len(names_)
+        out = [no_update] * (3 * k)
+        if not good:
+            return (*out, no_update)
+        for i, name in enumerate(names_):
+            try:
+                out[i], out[k + i], out[2 * k + i] = _figure_update(
+                    figure(name, good, pinned), shown[i])
+            except DrivetrainError:  # busy: keep the figure shown
+                pass
+        # the open later section follows the design after the figures; a
+        # closed tab is neither computed nor sent
+        return (*out, good if tab in model.SECTIONS else no_update)
 
     @app.callback(
         Output({"type": "ratio-box", "index": ALL}, "style"),
         Output({"type": "ratio", "index": ALL}, "placeholder"),
-        *[Output(f"graph-{n}", "figure") for n in names_],
-        *[Output(f"shown-{n}", "data") for n in names_],
-        Output("later-state", "data"),
-        Input("good", "data"), Input("hints", "data"),
-        State("pinned", "data"), State("later-tabs", "value"),
-        *[State(f"shown-{n}", "data") for n in names_])
-    def _views(good, hints, pinned, tab, *shown):
-        triggers = {t["prop_id"].split(".")[0] for t in ctx.triggered if t["prop_id"]}
-        if not triggers:  # the first call
-            triggers = {"good", "hints"}
-        boxes = holders = [no_update] * MAX_GEARS
-        if hints and "hints" in triggers:
-            boxes = [None if i < hints["boxes"] else {"display": "none"}
-                     for i in range(MAX_GEARS)]
-            holders = hints.get("holders") or holders
-        figs = [no_update] * len(names_)
-        marks = [no_update] * len(names_)
-        if good and "good" in triggers:
-            for i, name in enumerate(names_):
-                try:
-                    figs[i], marks[i] = _figure_update(figure(name, good, pinned),
-                                                       shown[i])
-                except DrivetrainError:  # busy: keep the figure shown
-                    pass
-        # the open later section follows the design after the figures; a
-        # closed tab is neither computed nor sent
-        later = good if good and "good" in triggers and tab in model.SECTIONS \
-            else no_update
-        return (boxes, holders, *figs, *marks, later)
+        Input("hints", "data"))
+    def _boxes(hints):
+        if not hints:
+            return [no_update] * MAX_GEARS, [no_update] * MAX_GEARS
+        boxes = [None if i < hints["boxes"] else {"display": "none"}
+                 for i in range(MAX_GEARS)]
+        return boxes, hints.get("holders") or [no_update] * MAX_GEARS
 
     # 5. the later section of the open tab
     @app.callback(Output("later", "children"), Input("later-tabs", "value"),
@@ -465,22 +478,71 @@ def create_app(inputs=None, source: str = "built-in default vehicle (Example 4.3
 
 
 def _figure_update(fig: dict, shown):
-    """(what to send, its fingerprint) for the page's figure `shown` to become `fig`:
-    the whole figure, a ``dash.Patch`` of the parts that changed, or no_update."""
+    """(figure, legend, fingerprint) to send for the page's figure `shown` to
+    become `fig`: the whole figure, a ``dash.Patch`` of the parts that changed,
+    or no_update; its HTML legend (:func:`figures.legend`) or no_update if the
+    legend on the page is the same."""
     from dash import Patch, no_update
 
     ops, now = figures.changes(fig, shown)
+    legend = _legend_update(figures.legend(fig), now["legend"],
+                            (shown or {}).get("legend"))
     if ops is None:
-        return fig, now
+        return fig, legend, now
     if not ops:
-        return no_update, no_update  # the same figure: no bytes, no redraw
+        return no_update, legend, (no_update if legend is no_update else now)
     patch = Patch()
     for path, value in ops:
         target = patch
         for key in path[:-1]:
             target = target[key]
         target[path[-1]] = value
-    return patch, now
+    return patch, legend, now
+
+
+#: Text marks of plotly's marker symbols in the HTML legend.
+_SYMBOLS = {"star": "\u2605", "triangle-up": "\u25b2", "circle": "\u25cf"}
+_BORDER = {"dash": "dashed", "dot": "dotted", "dashdot": "dashed"}
+
+
+def _legend_update(items, now, shown):
+    """The HTML legend to send: all of it, a ``dash.Patch`` of the names that
+    changed (the same entries in the same styles) or no_update."""
+    from dash import Patch, no_update
+
+    if now == shown:
+        return no_update
+    if not shown or [s for s, _ in shown] != [s for s, _ in now]:
+        return _legend(items)
+    patch = Patch()
+    for i, ((_, name), (_, was)) in enumerate(zip(now, shown, strict=True)):
+        if name != was:
+            # the name is the entry's last child, after its samples
+            patch[i]["props"]["children"][_n_samples(items[i])] = name
+    return patch
+
+
+def _n_samples(item) -> int:
+    return (item["dash"] is not None) + (item["symbol"] is not None)
+
+
+def _legend(items):
+    """HTML legend entries: a line (and marker) sample in the trace's style, its name."""
+    from dash import html
+
+    out = []
+    for it in items:
+        sample = []
+        if it["dash"] is not None:
+            width = max(1, round(float(it["width"])))
+            sample.append(html.Span(className="line", style={
+                "borderTop": f"{width}px {_BORDER.get(it['dash'], 'solid')} "
+                             f"{it['colour']}"}))
+        if it["symbol"] is not None:
+            sample.append(html.Span(_SYMBOLS.get(it["symbol"], "\u25cf"),
+                                    className="mark", style={"color": it["colour"]}))
+        out.append(html.Span([*sample, it["name"]], className="item"))
+    return out
 
 
 # -- request guards ----------------------------------------------------------------------
