@@ -44,6 +44,11 @@ def engine_curve(factor=0.9):
     return EngineTorqueCurve(factor, e.torque, e.idle_speed, e.max_speed, e.torque_pieces)
 
 
+def pi_control(start=0.25, duration=0.2, f_max=8000.0, **kw):
+    return {"start": start, "duration": duration, "kp": 100.0, "ki": 1000.0,
+            "f_max": f_max, **kw}
+
+
 def with_engine(case, law):
     args, kw = case
     return (law, *args[1:]), kw
@@ -67,6 +72,23 @@ CASES = {
                                            torque_factors=(1.2, 0.9)),
     "engine curve, upshift": with_engine(up(**COMPLIANT), engine_curve()),
     "engine curve, downshift": with_engine(down(), engine_curve(0.5)),
+    # the PI slip controller (its start at the inertia-phase knot, or between knots)
+    "slip controller": up(on_inertia=3200.0, slip_control=pi_control()),
+    "slip controller, saturating": up(on_inertia=3200.0,
+                                      slip_control=pi_control(f_max=4000.0)),
+    "slip controller between knots": up(on_inertia=3200.0,
+                                        slip_control=pi_control(start=0.27, duration=0.3)),
+    "slip controller on the off-going clutch": up(
+        on_inertia=3200.0, slip_control=pi_control(duration=0.3, clutch="off")),
+    "slip controller, engine curve": with_engine(
+        up(on_inertia=3200.0, slip_control=pi_control(duration=0.3)), engine_curve()),
+    # compliant: at rtol 1e-6 the two step sequences part near the lock-up by less
+    # than the solver's own error (lock-up 1.8e-7 s apart, 6e-7 s from the
+    # converged time); at rtol 1e-8 they agree to 1e-13 s
+    "slip controller, compliant": up(on_inertia=3200.0,
+                                     slip_control=pi_control(duration=0.35),
+                                     solver_options={"rtol": 1e-8, "atol": 1e-8},
+                                     **COMPLIANT),
 }
 
 
@@ -112,7 +134,7 @@ def calls(monkeypatch):
     return out
 
 
-def test_callable_engine_torque_and_slip_control_take_the_reference(calls):
+def test_a_callable_engine_torque_takes_the_reference_the_slip_controller_not(calls):
     args, kw = up()
     simulate_shift(*args, **kw)
     simulate_shift(lambda t, w: 180.0 + 0.0 * w, *args[1:], **kw)
@@ -120,9 +142,24 @@ def test_callable_engine_torque_and_slip_control_take_the_reference(calls):
     simulate_shift(*args, integrator="solve_ivp", **kw)
     assert calls == [True, False]  # not even tried
     simulate_shift(engine_curve(), *args[1:], **kw)
-    ctrl = {"start": 0.25, "duration": 0.3, "kp": 100.0, "ki": 1000.0, "f_max": 8000.0}
-    simulate_shift(*args, slip_control=ctrl, **kw)
-    assert calls == [True, False, True, False]
+    simulate_shift(*args, slip_control=pi_control(duration=0.3), **kw)
+    assert calls == [True, False, True, True]
+
+
+def test_the_slip_controller_acts_on_the_kernel():
+    # the closed loop changes the run: the force leaves its open-loop profile
+    args, kw = up(on_inertia=3200.0)
+    plain = simulate_shift(*args, **kw)
+    ctrl = simulate_shift(*args, slip_control=pi_control(), **kw)
+    assert plain.clamp_on.max() == pytest.approx(3200.0)
+    assert ctrl.clamp_on.max() > 3500.0 and ctrl.completed
+    assert ctrl.sync_time < plain.sync_time
+    # the lock-up follows the reference: 0.25 s + duration, as the test of the model
+    t_lock = ctrl.command_time + ctrl.sync_time
+    assert t_lock == pytest.approx(0.25 + 0.2, abs=0.02)
+    # saturation holds the force at f_max
+    sat = simulate_shift(*args, slip_control=pi_control(f_max=4000.0), **kw)
+    assert sat.clamp_on.max() == pytest.approx(4000.0)
 
 
 def test_the_shift_study_runs_on_the_kernel(calls):

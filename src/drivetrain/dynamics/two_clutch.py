@@ -890,8 +890,9 @@ def simulate_shift(
         and right-hand side in one compiled loop) where numba is installed
         and the shift uses a constant engine torque or an
         :class:`~drivetrain.dynamics.two_clutch_mechanics.EngineTorqueCurve`,
-        a friction model of the registry and no slip controller; else, and
-        with 'solve_ivp', the hybrid driver over ``solve_ivp`` (the reference).
+        a friction model of the registry (with or without the slip
+        controller); else, and with 'solve_ivp', the hybrid driver over
+        ``solve_ivp`` (the reference).
 
     Returns
     -------

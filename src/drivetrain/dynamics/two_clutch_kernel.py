@@ -19,8 +19,13 @@ kernel to the solve_ivp path.
 The engine torque is a constant or an
 :class:`~drivetrain.dynamics.two_clutch_mechanics.EngineTorqueCurve` (a
 factor × the full-load curve's cubic pieces, evaluated by the batch
-engine's compiled ``pchip``); the open-loop profiles only (the PI slip
-controller and other callables run on the solve_ivp path).
+engine's compiled ``pchip``); the clamp forces are the open-loop profiles,
+optionally with the PI slip controller of ``slip_control`` on one of them —
+the definition of ``ShiftProblem.force`` and ``_pi_rate`` (integral ``z`` =
+``y[9]`` as an ODE state, frozen while its clutch is locked or released,
+while the command saturates and before the start; the reference slip
+``y[10]`` captured by a restart at the start, as ``ControllerStart``).
+Other callables run on the solve_ivp path.
 """
 
 from __future__ import annotations
@@ -54,11 +59,14 @@ FRICTION_CODES = {_friction._mu_coulomb: 0, _friction._mu_linear: 1,
 
 # parameter vector
 (JE, JO, JW, C0, C1, C2, N0, N1, B0, B1, G0, G1, MUS, MUK, STIFF, DAMP, COMPLIANT,
- FMODEL, FC0, FC1, TE, RELEASE, TE_CURVE, TE_LO, TE_HI) = range(25)
-N_PRM = 25
+ FMODEL, FC0, FC1, TE, RELEASE, TE_CURVE, TE_LO, TE_HI,
+ PI_CLUTCH, PI_START, PI_DUR, PI_KP, PI_KI, PI_FMAX) = range(31)
+N_PRM = 31
 
-# event codes: 0/1 lock-up of element k, 2 break-away, 3 zero-torque release, 4 knot
-EV_LOCK0, EV_LOCK1, EV_BREAK, EV_RELEASE, EV_KNOT = 0, 1, 2, 3, 4
+# event codes: 0/1 lock-up of element k, 2 break-away, 3 zero-torque release, 4 knot,
+# 5 start of the slip controller (a knot that captures the reference slip; the
+# segment table only)
+EV_LOCK0, EV_LOCK1, EV_BREAK, EV_RELEASE, EV_KNOT, EV_PI = 0, 1, 2, 3, 4, 5
 # status codes
 OK, STEP_FAILED, BOTH_LOCKED, CHATTER, NO_ROOM, TOO_MANY_STEPS = 0, 1, 2, 3, 4, 5
 #: RK45 steps after which one shift stops (a stiff driveline takes ~1e-7 s steps)
@@ -121,10 +129,52 @@ def _engine(w, prm, cx, cc):
 
 
 @_jit
-def _eval(t, y, prm, kt, kf, cx, cc, lk, s0, s1):
-    """Forces, engine torque and two_clutch_rates of mode (lk, s0, s1) at (t, y)."""
+def _pi_command(t, y, prm, f):
+    """Slip error and unclipped force of the PI slip controller on profile force `f`.
+
+    ``ShiftProblem.force`` and ``_pi_rate`` of
+    :mod:`drivetrain.dynamics.two_clutch`, in the same arithmetic: the error is
+    the on-coming slip minus the reference ``y[10] (1 - (t - start)/duration)``,
+    the command ``f + kp err + ki z``.
+    """
+    sig = y[0] - prm[N1] * y[1]
+    ref = y[10] * (1.0 - (t - prm[PI_START]) / prm[PI_DUR])
+    err = sig - ref
+    return err, f + prm[PI_KP] * err + prm[PI_KI] * y[9]
+
+
+@_jit
+def _forces(t, y, prm, kt, kf):
+    """Clamp forces at (t, y): the profiles, the controlled one corrected by the PI."""
     f0 = _profile(t, kt[0], kf[0])
     f1 = _profile(t, kt[1], kf[1])
+    c = int(prm[PI_CLUTCH]) - 1
+    if c >= 0 and t >= prm[PI_START]:
+        u = _pi_command(t, y, prm, f0 if c == 0 else f1)[1]
+        u = min(max(u, 0.0), prm[PI_FMAX])
+        if c == 0:
+            f0 = u
+        else:
+            f1 = u
+    return f0, f1
+
+
+@_jit
+def _pi_rate(t, y, prm, kt, kf, lk, s0, s1):
+    """dz/dt of the controller: the error while its clutch slips, active, unsaturated."""
+    c = int(prm[PI_CLUTCH]) - 1
+    if c < 0 or lk == c or (s0 if c == 0 else s1) == 0.0:
+        return 0.0
+    err, u = _pi_command(t, y, prm, _profile(t, kt[c], kf[c]))
+    if u > 0.0 and u < prm[PI_FMAX] and t >= prm[PI_START]:
+        return err
+    return 0.0
+
+
+@_jit
+def _eval(t, y, prm, kt, kf, cx, cc, lk, s0, s1):
+    """Forces, engine torque and two_clutch_rates of mode (lk, s0, s1) at (t, y)."""
+    f0, f1 = _forces(t, y, prm, kt, kf)
     te = _engine(y[0], prm, cx, cc) * _profile(t, kt[2], kf[2])
     we, wo = y[0], y[1]
     mu0 = 0.0
@@ -144,7 +194,7 @@ def _rhs(t, y, prm, kt, kf, cx, cc, lk, s0, s1, out):
     r = _eval(t, y, prm, kt, kf, cx, cc, lk, s0, s1)[3]
     for i in range(9):
         out[i] = r[4 + i]
-    out[9] = 0.0
+    out[9] = _pi_rate(t, y, prm, kt, kf, lk, s0, s1)
     out[10] = 0.0
 
 
@@ -453,6 +503,10 @@ def simulate(prm, kt, kf, cx, cc, knots, y0, lk, s0, s1, t_end, first_step, max_
         code = codes[fired]
         seg[nseg - 1, 5] = code
         t0 = t_fire
+        if code == EV_KNOT and prm[PI_CLUTCH] > 0.0 and knot == prm[PI_START]:
+            # ControllerStart: the reference starts at the present on-coming slip
+            y[10] = y[0] - prm[N1] * y[1]
+            seg[nseg - 1, 5] = EV_PI
         if code == EV_LOCK0 or code == EV_LOCK1:
             kk = code
             if lk >= 0:
@@ -537,8 +591,7 @@ def run_shift(p, engine_torque, knots, y0, t_end, opts, sample_step, wheel_radiu
         ``(HybridSolution, columns)`` for ``_summarize``, or None where the
         kernel does not apply (a callable engine torque other than an
         :class:`~drivetrain.dynamics.two_clutch_mechanics.EngineTorqueCurve`
-        with pieces, the slip controller, another solver, a friction model
-        outside the registry).
+        with pieces, another solver, a friction model outside the registry).
     """
     curve = None
     if callable(engine_torque):
@@ -546,8 +599,6 @@ def run_shift(p, engine_torque, knots, y0, t_end, opts, sample_step, wheel_radiu
                 engine_torque.pieces is None):
             return None
         curve = engine_torque
-    if p.pi is not None:
-        return None
     if set(opts) - {"first_step", "max_step", "rtol", "atol", "method"} or opts.get(
             "method", "RK45") != "RK45":
         return None
@@ -569,6 +620,14 @@ def run_shift(p, engine_torque, knots, y0, t_end, opts, sample_step, wheel_radiu
         p.g[1], p.mu_s, p.mu_k, p.stiffness or 0.0, p.damping, float(p.compliant),
         FRICTION_CODES[p.friction[0]], consts[0], consts[1], float(bool(release)),
         *engine)
+    if p.pi is not None:  # the slip controller; its start is a knot (ControllerStart)
+        pi = p.pi
+        prm[[PI_CLUTCH, PI_START, PI_DUR, PI_KP, PI_KI, PI_FMAX]] = (
+            pi["clutch"] + 1.0, pi["start"], pi["duration"], pi["kp"], pi["ki"],
+            pi["f_max"])
+        start = float(pi["start"])
+        if start > 0.0:
+            knots = sorted({*knots, start})
     kt = tuple(np.array(prof[0], dtype=float) for prof in (*p.clamp, p.throttle))
     kf = tuple(np.array(prof[1], dtype=float) for prof in (*p.clamp, p.throttle))
     rows = 2 * math.ceil(t_end / sample_step) + 3 * (_MAX_SWITCHES + 2) + 16
@@ -601,7 +660,8 @@ def run_shift(p, engine_torque, knots, y0, t_end, opts, sample_step, wheel_radiu
                               "both elements locked, which the model does not have")
     state = {1: "+", -1: "-", 0: "R"}
     names = {EV_LOCK0: "off-going lock-up", EV_LOCK1: "on-coming lock-up",
-             EV_RELEASE: "off-going release", EV_KNOT: "breakpoint"}
+             EV_RELEASE: "off-going release", EV_KNOT: "breakpoint",
+             EV_PI: "slip control"}
     segments, events = [], []
     for lk, s0_, s1_, a, b, code, nfev in seg[:nseg].tolist():
         mode = _tc.mode_name("L" if lk == 0 else state[s0_], "L" if lk == 1 else state[s1_])
