@@ -144,28 +144,24 @@ def _pi_command(t, y, prm, f):
 
 
 @_jit
-def _forces(t, y, prm, kt, kf):
-    """Clamp forces at (t, y): the profiles, the controlled one corrected by the PI."""
-    f0 = _profile(t, kt[0], kf[0])
-    f1 = _profile(t, kt[1], kf[1])
-    c = int(prm[PI_CLUTCH]) - 1
-    if c >= 0 and t >= prm[PI_START]:
-        u = _pi_command(t, y, prm, f0 if c == 0 else f1)[1]
-        u = min(max(u, 0.0), prm[PI_FMAX])
-        if c == 0:
-            f0 = u
-        else:
-            f1 = u
-    return f0, f1
+def _pi_force(t, y, prm, f):
+    """Force of the controlled clutch from its profile force `f`, after the start."""
+    return min(max(_pi_command(t, y, prm, f)[1], 0.0), prm[PI_FMAX])
 
 
 @_jit
 def _pi_rate(t, y, prm, kt, kf, lk, s0, s1):
     """dz/dt of the controller: the error while its clutch slips, active, unsaturated."""
-    c = int(prm[PI_CLUTCH]) - 1
-    if c < 0 or lk == c or (s0 if c == 0 else s1) == 0.0:
+    if prm[PI_CLUTCH] == 0.0:
         return 0.0
-    err, u = _pi_command(t, y, prm, _profile(t, kt[c], kf[c]))
+    if prm[PI_CLUTCH] == 1.0:
+        if lk == 0 or s0 == 0.0:
+            return 0.0
+        err, u = _pi_command(t, y, prm, _profile(t, kt[0], kf[0]))
+    else:
+        if lk == 1 or s1 == 0.0:
+            return 0.0
+        err, u = _pi_command(t, y, prm, _profile(t, kt[1], kf[1]))
     if u > 0.0 and u < prm[PI_FMAX] and t >= prm[PI_START]:
         return err
     return 0.0
@@ -174,7 +170,13 @@ def _pi_rate(t, y, prm, kt, kf, lk, s0, s1):
 @_jit
 def _eval(t, y, prm, kt, kf, cx, cc, lk, s0, s1):
     """Forces, engine torque and two_clutch_rates of mode (lk, s0, s1) at (t, y)."""
-    f0, f1 = _forces(t, y, prm, kt, kf)
+    f0 = _profile(t, kt[0], kf[0])
+    f1 = _profile(t, kt[1], kf[1])
+    if prm[PI_CLUTCH] > 0.0 and t >= prm[PI_START]:  # ShiftProblem.force
+        if prm[PI_CLUTCH] == 1.0:
+            f0 = _pi_force(t, y, prm, f0)
+        else:
+            f1 = _pi_force(t, y, prm, f1)
     te = _engine(y[0], prm, cx, cc) * _profile(t, kt[2], kf[2])
     we, wo = y[0], y[1]
     mu0 = 0.0
@@ -192,8 +194,8 @@ def _eval(t, y, prm, kt, kf, cx, cc, lk, s0, s1):
 @_jit
 def _rhs(t, y, prm, kt, kf, cx, cc, lk, s0, s1, out):
     r = _eval(t, y, prm, kt, kf, cx, cc, lk, s0, s1)[3]
-    for i in range(9):
-        out[i] = r[4 + i]
+    out[0], out[1], out[2], out[3] = r[4], r[5], r[6], r[7]  # unrolled: a tuple's
+    out[4], out[5], out[6], out[7], out[8] = r[8], r[9], r[10], r[11], r[12]  # index
     out[9] = _pi_rate(t, y, prm, kt, kf, lk, s0, s1)
     out[10] = 0.0
 
