@@ -6,6 +6,7 @@ import math
 import numpy as np
 import pytest
 
+from drivetrain.dynamics import two_clutch
 from drivetrain.dynamics.two_clutch import (
     clamp_force,
     downshift_profiles,
@@ -266,16 +267,21 @@ def _stack(cases, key):
             np.array([pad(c[2][key][1]) for c in cases]))
 
 
-@pytest.mark.parametrize("compliance", [{}, COMPLIANT], ids=["rigid", "compliant"])
-def test_batch_agrees_with_the_hybrid_reference(compliance):
+def _batch(cases, **kw):
     from drivetrain.dynamics.two_clutch_batch import simulate_shift_batch
 
-    cases = _batch_cases()
-    b = simulate_shift_batch(
+    return simulate_shift_batch(
         TE, np.array([c[0] for c in cases]), np.array([c[1][0] for c in cases]),
         np.array([c[1][1] for c in cases]), _stack(cases, "clamp_off"),
         _stack(cases, "clamp_on"), throttle=_stack(cases, "throttle"), road_torque=ROAD,
-        **compliance)
+        **kw)
+
+
+@pytest.mark.parametrize("integrator", ["auto", "rk4"])
+@pytest.mark.parametrize("compliance", [{}, COMPLIANT], ids=["rigid", "compliant"])
+def test_batch_agrees_with_the_hybrid_reference(compliance, integrator):
+    cases = _batch_cases()
+    b = _batch(cases, integrator=integrator, **compliance)
     assert np.all(b.energy_balance_error < 1e-3)
     for i, (w0, ratios, p) in enumerate(cases):
         r = simulate_shift(TE, w0, ratios, p["clamp_off"], p["clamp_on"],
@@ -292,6 +298,60 @@ def test_batch_agrees_with_the_hybrid_reference(compliance):
         assert abs(b.friction_energy_on[i] - r.friction_energy_on) < 5e-3 * total
         assert abs(b.friction_energy_off[i] - r.friction_energy_off) < 5e-3 * total
         assert b.max_flare[i] == pytest.approx(r.max_flare, rel=0.02, abs=1.0)
+
+
+@pytest.mark.skipif(two_clutch._kernel() is None, reason="numba is not installed")
+@pytest.mark.parametrize("compliance", [{}, COMPLIANT], ids=["rigid", "compliant"])
+def test_compiled_map_is_simulate_shift_per_scenario(compliance):
+    # at simulate_shift's sampling step the map gives simulate_shift's figures
+    cases = _batch_cases()
+    b = _batch(cases, sample_step=5e-4, **compliance)
+    rk4 = _batch(cases, integrator="rk4", **compliance)
+    assert b.steps != rk4.steps  # the compiled path ran (rhs calls, not RK4 steps)
+    for i, (w0, ratios, p) in enumerate(cases):
+        r = simulate_shift(TE, w0, ratios, p["clamp_off"], p["clamp_on"],
+                           throttle=p["throttle"], road_torque=ROAD, **compliance)
+        assert bool(b.completed[i]) == r.completed
+        assert tuple(b.stick_slip[i]) == r.stick_slip
+        assert b.switches[i] == len(r.events)
+        for fault in ("tie-up", "flare", "backlash"):
+            assert bool(getattr(b, fault.replace("-", "_"))[i]) == (fault in r.faults)
+        for name in ("shift_time", "sync_time", "torque_hole", "friction_energy_off",
+                     "friction_energy_on", "peak_jerk", "max_flare", "pre_shift_torque",
+                     "min_output_torque"):
+            a, ref = getattr(b, name)[i], getattr(r, name)
+            assert (math.isnan(a) and math.isnan(ref)) or a == pytest.approx(
+                ref, rel=1e-9, abs=1e-9), (i, name)
+        assert b.energy_balance_error[i] == pytest.approx(r.energy_balance_error,
+                                                          rel=1e-6, abs=1e-12)
+        end = (r.engine_speed[-1], r.output_speed[-1], r.wheel_speed[-1])
+        np.testing.assert_allclose(b.state[:3, i], end, rtol=1e-12)
+    # the default, coarser sampling: the same events, figures within sampling error
+    coarse = _batch(cases, **compliance)
+    np.testing.assert_array_equal(coarse.sync_time, b.sync_time)
+    np.testing.assert_array_equal(coarse.stick_slip, b.stick_slip)
+    np.testing.assert_allclose(coarse.torque_hole, b.torque_hole, rtol=0, atol=0.01)
+
+
+def test_the_map_without_numba_or_a_callable_torque_runs_rk4(monkeypatch):
+    cases = _batch_cases()[:2]
+    monkeypatch.setenv("DRIVETRAIN_NUMBA", "0")
+    off = _batch(cases)
+    assert off.steps == _batch(cases, integrator="rk4").steps
+    monkeypatch.delenv("DRIVETRAIN_NUMBA")
+    from drivetrain.dynamics.two_clutch_batch import simulate_shift_batch
+
+    c = _stack(cases, "clamp_off"), _stack(cases, "clamp_on")
+    law = simulate_shift_batch(lambda t, w, rows: TE + 0.0 * w, W_UP, N1, N2, *c,
+                               throttle=_stack(cases, "throttle"), road_torque=ROAD)
+    assert law.steps == off.steps
+    for bad, key in (({"integrator": "euler"}, "integrator"),
+                     ({"solver_options": {"tol": 1e-6}}, "solver_options"),
+                     ({"solver_options": {"rtol": -1.0}}, "rtol"),
+                     ({"sample_step": 0.0}, "sample_step")):
+        with pytest.raises(ParameterError, match=key) as err:
+            _batch(cases, **bad)
+        assert "\n" not in str(err.value)
 
 
 def test_quality_map_orders_overlap_and_refuses_bad_input():

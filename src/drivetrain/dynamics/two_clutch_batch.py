@@ -15,6 +15,12 @@ step exactly, as the single-run driver restarts there. The physics is the
 single run's, not a copy; the fixed-step integration is cross-checked
 against it in the tests and the benchmark.
 
+With numba installed the default runs every scenario instead on the
+compiled single-shift kernel (:func:`~drivetrain.dynamics.two_clutch_kernel.run_map`:
+``simulate_shift``'s RK45 hybrid driver and figures of merit, one scenario
+after the other in one compiled loop), which is both faster and as exact as
+``simulate_shift``; ``integrator='rk4'`` keeps the vectorized RK4 batch.
+
 The open-loop profiles only (the PI slip controller is a single-run
 option).
 
@@ -94,7 +100,8 @@ class BatchShiftResult(Result):
     state : ndarray, shape (11, N)
         Final states.
     steps : int
-        Batch steps.
+        Batch steps (RK4 path), or right-hand-side evaluations of all
+        scenarios (compiled path).
     """
 
     shift_time: np.ndarray
@@ -235,6 +242,9 @@ def simulate_shift_batch(
     flare_threshold=10.0,
     backlash_tolerance=0.02,
     max_switches=50,
+    integrator="auto",
+    sample_step=2e-3,
+    solver_options=None,
 ):
     r"""
     Simulate N clutch-to-clutch shifts at once (a shift-quality map).
@@ -290,7 +300,21 @@ def simulate_shift_batch(
     hole_threshold, flare_threshold, backlash_tolerance : float
         Fault thresholds as in ``simulate_shift``. [-], [rad/s], [-]
     max_switches : int, default 50
-        Mode switches after which a run stops as chattering. [-]
+        Mode switches after which a run stops as chattering (RK4 path). [-]
+    integrator : {'auto', 'rk4'}, default 'auto'
+        'auto': every scenario is ``simulate_shift`` on its compiled kernel
+        (:func:`~drivetrain.dynamics.two_clutch_kernel.run_map`: the RK45
+        hybrid driver with located events, the figures of merit of
+        ``simulate_shift`` from samples every `sample_step`) where numba is
+        installed and the engine torque is a constant per scenario; else,
+        and with 'rk4', the vectorized RK4 batch (steps `max_step`). [-]
+    sample_step : float, default 2e-3
+        Sampling step of the figures of merit on the compiled path (with
+        ``simulate_shift``'s 5e-4 the figures are those of
+        ``simulate_shift``). [s]
+    solver_options : dict, optional
+        ``rtol``, ``atol``, ``max_step``, ``first_step`` of the compiled
+        path (default those of ``simulate_shift``). [-]
 
     Returns
     -------
@@ -318,6 +342,17 @@ def simulate_shift_batch(
     >>> np.round(r.torque_hole, 2), r.flare
     (array([0.61, 0.  ]), array([False,  True]))
     """
+    if integrator not in ("auto", "rk4"):
+        raise ParameterError(f"integrator must be 'auto' or 'rk4', got {integrator!r}")
+    check_positive(sample_step, "sample_step")
+    opts = {"first_step": 1e-3, "max_step": 0.02, "rtol": 1e-6, "atol": 1e-6}
+    unknown = set(solver_options or {}) - set(opts)
+    if unknown:
+        raise ParameterError(f"solver_options has unknown key(s) {sorted(unknown)}; "
+                             f"allowed: {', '.join(opts)}")
+    opts.update(solver_options or {})
+    for key, value in opts.items():
+        check_positive(value, f"solver_options[{key!r}]")
     w0 = np.atleast_1d(np.asarray(engine_speed, dtype=float))
     shapes = [np.shape(x) for x in (engine_speed, ratio_off, ratio_on, engine_inertia,
                                     static_friction)]
@@ -370,6 +405,7 @@ def simulate_shift_batch(
                                      f"friction_constants[{name!r}]"))
     clamp = (_knots(clamp_off, n, "clamp_off", True), _knots(clamp_on, n, "clamp_on", True))
     thr = _knots(throttle or ((0.0,), (1.0,)), n, "throttle", False)
+    te_c = None
     if callable(engine_torque):
         te_fn = engine_torque
     else:
@@ -392,6 +428,12 @@ def simulate_shift_batch(
     y_init = y.copy()
     t_cmd = (np.minimum(clamp[0][0][:, 0], clamp[1][0][:, 0]) if command_time is None
              else _rows(command_time, n, "command_time"))
+    if integrator == "auto":
+        run = _compiled_map(prob, te_c, y, t_cmd, release_time(*clamp[0]), t_end, opts,
+                            sample_step, r["wheel_radius"], settle, hole_threshold,
+                            backlash_tolerance)
+        if run is not None:
+            return _map_result(base.p, y_init, *run, flare_threshold, backlash_tolerance)
     bps = np.concatenate([clamp[0][0], clamp[1][0], thr[0]], axis=1)
     bps = np.where((bps > 0) & (bps < t_end), bps, np.inf)
     q = shift_torques(np.zeros(n), y, base.p, base.states)
@@ -476,6 +518,40 @@ def simulate_shift_batch(
         backlash=m.t_min < -backlash_tolerance * np.abs(pre), stick_slip=ss,
         switches=switches, energy_balance_error=np.asarray(energy["balance_error"]),
         state=y, steps=steps)
+
+
+def _compiled_map(prob, te_c, y0, t_cmd, t_release, t_end, opts, sample_step,
+                  wheel_radius, settle, hole_threshold, tolerance):
+    """(merit, y_end) of the scenarios on the compiled kernel, or None."""
+    from drivetrain.dynamics.two_clutch import _kernel  # the one numba loader
+
+    k = _kernel()
+    if k is None:
+        return None
+    return k.run_map(prob, te_c, y0, t_cmd, t_release, float(t_end), opts, sample_step,
+                     wheel_radius, settle, hole_threshold, tolerance)
+
+
+def _map_result(p, y_init, merit, y_end, flare_threshold, tolerance):
+    """BatchShiftResult from the figures of merit of the compiled map."""
+    from drivetrain.dynamics import two_clutch_kernel as k
+
+    pre, t_min = merit[:, k.M_PRE], merit[:, k.M_TMIN]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        hole = np.where(pre != 0, t_min / pre, np.nan)
+    energy = energy_terms(p, y_init, y_end)
+    return BatchShiftResult(
+        shift_time=merit[:, k.M_SHIFT].copy(), sync_time=merit[:, k.M_SYNC].copy(),
+        completed=merit[:, k.M_COMPLETED] > 0, friction_energy_off=y_end[5].copy(),
+        friction_energy_on=y_end[6].copy(), peak_jerk=merit[:, k.M_JERK].copy(),
+        pre_shift_torque=pre.copy(), min_output_torque=t_min.copy(), torque_hole=hole,
+        max_flare=merit[:, k.M_FLARE].copy(), tie_up=merit[:, k.M_TIE] > 0,
+        flare=merit[:, k.M_FLARE] > flare_threshold,
+        backlash=t_min < -tolerance * np.abs(pre),
+        stick_slip=merit[:, [k.M_SS0, k.M_SS1]].astype(int),
+        switches=merit[:, k.M_SWITCHES].astype(int),
+        energy_balance_error=np.asarray(energy["balance_error"]), state=y_end,
+        steps=int(merit[:, k.M_NFEV].sum()))
 
 
 class _Merit:

@@ -696,3 +696,225 @@ def warm_up():
     prof = _profiles.upshift_profiles(0.05, 0.05, 0.05, 3000.0, 3200.0, 4500.0)
     return _tc.simulate_shift(180.0, 418.9, (14.0, 8.4), prof["clamp_off"],
                               prof["clamp_on"], t_end=0.6)
+
+
+# ------------------------------------------------------------------ the map ---
+
+#: columns of the figures of merit of :func:`simulate_map`
+(M_STATUS, M_COMPLETED, M_SHIFT, M_SYNC, M_JERK, M_PRE, M_TMIN, M_FLARE, M_TIE, M_SS0,
+ M_SS1, M_SWITCHES, M_NFEV) = range(13)
+N_MERIT = 13
+
+
+@_jit
+def _merits(ns, nseg, out_t, out_y, out_c, seg, prm, t_cmd, t_release, settle,
+            hole_threshold, tolerance, merit):
+    """Figures of merit of one kernel run: ``two_clutch._summarize`` on the samples.
+
+    The same rules in loops over the samples and the segment table (end of
+    shift, windows of the torque hole and the jerk, tie-up, flare, the
+    stick-slip count); the energy balance is taken from the end states by
+    ``energy_terms`` itself.
+    """
+    n0, n1 = prm[N0], prm[N1]
+    t_last = out_t[ns - 1]
+    pre = n0 * out_c[1, 0] + n1 * out_c[2, 0]
+    t_lock_any = False
+    ss0 = 0
+    ss1 = 0
+    switches = 0
+    nfev = 0
+    t_free = t_cmd
+    for k in range(nseg):
+        nfev += seg[k, 6]
+        if seg[k, 0] == 0:  # off-going locked in this segment: free only after it
+            t_free = max(t_free, out_t[seg[k, 4] - 1])
+        if k == nseg - 1:
+            continue
+        code = seg[k, 5]
+        if code == EV_KNOT or code == EV_PI:
+            continue
+        switches += 1
+        if code == EV_LOCK0 or code == EV_LOCK1:
+            if seg[k + 1, 0] == code:  # it locked (else a slip reversal)
+                if code == EV_LOCK1:
+                    t_lock_any = True
+                    ss1 += 1
+                else:
+                    ss0 += 1
+        elif code == EV_BREAK:
+            if seg[k, 0] == 0:
+                ss0 += 1
+            else:
+                ss1 += 1
+    if prm[PI_CLUTCH] == 1.0:  # the controlled off-going force: from the samples
+        held = -1
+        for j in range(ns):
+            if out_c[4, j] > 0.0:
+                held = j
+        t_free = max(t_free, out_t[held] if held >= 0 else t_cmd)
+    else:
+        t_free = max(t_free, t_release)
+    on_locked = seg[nseg - 1, 0] == 1
+    completed = on_locked and t_lock_any and t_free < t_last
+    lock_time = out_t[seg[nseg - 1, 3]]  # start of the final run of on:L segments
+    for k in range(nseg - 1, -1, -1):
+        if seg[k, 0] != 1:
+            break
+        lock_time = out_t[seg[k, 3]]
+    shift_time = (max(lock_time, t_free) - t_cmd) if completed else math.nan
+    sync_time = (lock_time - t_cmd) if completed else math.nan
+    t_stop = t_cmd + shift_time + settle if completed else t_last
+    jerk = 0.0
+    for k in range(nseg):
+        for j in range(seg[k, 3] + 1, seg[k, 4]):
+            dt = out_t[j] - out_t[j - 1]
+            if dt > 1e-9 and out_t[j] <= t_stop:
+                jerk = max(jerk, abs(out_c[6, j] - out_c[6, j - 1]) / dt)
+    t_min = math.inf
+    flare = -math.inf
+    tie = False
+    nmax = max(n0, n1)
+    for j in range(ns):
+        tau0, tau1 = out_c[1, j], out_c[2, j]
+        tout = n0 * tau0 + n1 * tau1
+        if out_t[j] >= t_cmd and out_t[j] <= t_stop:
+            t_min = min(t_min, tout)
+        flare = max(flare, out_y[0, j] - nmax * out_y[1, j])
+        if (tau0 * tau1 < 0.0 and abs(min(tau0, tau1)) > tolerance * abs(pre) / n0
+                and tout < hole_threshold * pre and out_c[7, j] < 0.0):
+            tie = True
+    if t_min == math.inf:
+        t_min = pre
+    merit[M_COMPLETED] = 1.0 if completed else 0.0
+    merit[M_SHIFT] = shift_time
+    merit[M_SYNC] = sync_time
+    merit[M_JERK] = jerk
+    merit[M_PRE] = pre
+    merit[M_TMIN] = t_min
+    merit[M_FLARE] = flare
+    merit[M_TIE] = 1.0 if tie else 0.0
+    merit[M_SS0] = ss0
+    merit[M_SS1] = ss1
+    merit[M_SWITCHES] = switches
+    merit[M_NFEV] = nfev
+
+
+@_jit
+def simulate_map(prm, kt0, kf0, kt1, kf1, kt2, kf2, cx, cc, knots, y0, s1, t_cmd, t_release,
+                 t_end, first_step, max_step, rtol, atol, sample_step, rw, settle,
+                 hole_threshold, tolerance, max_switches, max_steps, rows, y_end, merit):
+    """
+    Many shifts, one after the other: :func:`simulate` and the figures of merit.
+
+    Row `i` of `prm` (N, N_PRM), of the knots ``kt*``/``kf*`` (N, K) of the
+    off-going, on-coming and throttle profiles and of `knots` (N, M; the
+    restart times, ascending, inf-padded) is one scenario, `y0[i]` (N, 11) its
+    start; `cx`, `cc` the engine curve (one for all, or none). Fills `y_end`
+    (11, N) and `merit` (N, N_MERIT); a run that fails keeps its kernel
+    status in ``merit[i, M_STATUS]`` and NaN elsewhere.
+    """
+    n = prm.shape[0]
+    out_t = np.empty(rows)
+    out_y = np.empty((y0.shape[1], rows))
+    out_c = np.empty((N_COLS, rows))
+    seg = np.zeros((max_switches + 2, 7), dtype=np.int64)
+    for i in range(n):
+        p = prm[i]
+        status, ns, nseg, _ = simulate(
+            p, (kt0[i], kt1[i], kt2[i]), (kf0[i], kf1[i], kf2[i]), cx, cc, knots[i], y0[i],
+            0, 1.0, s1[i], t_end, first_step, max_step,
+            rtol, atol, sample_step, rw[i], max_switches, max_steps, out_t, out_y, out_c,
+            seg)
+        merit[i, :] = math.nan
+        merit[i, M_STATUS] = status
+        if status != OK:
+            y_end[:, i] = math.nan
+            continue
+        y_end[:, i] = out_y[:, ns - 1]
+        _merits(ns, nseg, out_t, out_y, out_c, seg, p, t_cmd[i], t_release[i], settle,
+                hole_threshold, tolerance, merit[i])
+
+
+def run_map(prob, engine_torque, y0, t_cmd, t_release, t_end, opts, sample_step,
+            wheel_radius, settle, hole_threshold, tolerance):
+    """
+    The scenarios of ``simulate_shift_batch`` on the kernel, one after the other.
+
+    Each scenario is the run of :func:`run_shift` (``simulate_shift`` on the
+    kernel) and its figures of merit those of ``simulate_shift``
+    (:func:`_merits`), at the sampling step `sample_step`.
+
+    Parameters
+    ----------
+    prob : object
+        The per-scenario arrays of the batch (the fields of a ShiftProblem). [-]
+    engine_torque : ndarray or None
+        Constant engine torque per scenario (None: a callable, not here). [N·m]
+    y0 : ndarray, shape (11, N)
+        Start states. [-]
+    t_cmd, t_release : ndarray
+        Shift commands and the release times of the off-going profiles. [s]
+    t_end : float
+        End of every run. [s]
+    opts : dict
+        ``first_step``, ``max_step``, ``rtol``, ``atol`` of the RK45. [-]
+    sample_step : float
+        Sampling step of the figures of merit. [s]
+    wheel_radius : ndarray
+        Per scenario. [m]
+    settle, hole_threshold, tolerance : float
+        As in ``simulate_shift``. [s], [-], [-]
+
+    Returns
+    -------
+    out : tuple or None
+        ``(merit, y_end)``: the (N, N_MERIT) figures and the (11, N) end
+        states; None where the kernel does not apply (a callable engine
+        torque, a friction model outside the registry).
+
+    Raises
+    ------
+    SimulationError
+        If a scenario fails (step size, chattering, step budget), naming it.
+    """
+    if engine_torque is None or prob.friction[0] not in FRICTION_CODES:
+        return None
+    n = y0.shape[1]
+    prm = np.zeros((n, N_PRM))
+    consts = (*prob.friction[1], 0.0, 0.0)
+    for col, v in ((JE, prob.je), (JO, prob.jo), (JW, prob.jw), (C0, prob.c0), (C1, prob.c1),
+                   (C2, prob.c2), (N0, prob.n[0]), (N1, prob.n[1]), (B0, prob.b[0]),
+                   (B1, prob.b[1]), (G0, prob.g[0]), (G1, prob.g[1]), (MUS, prob.mu_s),
+                   (MUK, prob.mu_k), (STIFF, 0.0 if prob.stiffness is None else prob.stiffness),
+                   (DAMP, prob.damping), (COMPLIANT, float(prob.compliant)),
+                   (FMODEL, FRICTION_CODES[prob.friction[0]]), (FC0, consts[0]),
+                   (FC1, consts[1]), (RELEASE, float(bool(prob.release))),
+                   (TE, engine_torque)):
+        prm[:, col] = v
+    kts = [np.ascontiguousarray(tk, dtype=float) for tk, _ in (*prob.clamp, prob.throttle)]
+    kfs = [np.ascontiguousarray(fk, dtype=float) for _, fk in (*prob.clamp, prob.throttle)]
+    knots = np.concatenate(kts, axis=1)
+    knots = np.sort(np.where((knots > 0.0) & (knots < t_end), knots, np.inf), axis=1)
+    rows = 2 * math.ceil(t_end / sample_step) + 3 * (_MAX_SWITCHES + 2) + 16
+    y_end = np.empty((_tc.N_STATE, n))
+    merit = np.empty((n, N_MERIT))
+    s1 = np.where(prob.n[1] < prob.n[0], 1.0, -1.0)
+    simulate_map(prm, kts[0], kfs[0], kts[1], kfs[1], kts[2], kfs[2], *_NO_CURVE, knots,
+                 np.ascontiguousarray(y0.T), s1, np.asarray(t_cmd, dtype=float),
+                 np.asarray(t_release, dtype=float), float(t_end),
+                 float(opts.get("first_step") or 1e-3 * t_end), float(opts["max_step"]),
+                 float(opts["rtol"]), float(opts["atol"]), float(sample_step),
+                 np.asarray(wheel_radius, dtype=float), float(settle), float(hole_threshold),
+                 float(tolerance), _MAX_SWITCHES, MAX_STEPS, rows, y_end, merit)
+    bad = np.flatnonzero(merit[:, M_STATUS] != OK)
+    if bad.size:
+        i = int(bad[0])
+        why = {STEP_FAILED: "the step size fell below its minimum",
+               BOTH_LOCKED: "a lock-up selected the mode with both elements locked",
+               CHATTER: f"more than {_MAX_SWITCHES} mode switches (chattering)",
+               NO_ROOM: "the sample buffer overflowed",
+               TOO_MANY_STEPS: f"more than {MAX_STEPS:,} integration steps"}
+        raise SimulationError(f"shift scenario {i} failed on the compiled kernel: "
+                              f"{why[int(merit[i, M_STATUS])]} ({bad.size} of {n} failed)")
+    return merit, y_end
