@@ -8,12 +8,15 @@ says 2 processes. Prints
   0.5 ms) on the compiled kernel (numba; the first call compiles or loads
   it, outside the timing), target <= 5 ms (issue 13), beside the solve_ivp
   reference of the same shift and their largest difference;
-* a 10,000-shift quality map (ramp time 25 × overlap 20 × throttle 20) on the
-  batch path (:func:`upshift_quality_map`, RK4 4 ms with located events), on
-  one core and split over 2 worker processes, target <= 5 s on 2 cores;
-* the batch cross-checked against one :func:`simulate_shift` per scenario on
-  a random sample: largest differences of sync time, torque hole, friction
-  energy, and the fault flags that agree.
+* a 10,000-shift quality map (ramp time 25 × overlap 20 × throttle 20) by
+  :func:`upshift_quality_map` on the compiled kernel (every scenario
+  ``simulate_shift``'s RK45 hybrid run, figures of merit sampled every 2 ms),
+  on one core and split over 2 worker processes, target <= 5 s on 2 cores;
+  beside it the vectorized RK4 batch (4 ms steps, located events) on one
+  core, one repeat;
+* both maps cross-checked against one :func:`simulate_shift` on the solve_ivp
+  reference per scenario on a random sample: largest differences of sync
+  time, torque hole, friction energy, and the fault flags that agree.
 
 ``--quick`` shrinks the map to 1,000 shifts and the sample to 40;
 ``--one-shift`` times the one shift only.
@@ -51,12 +54,14 @@ def grid(quick):
     return tr.ravel(), (fo * tr).ravel(), th.ravel()
 
 
-def run_map(tr, ov, th, prepared=None, prepare_only=False):
+def run_map(tr, ov, th, prepared=None, prepare_only=False, integrator="auto"):
     from drivetrain.dynamics.two_clutch_batch import upshift_quality_map
 
-    if prepare_only:
+    if prepare_only:  # load the compiled kernel in the worker, untimed
+        upshift_quality_map(tr[:2], ov[:2], th[:2], TE, W0, RATIOS, *LEVELS, **MODEL)
         return None
-    return upshift_quality_map(tr, ov, th, TE, W0, RATIOS, *LEVELS, **MODEL)[1]
+    return upshift_quality_map(tr, ov, th, TE, W0, RATIOS, *LEVELS, integrator=integrator,
+                               **MODEL)[1]
 
 
 def one_shift_rows(summ, rep):
@@ -101,12 +106,22 @@ def map_rows(summ, rep, quick, t_one):
 
     t_map = _bench.measure(serial, repeat=rep)
     m = out["m"]
-    print(f"shift-quality map, {n:,} shifts (batch RK4 4 ms, one core): {t_map.ms()}, "
+    print(f"shift-quality map, {n:,} shifts (compiled kernel, one core): {t_map.ms()}, "
           f"{n / t_map.median:,.0f} shifts/s; {int(m.completed.sum())} completed, "
           f"{int(m.tie_up.sum())} tie-up, {int(m.flare.sum())} flare, "
           f"{int(m.backlash.sum())} backlash; largest energy-balance error "
-          f"{np.nanmax(m.energy_balance_error):.1e}")
+          f"{np.nanmax(m.energy_balance_error):.1e}; load average "
+          f"{_bench.load_average()[0]:.1f}")
     summ.add(f"shift map {n:,} (1 core)", t_map.median, "s")
+
+    def serial_rk4():
+        out["rk4"] = run_map(tr, ov, th, integrator="rk4")
+
+    t_rk4 = _bench.measure(serial_rk4, repeat=1, warmup=0)
+    print(f"the same map on the vectorized RK4 batch (4 ms, one core, one run): "
+          f"{t_rk4.median:.2f} s, {n / t_rk4.median:,.0f} shifts/s (load average "
+          f"{_bench.load_average()[0]:.1f})")
+    summ.add(f"shift map {n:,} RK4 batch (1 core)", t_rk4.median, "s")
 
     shares = _bench.split(n, 2)
     cuts = np.cumsum([0, *shares])
@@ -121,25 +136,31 @@ def map_rows(summ, rep, quick, t_one):
 
     rng = np.random.default_rng(3)
     idx = rng.choice(n, size=40 if quick else 100, replace=False)
-    worst = {"sync_time": 0.0, "torque_hole": 0.0, "friction_energy_on": 0.0}
-    agree = 0
+    keys = ("sync_time", "torque_hole", "friction_energy_on")
+    worst = {name: dict.fromkeys(keys, 0.0) for name in ("m", "rk4")}
+    agree = {"m": 0, "rk4": 0}
     for i in idx:
         p = upshift_profiles(0.1, tr[i], ov[i], *(v * th[i] for v in LEVELS))
         r = simulate_shift(TE * th[i], W0, RATIOS, p["clamp_off"], p["clamp_on"],
-                           throttle=p["throttle"], **MODEL)
-        for k in worst:
-            a, b = getattr(r, k), getattr(m, k)[i]
-            if np.isfinite(a) and np.isfinite(b):
-                worst[k] = max(worst[k], abs(a - b) / max(abs(a), 1e-9))
-        same = all((f in r.faults) == bool(getattr(m, f.replace("-", "_"))[i])
-                   for f in ("tie-up", "flare", "backlash"))
-        agree += same and r.completed == bool(m.completed[i])
-    print(f"batch vs one solve_ivp run per scenario ({idx.size}): relative differences "
-          + ", ".join(f"{k} {v:.1e}" for k, v in worst.items())
-          + f"; same completion and faults in {agree}/{idx.size}; serial solve_ivp would "
-          f"take {t_one * n:.0f} s for {n:,}")
-    summ.add("  largest sync-time difference", worst["sync_time"], "", "", None,
-             f"same faults {agree}/{idx.size}")
+                           throttle=p["throttle"], integrator="solve_ivp", **MODEL)
+        for name, mm in (("m", m), ("rk4", out["rk4"])):
+            for k in keys:
+                a, b = getattr(r, k), getattr(mm, k)[i]
+                if np.isfinite(a) and np.isfinite(b):
+                    worst[name][k] = max(worst[name][k], abs(a - b) / max(abs(a), 1e-9))
+            same = all((f in r.faults) == bool(getattr(mm, f.replace("-", "_"))[i])
+                       for f in ("tie-up", "flare", "backlash"))
+            agree[name] += same and r.completed == bool(mm.completed[i])
+    for name, label in (("m", "compiled map"), ("rk4", "RK4 batch")):
+        print(f"{label} vs one solve_ivp run per scenario ({idx.size}): relative "
+              "differences " + ", ".join(f"{k} {v:.1e}" for k, v in worst[name].items())
+              + f"; same completion and faults in {agree[name]}/{idx.size}")
+    print(f"one simulate_shift call per scenario (compiled, with its Python set-up) "
+          f"would take {t_one * n:.0f} s for {n:,}")
+    summ.add("  largest sync-time difference", worst["m"]["sync_time"], "", "", None,
+             f"same faults {agree['m']}/{idx.size}")
+    summ.add("  (RK4 batch)", worst["rk4"]["sync_time"], "", "", None,
+             f"same faults {agree['rk4']}/{idx.size}")
 
 
 def main(argv=None):

@@ -129,54 +129,26 @@ def _engine(w, prm, cx, cc):
 
 
 @_jit
-def _pi_command(t, y, prm, f):
-    """Slip error and unclipped force of the PI slip controller on profile force `f`.
-
-    ``ShiftProblem.force`` and ``_pi_rate`` of
-    :mod:`drivetrain.dynamics.two_clutch`, in the same arithmetic: the error is
-    the on-coming slip minus the reference ``y[10] (1 - (t - start)/duration)``,
-    the command ``f + kp err + ki z``.
-    """
-    sig = y[0] - prm[N1] * y[1]
-    ref = y[10] * (1.0 - (t - prm[PI_START]) / prm[PI_DUR])
-    err = sig - ref
-    return err, f + prm[PI_KP] * err + prm[PI_KI] * y[9]
-
-
-@_jit
-def _pi_force(t, y, prm, f):
-    """Force of the controlled clutch from its profile force `f`, after the start."""
-    return min(max(_pi_command(t, y, prm, f)[1], 0.0), prm[PI_FMAX])
-
-
-@_jit
-def _pi_rate(t, y, prm, kt, kf, lk, s0, s1):
-    """dz/dt of the controller: the error while its clutch slips, active, unsaturated."""
-    if prm[PI_CLUTCH] == 0.0:
-        return 0.0
-    if prm[PI_CLUTCH] == 1.0:
-        if lk == 0 or s0 == 0.0:
-            return 0.0
-        err, u = _pi_command(t, y, prm, _profile(t, kt[0], kf[0]))
-    else:
-        if lk == 1 or s1 == 0.0:
-            return 0.0
-        err, u = _pi_command(t, y, prm, _profile(t, kt[1], kf[1]))
-    if u > 0.0 and u < prm[PI_FMAX] and t >= prm[PI_START]:
-        return err
-    return 0.0
-
-
-@_jit
 def _eval(t, y, prm, kt, kf, cx, cc, lk, s0, s1):
-    """Forces, engine torque and two_clutch_rates of mode (lk, s0, s1) at (t, y)."""
+    """Forces, engine torque, two_clutch_rates of mode (lk, s0, s1) at (t, y), dz/dt."""
     f0 = _profile(t, kt[0], kf[0])
     f1 = _profile(t, kt[1], kf[1])
-    if prm[PI_CLUTCH] > 0.0 and t >= prm[PI_START]:  # ShiftProblem.force
-        if prm[PI_CLUTCH] == 1.0:
-            f0 = _pi_force(t, y, prm, f0)
-        else:
-            f1 = _pi_force(t, y, prm, f1)
+    dz = 0.0
+    if prm[PI_CLUTCH] > 0.0:
+        # the PI slip controller: ShiftProblem.force and _pi_rate of two_clutch in
+        # the same arithmetic (inline: a call that passes arrays costs more than this)
+        on = prm[PI_CLUTCH] == 2.0
+        err = (y[0] - prm[N1] * y[1]) - y[10] * (1.0 - (t - prm[PI_START]) / prm[PI_DUR])
+        u = (f1 if on else f0) + prm[PI_KP] * err + prm[PI_KI] * y[9]
+        started = t >= prm[PI_START]
+        slipping = (lk != 1 and s1 != 0.0) if on else (lk != 0 and s0 != 0.0)
+        if slipping and u > 0.0 and u < prm[PI_FMAX] and started:
+            dz = err
+        if started:
+            if on:
+                f1 = min(max(u, 0.0), prm[PI_FMAX])
+            else:
+                f0 = min(max(u, 0.0), prm[PI_FMAX])
     te = _engine(y[0], prm, cx, cc) * _profile(t, kt[2], kf[2])
     we, wo = y[0], y[1]
     mu0 = 0.0
@@ -188,15 +160,15 @@ def _eval(t, y, prm, kt, kf, cx, cc, lk, s0, s1):
     r = _rates(te, f0, f1, mu0, mu1, we, wo, y[2], y[3], prm[JE], prm[JO], prm[JW],
                prm[C0], prm[C1], prm[C2], prm[N0], prm[N1], prm[B0], prm[B1], prm[G0],
                prm[G1], prm[STIFF], prm[DAMP], prm[COMPLIANT] > 0.0, lk, s0, s1)
-    return te, f0, f1, r
+    return te, f0, f1, r, dz
 
 
 @_jit
 def _rhs(t, y, prm, kt, kf, cx, cc, lk, s0, s1, out):
-    r = _eval(t, y, prm, kt, kf, cx, cc, lk, s0, s1)[3]
+    _, _, _, r, dz = _eval(t, y, prm, kt, kf, cx, cc, lk, s0, s1)
     out[0], out[1], out[2], out[3] = r[4], r[5], r[6], r[7]  # unrolled: a tuple's
     out[4], out[5], out[6], out[7], out[8] = r[8], r[9], r[10], r[11], r[12]  # index
-    out[9] = _pi_rate(t, y, prm, kt, kf, lk, s0, s1)
+    out[9] = dz
     out[10] = 0.0
 
 
@@ -209,7 +181,7 @@ def _event(code, t, y, prm, kt, kf, cx, cc, lk, s0, s1, knot):
         return y[0] - prm[N1] * y[1]
     if code == EV_KNOT:
         return t - knot
-    _, f0, f1, r = _eval(t, y, prm, kt, kf, cx, cc, lk, s0, s1)
+    _, f0, f1, r, _ = _eval(t, y, prm, kt, kf, cx, cc, lk, s0, s1)
     if code == EV_RELEASE:
         return r[0]
     if lk == 0:
@@ -295,7 +267,7 @@ def _root(code, a, b, t_old, h, y_old, q, yt, prm, kt, kf, cx, cc, lk, s0, s1, k
 def _record(t, y, prm, kt, kf, cx, cc, lk, s0, s1, rw, n, out_t, out_y, out_c):
     out_t[n] = t
     out_y[:, n] = y
-    te, f0, f1, r = _eval(t, y, prm, kt, kf, cx, cc, lk, s0, s1)
+    te, f0, f1, r, _ = _eval(t, y, prm, kt, kf, cx, cc, lk, s0, s1)
     out_c[0, n] = te
     out_c[1, n] = r[0]
     out_c[2, n] = r[1]
