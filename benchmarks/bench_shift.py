@@ -32,6 +32,7 @@ os.environ.setdefault("MKL_NUM_THREADS", "1")
 
 import argparse
 import itertools
+import time
 
 import _bench
 import numpy as np
@@ -105,14 +106,18 @@ def map_rows(summ, rep, quick, t_one):
         out["m"] = run_map(tr, ov, th)
 
     t_map = _bench.measure(serial, repeat=rep)
+    c0 = time.process_time()
+    serial()
+    cpu = time.process_time() - c0  # this process's CPU time: the load left out
     m = out["m"]
     print(f"shift-quality map, {n:,} shifts (compiled kernel, one core): {t_map.ms()}, "
           f"{n / t_map.median:,.0f} shifts/s; {int(m.completed.sum())} completed, "
           f"{int(m.tie_up.sum())} tie-up, {int(m.flare.sum())} flare, "
           f"{int(m.backlash.sum())} backlash; largest energy-balance error "
-          f"{np.nanmax(m.energy_balance_error):.1e}; load average "
-          f"{_bench.load_average()[0]:.1f}")
+          f"{np.nanmax(m.energy_balance_error):.1e}; one more run {cpu:.2f} s of CPU "
+          f"time; load average {_bench.load_average()[0]:.1f}")
     summ.add(f"shift map {n:,} (1 core)", t_map.median, "s")
+    summ.add(f"shift map {n:,} (1 core, CPU time)", cpu, "s")
 
     def serial_rk4():
         out["rk4"] = run_map(tr, ov, th, integrator="rk4")

@@ -45,6 +45,9 @@ from drivetrain.exceptions import SimulationError
 from drivetrain.performance._kernels import pchip as _pchip
 
 _jit = numba.njit(cache=True, error_model="numpy")
+#: the right-hand side, inlined into its callers (a call that passes the knot
+#: arrays costs more in reference counting than the arithmetic)
+_inline = numba.njit(cache=True, error_model="numpy", inline="always")
 
 _rates = _jit(_mech.two_clutch_rates)
 _profile = _jit(_profiles.profile_value)
@@ -128,7 +131,7 @@ def _engine(w, prm, cx, cc):
     return prm[TE] + 0.0 * w
 
 
-@_jit
+@_inline
 def _eval(t, y, prm, kt, kf, cx, cc, lk, s0, s1):
     """Forces, engine torque, two_clutch_rates of mode (lk, s0, s1) at (t, y), dz/dt."""
     f0 = _profile(t, kt[0], kf[0])
