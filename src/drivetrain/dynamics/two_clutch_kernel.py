@@ -26,6 +26,12 @@ the definition of ``ShiftProblem.force`` and ``_pi_rate`` (integral ``z`` =
 while the command saturates and before the start; the reference slip
 ``y[10]`` captured by a restart at the start, as ``ControllerStart``).
 Other callables run on the solve_ivp path.
+
+:func:`simulate_map` runs many such shifts one after the other in one
+compiled loop and takes their figures of merit from the samples by the rules
+of ``simulate_shift`` (:func:`_merits`): the shift-quality map of
+:func:`~drivetrain.dynamics.two_clutch_batch.simulate_shift_batch`
+(:func:`run_map`).
 """
 
 from __future__ import annotations
