@@ -68,12 +68,12 @@ References
 from __future__ import annotations
 
 import math
-import os
 from dataclasses import dataclass
 from typing import ClassVar
 
 import numpy as np
 
+from drivetrain._numba import KernelLoader
 from drivetrain._results import Result
 from drivetrain._validation import check_positive
 from drivetrain.dynamics.clutch_engagement import TimeEvent
@@ -956,20 +956,8 @@ def simulate_shift(
                       backlash_tolerance, float(settle))
 
 
-_KERNEL = {"tried": False, "module": None}
-def _kernel():
-    """The compiled kernel module, or None (numba absent, or DRIVETRAIN_NUMBA=0)."""
-    if os.environ.get("DRIVETRAIN_NUMBA", "1").strip().lower() in ("0", "no", "false",
-                                                                   "off"):
-        return None
-    if not _KERNEL["tried"]:
-        _KERNEL["tried"] = True
-        try:
-            from drivetrain.dynamics import two_clutch_kernel
-            _KERNEL["module"] = two_clutch_kernel
-        except Exception:  # numba absent or broken: the solve_ivp path runs
-            _KERNEL["module"] = None
-    return _KERNEL["module"]
+#: the compiled kernel module, or None (numba absent, or DRIVETRAIN_NUMBA=0)
+_kernel = KernelLoader("drivetrain.dynamics.two_clutch_kernel")
 
 
 def _compiled_run(p, engine_torque, knots, y0, t_end, opts, sample_step, wheel_radius,
