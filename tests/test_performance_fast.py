@@ -293,3 +293,168 @@ def test_compiled_driver_equals_numpy_driver(monkeypatch, shift, gears):
             np.testing.assert_allclose(a, b, rtol=1e-9, atol=1e-12, err_msg=name)
         else:
             np.testing.assert_array_equal(a, b, err_msg=name)
+
+
+# --------------------------------------------------------------------------
+# the compiled closed-form driver (quadratic torque curve)
+# --------------------------------------------------------------------------
+def _quadratic_engine():
+    return Engine.from_polynomial_rpm([-4.5e-6, 0.036, 60.0], 1000 * RPM, 6000 * RPM)
+
+
+@needs_numba
+def test_closed_form_kernels_equal_numpy():
+    """The closed-form integrals, their split where the branches cross, the
+    balance speed and the distance solution, entry by entry against the
+    numpy definitions, with every case among the entries: discriminant
+    positive, negative and near zero (series), a = 0, a net force that is
+    not positive (inf), empty intervals, no, one and two crossings."""
+    from drivetrain.performance import _kernels as k
+    from drivetrain.performance.closed_form import (
+        _cf_distance,
+        _cf_piecewise,
+        net_force_integrals,
+    )
+    from drivetrain.performance.roots import _TAIL, _quadratic_balance_speed
+
+    rng = np.random.default_rng(23)
+    n = 3000
+    a = rng.choice([-0.6, -0.05, 0.0, 0.02, 0.4], n) * rng.uniform(0.5, 1.5, n)
+    b = rng.uniform(-30.0, 60.0, n) * (rng.random(n) < 0.8)
+    c = rng.uniform(-200.0, 4000.0, n)
+    va = rng.uniform(0.0, 40.0, n)
+    vb = va + rng.uniform(-2.0, 30.0, n)
+    ref0, ref1 = net_force_integrals(a, b, c, va, vb)
+    got = np.array([k.cf_integrals(*e) for e in zip(a, b, c, va, vb, strict=True)])
+    with np.errstate(all="ignore"):
+        h = vb - va
+        z = (b * b - 4 * a * c) * h * h / (2 * (c + a * va * vb) + b * (va + vb)) ** 2
+    fin = np.isfinite(ref0) & (h > 0)
+    assert (fin & (z >= 1e-3)).sum() > 50 and (fin & (z <= -1e-3)).sum() > 50
+    assert (fin & (np.abs(z) < 1e-3)).sum() > 50 and (fin & (a == 0)).sum() > 50
+    assert np.isinf(ref0).sum() > 50 and (h <= 0).sum() > 50
+    for col, ref in ((0, ref0), (1, ref1)):
+        assert np.array_equal(np.isinf(got[:, col]), np.isinf(ref))
+        ok = np.isfinite(ref)
+        np.testing.assert_allclose(got[ok, col], ref[ok], rtol=1e-12, atol=1e-300)
+
+    # a locked gear: engine branch ae v² + be v + ce, grip branch aa v² + ca
+    ae = -rng.uniform(0.2, 3.0, n) + rng.choice([0.0, 1.0], n) * rng.uniform(0, 0.4, n)
+    be = rng.uniform(0.0, 60.0, n)
+    ce = rng.uniform(500.0, 6000.0, n)
+    aa = -rng.uniform(0.0, 3.0, n)
+    ca = rng.uniform(1000.0, 8000.0, n)
+    lo = rng.uniform(1.0, 20.0, n)
+    hi = lo + rng.uniform(0.0, 30.0, n)
+    # a tenth with two crossings inside (lo, hi): engine minus grip
+    # d2 (v - v1)(v - v2) with lo < v1 < v2 < hi
+    two = rng.random(n) < 0.1
+    v_1 = lo + rng.uniform(0.1, 0.4, n) * (hi - lo)
+    v_2 = lo + rng.uniform(0.6, 0.9, n) * (hi - lo)
+    d_2 = rng.choice([-1.0, 1.0], n) * rng.uniform(0.5, 5.0, n)
+    ae = np.where(two, aa + d_2, ae)
+    be = np.where(two, -d_2 * (v_1 + v_2), be)
+    ce = np.where(two, ca + d_2 * v_1 * v_2, ce)
+    coef = [x[:, None] for x in (ae, be, ce, aa, ca)]
+    r0, r1, rk = _cf_piecewise(*coef, lo[:, None], hi[:, None])
+    got = np.array([k.cf_piecewise(*e) for e in zip(ae, be, ce, aa, ca, lo, hi,
+                                                      strict=True)])
+    cuts = ((rk[:, 0] > lo) & (rk[:, 0] < hi)).sum()
+    assert cuts > 50 and (rk[:, 0] == hi).sum() > 50          # crossings and none
+    # two crossings: the engine branch above, below, above the grip branch
+    d2, d0 = ae - aa, ce - ca
+    disc = be * be - 4 * d2 * d0
+    with np.errstate(all="ignore"):
+        roots = np.sort(np.stack([(-be - np.sqrt(disc)) / (2 * d2),
+                                  (-be + np.sqrt(disc)) / (2 * d2)]), axis=0)
+    assert ((disc > 0) & (roots[0] > lo) & (roots[1] < hi)).sum() > 5
+    for col, ref in ((0, r0[:, 0]), (1, r1[:, 0]), (2, rk[:, 0])):
+        assert np.array_equal(np.isinf(got[:, col]), np.isinf(ref))
+        ok = np.isfinite(ref)
+        np.testing.assert_allclose(got[ok, col], ref[ok], rtol=1e-12)
+    v_bal = _quadratic_balance_speed(*coef, lo[:, None], hi[:, None])[:, 0]
+    got_bal = np.array([k.cf_balance_speed(*e) for e in zip(ae, be, ce, aa, ca, lo, hi,
+                                                              strict=True)])
+    assert ((v_bal > lo) & (v_bal < hi)).sum() > 50
+    np.testing.assert_array_equal(got_bal, v_bal)
+
+    # distance targets: in gears that reach their end and in stalling ones
+    m = rng.uniform(900.0, 2000.0, n)
+    stall = (v_bal < hi) & (v_bal > lo + 0.5)
+    top = np.where(stall, v_bal, hi)
+    x_full = _cf_piecewise(*coef, lo[:, None], top[:, None])[1][:, 0] * m
+    x_full = np.where(stall, np.inf, x_full)
+    usable = (top > lo + 0.5) & (np.isfinite(x_full) | stall)
+    rem = np.where(stall, rng.uniform(1.0, 300.0, n), rng.uniform(0.05, 0.95, n)
+                   * np.where(np.isfinite(x_full), x_full, 0.0))
+    idx = np.flatnonzero(usable & (rem > 0))
+    assert stall[idx].sum() > 50 and (~stall[idx]).sum() > 50
+    col = [x[idx, None] for x in (ae, be, ce, aa, ca)]
+    eng = np.zeros((idx.size, 1), dtype=bool)
+    v_r, t_r, near_r = _cf_distance(col, m[idx, None], lo[idx, None], top[idx, None],
+                                    rem[idx, None], stall[idx, None], x_full[idx, None],
+                                    eng)
+    got = [k.cf_distance(ae[i], be[i], ce[i], aa[i], ca[i], m[i], lo[i], top[i], rem[i],
+                         stall[i], x_full[i], False, _TAIL, 12) for i in idx]
+    v_g, t_g, near_g = (np.array(x) for x in zip(*got, strict=True))
+    np.testing.assert_array_equal(near_g, near_r[:, 0])
+    ok = ~near_g & np.isfinite(t_r[:, 0])
+    assert ok.sum() > 100
+    np.testing.assert_allclose(v_g[ok], v_r[ok, 0], rtol=1e-9)
+    np.testing.assert_allclose(t_g[ok], t_r[ok, 0], rtol=1e-9)
+
+
+@needs_numba
+@pytest.mark.parametrize("shift", ["max_speed", "optimal", 5200 * RPM, _ninety_percent])
+@pytest.mark.parametrize("gears", [1, 3, 5])
+def test_compiled_closed_form_driver_equals_numpy_driver(monkeypatch, shift, gears):
+    """The compiled closed-form driver (quadratic torque curve) against the
+    numpy closed-form driver on every outcome: infeasible designs of reasons
+    1, 2 and 4 done in the kernel, grip-limited gears (low adhesion), targets
+    inside the launch (handed back), in a shift (finished by the coast
+    solution) and in stalling gears."""
+    from drivetrain.performance import driver
+
+    rng = np.random.default_rng(31 + gears)
+    n = 400
+    ratios, slope, mass = _mixed_designs(rng, n, gears)
+    e = _quadratic_engine()
+    kw = dict(CAR, vehicle_mass=mass, torque_curve=e.torque, idle_speed=e.idle_speed,
+              max_speed=e.max_speed, shift_time=rng.uniform(0.2, 1.5, n),
+              launch_speed=rng.uniform(1500, 4000, n) * RPM, slope=slope,
+              adhesion_coefficient=rng.uniform(0.2, 1.0, n),
+              shift_speed=shift, quadrature_order=4,
+              target_speed=rng.choice([3.0, 15.0, 100 / 3.6, 45.0], n),
+              target_distance=rng.choice([2.0, 60.0, 400.0, 1000.0], n),
+              passing_speeds=(60 / 3.6, 100 / 3.6))
+    seen, pending, cars = [], [], []
+    real_run = _fast.run_cf
+
+    def spy(car, pre, *args):
+        out = real_run(car, pre, *args)
+        seen.append(out[1])
+        pending.append(out[0][:, 11].copy())
+        cars.append(pre)
+        return out
+
+    monkeypatch.setattr(driver._fast, "run_cf", spy)
+    fast = performance.acceleration_performance(ratios, **kw)
+    assert seen, "the compiled closed-form driver did not run"
+    done = np.concatenate(seen)
+    assert done.any() and not done.all()          # both drivers ran
+    assert gears == 1 or (np.concatenate(pending)[done] == 2).any()   # in a shift
+    # gears limited by adhesion somewhere in their range (the branch test ran)
+    assert any((~pre.eng).any() for pre in cars)
+    _numpy_path(monkeypatch)
+    ref = performance.acceleration_performance(ratios, **kw)
+    reasons = set(ref.reason[done].tolist())
+    assert ({0, 1} if gears == 1 else {0, 1, 2, 4}) <= reasons
+    assert ref.speed_reached[done].any() and ref.distance_reached[done].any()
+    assert ref.passing_possible[done].any() and not ref.passing_possible[done].all()
+    for name in ref._fields:
+        a, b = np.asarray(getattr(fast, name)), np.asarray(getattr(ref, name))
+        assert a.dtype == b.dtype, name
+        if a.dtype.kind == "f":
+            np.testing.assert_allclose(a, b, rtol=1e-9, atol=1e-12, err_msg=name)
+        else:
+            np.testing.assert_array_equal(a, b, err_msg=name)

@@ -35,13 +35,16 @@ import os
 
 import numpy as np
 
-__all__ = ["available", "balance_speed", "crossing", "gauss", "integrals", "run", "torque"]
+__all__ = ["available", "balance_speed", "crossing", "gauss", "integrals", "run", "run_cf",
+           "torque"]
 
 _STATE: dict = {"tried": False, "kernels": None, "error": None}
 
 
 def _readonly(a, dtype=float):
-    a = np.array(a, dtype=dtype, order="C")
+    """A read-only C-contiguous view of `a` (a copy only where it is not
+    contiguous or of another type; the caller's array keeps its flags)."""
+    a = np.ascontiguousarray(a, dtype=dtype).view()
     a.flags.writeable = False
     return a
 
@@ -65,6 +68,9 @@ def _compile():
     k.run_2d(*([one2] * 5), empty2, empty2, *([one1] * 16), _readonly([True], bool),
              _readonly([False], bool), one1, xs, cs, one1, one1, np.zeros((1, 20)),
              np.zeros(1, bool))
+    k.run_cf_2d(*([one2] * 7), _readonly(np.ones((1, 1)), bool), one2, empty2, empty2,
+                *([one1] * 11), _readonly([True], bool), _readonly([False], bool), 1e-6,
+                np.zeros((1, 20)), np.zeros(1, bool))
     return k
 
 
@@ -239,4 +245,43 @@ def run(car, gears, vb, v_after, x_shift, ts, lau, level, v_level, v_t, x_t, v1,
     pieces = car.pieces
     k.run_2d(*two, *shifts, *one, *flags, _readonly(car.breaks), pieces.breaks,
              pieces.coefficients, _readonly(nodes), _readonly(weights), out, done)
+    return out, done
+
+
+def applies_cf(car):
+    """True when the compiled closed-form driver (:func:`run_cf`) takes `car`
+    (a quadratic torque curve on every design, numba in use)."""
+    return car.poly is not None and car.cf_bad is None and _kernels() is not None
+
+
+def run_cf(car, pre, v_t, x_t, v1, v2, tail):
+    """The segments and events of the closed-form driver per design, compiled
+    (:func:`drivetrain.performance._kernels.run_cf_designs`), from the
+    coefficients and speeds of :func:`~drivetrain.performance.driver._cf_prelude`
+    (`pre`).
+
+    Returns the measures (N, 20) as :func:`run` does (of the targets left to
+    the numpy driver only the distance covered during a shift) and the mask
+    of the designs done (the others go to the general driver as in
+    :func:`~drivetrain.performance.driver._run_cf`). None where the kernels
+    do not apply."""
+    if not applies_cf(car):
+        return None
+    k = _kernels()
+    nd, ng = car.n.shape
+    full = (nd, ng)
+    two = [_readonly(np.broadcast_to(a, full)) for a in
+           (car.n, *pre.coef, pre.gears.mass)]
+    eng = _readonly(np.broadcast_to(pre.eng, full), bool)
+    vb = _readonly(np.broadcast_to(pre.vb, full))
+    shifts = [_readonly(np.broadcast_to(a, (nd, ng - 1))) for a in
+              (pre.v_after, pre.x_shift)]
+    one = [_column(a, nd) for a in
+           (car.r, car.w_idle, car.w_max, pre.ts, pre.lau.time, pre.lau.distance,
+            pre.lau.speed, v_t, x_t, v1, v2)]
+    flags = [_readonly(np.broadcast_to(np.asarray(a).reshape(-1), (nd,)), bool)
+             for a in (pre.lau.feasible, pre.level)]
+    out = np.empty((nd, 20))
+    done = np.empty(nd, dtype=bool)
+    k.run_cf_2d(*two, eng, vb, *shifts, *one, *flags, float(tail), out, done)
     return out, done

@@ -300,6 +300,7 @@ def _cf_distance(coef, m, lo, hi, rem, stall, x_full, eng, steps=12):
     v_out = v.copy()
     near = np.zeros(lo.shape, dtype=bool)
     act = np.arange(lo.shape[0])
+    live = np.ones(lo.shape, dtype=bool)     # of `act`: not converged yet
     fixed = (ae, be, ce, aa, ca, m, lo, hi, rem, gap, stall, eng)
     for _ in range(steps):
         i0, i1, _k = _cf_select(ae, be, ce, aa, ca, lo, v, eng)
@@ -308,20 +309,24 @@ def _cf_distance(coef, m, lo, hi, rem, stall, x_full, eng, steps=12):
             d = _cf_net_force(v, ae, be, ce, aa, ca)
             miss = rem - x_p
             dxdv = m * v / d
-            t_out[act] = t_p + np.where(v > 0, miss / v, 0.0)
+            t_new = t_p + np.where(v > 0, miss / v, 0.0)
             step = np.nan_to_num(miss / dxdv)
             v_new = np.clip(v + step, lo, hi)
             if stall.any():
                 # Newton step in s for the stalling gear
                 s = np.clip(s + np.nan_to_num(step / (hi - v)), 0.0, 700.0)
                 v_new = np.where(stall, hi - gap * np.exp(-s), v_new)
-                near[act] |= stall & (hi - v_new <= _TAIL * hi)
-            v_out[act] = v_new
+            # an entry stops at its own convergence (whatever the others do):
+            # the converged ones still in `act` are computed but not written
+            w = act[live[:, 0]]
+            t_out[w, 0] = t_new[live]
+            v_out[w, 0] = v_new[live]
+            near[w, 0] |= (stall & (hi - v_new <= _TAIL * hi))[live]
             v = v_new
             resid = np.abs(miss[:, 0]) / np.maximum(rem[:, 0], 1.0)
         # with the first-order correction the time error is of the order of
         # a miss² / (2 v³) (below 1e-7 s at this residual)
-        keep = resid > 1e-4
+        keep = live[:, 0] & (resid > 1e-4)
         if not keep.any():
             break
         if 2 * keep.sum() < keep.size:
@@ -330,4 +335,7 @@ def _cf_distance(coef, m, lo, hi, rem, stall, x_full, eng, steps=12):
             act = act[keep]
             ae, be, ce, aa, ca, m, lo, hi, rem, gap, stall, eng = (x[act] for x in fixed)
             s, v = s[keep], v[keep]
+            live = np.ones((act.size, 1), dtype=bool)
+        else:
+            live = keep[:, None]
     return v_out, t_out, near

@@ -53,6 +53,7 @@ from drivetrain.performance.quadrature import (
 )
 from drivetrain.performance.results import _COMPLETE, LaunchResult, PerformanceMeasures
 from drivetrain.performance.roots import (
+    _TAIL,
     _balance_speed,
     _hermite_inverse,
     _quadratic_balance_speed,
@@ -239,8 +240,10 @@ def _run(car, shift_speed, shift_time, launch_speed, launch, target_speed,
     if np.any(redo):
         # the few designs the closed-form driver leaves: the general driver
         idx = np.flatnonzero(redo)
-        sub = _run_general(_rows(car, idx), w_up[idx], ts[idx], w_l[idx], None,
-                           v_t[idx], x_t[idx], (v1[idx], v2[idx]), nodes, weights)
+        # (the rule's engine speeds as given speeds; one gear has no upshift)
+        sub = _run_general(_rows(car, idx), w_up[idx] if w_up.shape[1] else "max_speed",
+                           ts[idx], w_l[idx], None, v_t[idx], x_t[idx], (v1[idx], v2[idx]),
+                           nodes, weights)
         for name, arr in zip(res._fields, res, strict=True):
             arr[idx] = getattr(sub, name)
     return res
@@ -685,18 +688,31 @@ def _finish_compiled(car, pre, out, v_t, nodes, weights):
         out[dist, 3] = np.where(reached, out[dist, 3], out[dist, 8])
 
 
-def _run_cf(car, ts, w_l, w_up, v_t, x_t, v1, v2, nodes, weights):
-    """The batch engine in closed form (quadratic torque curve, own launch).
+class _CfPrelude(NamedTuple):
+    """The closed-form driver's inputs (:func:`_cf_prelude`): the locked gears,
+    their net-force quadratics ``coef`` (ae, be, ce, aa, ca) and ``eng`` (no
+    crossing of the branches possible), the launch, the designs it leaves to
+    the general driver (``redo``), the upshift speeds, the gears' start and
+    end speeds and the coasts of the shifts."""
 
-    Same model and decisions as :func:`_run_general`, written on the
-    net-force coefficients directly. Returns the measures and a mask of the
-    designs it does not handle (a launch that cannot start or levels off, a
-    segment that cannot be entered, a target inside the launch); :func:`_run`
-    redoes those."""
-    nd, ng = car.n.shape
-    ns = ng + 1
-    rows = np.arange(nd)
-    seg = np.arange(ns)[None, :]
+    ts: object
+    gears: object
+    coef: object
+    eng: object
+    lau: object
+    level: object
+    redo: object
+    v_up: object
+    vb: object
+    v_after: object
+    x_shift: object
+    va: object
+
+
+def _cf_prelude(car, ts, w_l, w_up, nodes, weights):
+    """The launch, the net-force quadratics per gear, the upshift speeds (with
+    the early upshifts in closed form) and the coasts of the shifts: the
+    part of :func:`_run_cf` that the compiled closed-form driver shares."""
     p2, p1, p0 = car.poly
     c, a0, r = car.c, car.a0, car.r
     ws = car.n / r
@@ -722,16 +738,72 @@ def _run_cf(car, ts, w_l, w_up, v_t, x_t, v1, v2, nodes, weights):
     # --- launch with the clutch slipping at w_l
     lau = _launch(car, w_l, nodes, weights)
     v_lock = lau.speed[:, None]
-    t_l, x_l = lau.time[:, None], lau.distance[:, None]
     # a launch that cannot start or levels off below lock-up: left to the
     # general driver
-    redo = ~lau.feasible | _levels_off(car, lau, _slip_gear(car, w_l))
+    level = _levels_off(car, lau, _slip_gear(car, w_l))
+    redo = ~lau.feasible | level
     # --- gear segments
     v_up = _early_upshifts(car, gears, w_up * r / car.n[:, :-1], coef)
     vb = np.concatenate([v_up, car.w_max * r / car.n[:, -1:]], axis=1)
     v_after, x_shift = _coast(vb[:, :-1], ts, car.m_coast, a0, c)
     va = np.concatenate([v_lock, v_after], axis=1)
     vb = np.maximum(vb, va)
+    return _CfPrelude(ts, gears, coef, eng, lau, level, redo, v_up, vb, v_after, x_shift,
+                      va)
+
+
+def _run_cf_compiled(car, ts, w_l, w_up, v_t, x_t, v1, v2, nodes, weights):
+    """:func:`_run_cf_numpy` with its segments and events per design in the compiled
+    driver (:func:`drivetrain.performance._fast.run_cf`, numba), after the
+    same :func:`_cf_prelude`; a distance covered during a shift is finished
+    by the numpy driver's coast solution (:func:`_finish_compiled`). The
+    designs of reasons 1-3 run in the kernel with the general driver's
+    reasons; the others :func:`_run_cf_numpy` leaves (``redo``) are left alike."""
+    pre = _cf_prelude(car, ts, w_l, w_up, nodes, weights)
+    out, done = _fast.run_cf(car, pre, v_t, x_t, v1, v2, _TAIL)
+    _finish_compiled(car, pre, out, v_t, nodes, weights)
+    reason = out[:, 9].astype(np.int64)
+    res = PerformanceMeasures(
+        time_to_speed=out[:, 0], speed_reached=out[:, 1] != 0,
+        time_to_distance=out[:, 2], distance_exit_speed=out[:, 3],
+        distance_reached=out[:, 4] != 0,
+        passing_time=out[:, 5], passing_gear=out[:, 6].astype(np.int64),
+        passing_possible=out[:, 7] != 0, max_speed_attained=out[:, 8],
+        upshift_speeds=pre.v_up, lockup_speed=pre.lau.speed,
+        feasible=np.isin(reason, _COMPLETE), reason=reason)
+    return res, ~done
+
+
+def _run_cf(car, ts, w_l, w_up, v_t, x_t, v1, v2, nodes, weights):
+    """The batch engine in closed form (quadratic torque curve, own launch):
+    compiled (:func:`_run_cf_compiled`) with numba, else :func:`_run_cf_numpy`.
+    Returns the measures and the mask of the designs left to the general
+    driver."""
+    run = _run_cf_compiled if _fast.applies_cf(car) else _run_cf_numpy
+    return run(car, ts, w_l, w_up, v_t, x_t, v1, v2, nodes, weights)
+
+
+def _run_cf_numpy(car, ts, w_l, w_up, v_t, x_t, v1, v2, nodes, weights):
+    """The batch engine in closed form in numpy (the definition of the
+    compiled :func:`_run_cf_compiled`).
+
+    Same model and decisions as :func:`_run_general`, written on the
+    net-force coefficients directly. Returns the measures and a mask of the
+    designs it does not handle (a launch that cannot start or levels off, a
+    segment that cannot be entered, a target inside the launch); :func:`_run`
+    redoes those."""
+    nd, ng = car.n.shape
+    ns = ng + 1
+    rows = np.arange(nd)
+    seg = np.arange(ns)[None, :]
+    r = car.r
+    m = car.m_lock
+    pre = _cf_prelude(car, ts, w_l, w_up, nodes, weights)
+    gears, coef, eng, lau, redo = pre.gears, pre.coef, pre.eng, pre.lau, pre.redo
+    ae, be, ce, aa, ca = coef
+    v_up, vb, v_after, x_shift, va = pre.v_up, pre.vb, pre.v_after, pre.x_shift, pre.va
+    v_lock = lau.speed[:, None]
+    t_l, x_l = lau.time[:, None], lau.distance[:, None]
     moving = vb > va
     # gears that cannot be entered: no net force at entry (the run ends in
     # the gear before, reason 4), or below idle / at rest after the shift
