@@ -15,6 +15,9 @@ car (front drive, μ 0.9, launch at 3000 rpm, 0.5 s shifts):
 
 * ``quadratic`` -- the chapter's Example 4.3.3 engine (library
   ``example_4_3_3``): a quadratic torque curve, so the closed form runs;
+  with numba, its segments and events run in the compiled per-design
+  closed-form driver (``performance._kernels.run_cf_designs``), and the
+  same designs are also timed on the pure-numpy path in the same process;
 * ``table`` -- a real 13-point torque table (``Engine.from_table``): the
   measured Geo Metro 1.0 L full-load shape fitted through the data-sheet
   peaks of a shipped car of similar size, eurosegment row 8183 (1.15 L
@@ -342,7 +345,7 @@ def main(argv=None):
                 batch_task(e, 0, 0, prepared=g)), repeat=rep, warmup=0)
             reasons = counts[0]
             t_np = None
-            if engine == "table" and _fast.available():
+            if _fast.available():
                 # the same designs on the pure-numpy path, same process
                 os.environ["DRIVETRAIN_NUMBA"] = "0"
                 try:
@@ -376,7 +379,7 @@ def main(argv=None):
                 print(f"  1 process, numpy path (DRIVETRAIN_NUMBA=0): {t_np.median:.3f} s "
                       f"-> {n / t_np.median:,.0f} designs/s; compiled kernels "
                       f"{t_np.median / t1.median:.2f}x faster")
-                summ.add("compiled kernels vs numpy path, table (1 proc.)",
+                summ.add(f"compiled kernels vs numpy path, {engine} (1 proc.)",
                          t_np.median / t1.median, "x", ">= 3 (numba allowed)",
                          t_np.median / t1.median >= 3)
             print(f"  {procs} processes: {tp.median:.3f} s slowest worker (spread "

@@ -309,7 +309,7 @@ def test_closed_form_kernels_equal_numpy():
     numpy definitions, with every case among the entries: discriminant
     positive, negative and near zero (series), a = 0, a net force that is
     not positive (inf), empty intervals, no, one and two crossings."""
-    from drivetrain.performance import _kernels as k
+    from drivetrain.performance import _kernels_cf as k
     from drivetrain.performance.closed_form import (
         _cf_distance,
         _cf_piecewise,

@@ -25,6 +25,13 @@ definition's arithmetic in the same order; tests hold them together to 1e-9.
 The kernels apply where the torque curve is a
 :class:`~drivetrain.engine.PiecewiseCubic` and the adhesion limit does not
 depend on speed (no aerodynamic lift term); elsewhere the numpy path runs.
+A quadratic torque curve has its own compiled driver (:func:`run_cf`, used
+by :func:`drivetrain.performance.driver._run_cf_compiled`): the closed-form
+integrals of :mod:`drivetrain.performance.closed_form` entry by entry (the
+discriminant cases, the split where the engine force meets the adhesion
+limit, the balance speeds and the distance solution), after the numpy
+prelude it shares with :func:`~drivetrain.performance.driver._run_cf_numpy`
+(``_cf_prelude``), tested against it to 1e-9.
 numba is imported, and the kernels compiled (cached on disk), at the first
 call that can use them -- never on ``import drivetrain``.
 """
@@ -51,6 +58,7 @@ def _readonly(a, dtype=float):
 
 def _compile():
     from drivetrain.performance import _kernels as k
+    from drivetrain.performance import _kernels_cf as kcf
 
     # compile (or load from the on-disk cache) now, so that a failure shows here
     one = _readonly(np.ones((1, 1, 1)))
@@ -68,7 +76,7 @@ def _compile():
     k.run_2d(*([one2] * 5), empty2, empty2, *([one1] * 16), _readonly([True], bool),
              _readonly([False], bool), one1, xs, cs, one1, one1, np.zeros((1, 20)),
              np.zeros(1, bool))
-    k.run_cf_2d(*([one2] * 7), _readonly(np.ones((1, 1)), bool), one2, empty2, empty2,
+    kcf.run_cf_2d(*([one2] * 7), _readonly(np.ones((1, 1)), bool), one2, empty2, empty2,
                 *([one1] * 11), _readonly([True], bool), _readonly([False], bool), 1e-6,
                 np.zeros((1, 20)), np.zeros(1, bool))
     return k
@@ -254,34 +262,39 @@ def applies_cf(car):
     return car.poly is not None and car.cf_bad is None and _kernels() is not None
 
 
+def _view(a, shape, dtype=float):
+    """:func:`_readonly` of `a` broadcast to `shape` (no broadcast view where
+    `a` already has it: the per-call cost of a one-design call)."""
+    a = np.asarray(a)
+    if a.shape != shape:
+        a = np.broadcast_to(a, shape)
+    return _readonly(a, dtype)
+
+
 def run_cf(car, pre, v_t, x_t, v1, v2, tail):
     """The segments and events of the closed-form driver per design, compiled
-    (:func:`drivetrain.performance._kernels.run_cf_designs`), from the
+    (:func:`drivetrain.performance._kernels_cf.run_cf_designs`), from the
     coefficients and speeds of :func:`~drivetrain.performance.driver._cf_prelude`
     (`pre`).
 
     Returns the measures (N, 20) as :func:`run` does (of the targets left to
     the numpy driver only the distance covered during a shift) and the mask
     of the designs done (the others go to the general driver as in
-    :func:`~drivetrain.performance.driver._run_cf`). None where the kernels
-    do not apply."""
+    :func:`~drivetrain.performance.driver._run_cf_numpy`). None where the
+    kernels do not apply."""
     if not applies_cf(car):
         return None
-    k = _kernels()
+    from drivetrain.performance import _kernels_cf as k  # compiled in _compile
     nd, ng = car.n.shape
-    full = (nd, ng)
-    two = [_readonly(np.broadcast_to(a, full)) for a in
-           (car.n, *pre.coef, pre.gears.mass)]
-    eng = _readonly(np.broadcast_to(pre.eng, full), bool)
-    vb = _readonly(np.broadcast_to(pre.vb, full))
-    shifts = [_readonly(np.broadcast_to(a, (nd, ng - 1))) for a in
-              (pre.v_after, pre.x_shift)]
-    one = [_column(a, nd) for a in
+    full, shift, col = (nd, ng), (nd, ng - 1), (nd,)
+    two = [_view(a, full) for a in (car.n, *pre.coef, pre.gears.mass)]
+    shifts = [_view(a, shift) for a in (pre.v_after, pre.x_shift)]
+    one = [_view(np.reshape(a, -1) if np.ndim(a) == 2 else a, col) for a in
            (car.r, car.w_idle, car.w_max, pre.ts, pre.lau.time, pre.lau.distance,
             pre.lau.speed, v_t, x_t, v1, v2)]
-    flags = [_readonly(np.broadcast_to(np.asarray(a).reshape(-1), (nd,)), bool)
-             for a in (pre.lau.feasible, pre.level)]
+    flags = [_view(a, col, bool) for a in (pre.lau.feasible, pre.level)]
     out = np.empty((nd, 20))
     done = np.empty(nd, dtype=bool)
-    k.run_cf_2d(*two, eng, vb, *shifts, *one, *flags, float(tail), out, done)
+    k.run_cf_2d(*two, _view(pre.eng, full, bool), _view(pre.vb, full), *shifts, *one,
+                *flags, float(tail), out, done)
     return out, done

@@ -9,7 +9,9 @@ target distance (in a gear, in a shift or after the run) -- and the kick-down
 passing time of Example 4.3.9.
 
 Two drivers share these rules: :func:`_run_cf` on the net-force quadratics of
-a quadratic torque curve (closed form), and :func:`_run_general` by
+a quadratic torque curve (closed form; per design in a compiled loop with
+numba, :func:`_run_cf_compiled`, else :func:`_run_cf_numpy`, the
+definition), and :func:`_run_general` by
 Gauss–Legendre quadrature, which also takes the few designs the closed-form
 driver leaves (a launch that cannot start or levels off, a segment that
 cannot be entered, a target inside the launch). :func:`_run` chooses.
