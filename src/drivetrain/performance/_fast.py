@@ -25,6 +25,13 @@ definition's arithmetic in the same order; tests hold them together to 1e-9.
 The kernels apply where the torque curve is a
 :class:`~drivetrain.engine.PiecewiseCubic` and the adhesion limit does not
 depend on speed (no aerodynamic lift term); elsewhere the numpy path runs.
+A quadratic torque curve has its own compiled driver (:func:`run_cf`, used
+by :func:`drivetrain.performance.driver._run_cf_compiled`): the closed-form
+integrals of :mod:`drivetrain.performance.closed_form` entry by entry (the
+discriminant cases, the split where the engine force meets the adhesion
+limit, the balance speeds and the distance solution), after the numpy
+prelude it shares with :func:`~drivetrain.performance.driver._run_cf_numpy`
+(``_cf_prelude``), tested against it to 1e-9.
 numba is imported, and the kernels compiled (cached on disk), at the first
 call that can use them -- never on ``import drivetrain``.
 """
@@ -35,19 +42,23 @@ import os
 
 import numpy as np
 
-__all__ = ["available", "balance_speed", "crossing", "gauss", "integrals", "run", "torque"]
+__all__ = ["available", "balance_speed", "crossing", "gauss", "integrals", "run", "run_cf",
+           "torque"]
 
 _STATE: dict = {"tried": False, "kernels": None, "error": None}
 
 
 def _readonly(a, dtype=float):
-    a = np.array(a, dtype=dtype, order="C")
+    """A read-only C-contiguous view of `a` (a copy only where it is not
+    contiguous or of another type; the caller's array keeps its flags)."""
+    a = np.ascontiguousarray(a, dtype=dtype).view()
     a.flags.writeable = False
     return a
 
 
 def _compile():
     from drivetrain.performance import _kernels as k
+    from drivetrain.performance import _kernels_cf as kcf
 
     # compile (or load from the on-disk cache) now, so that a failure shows here
     one = _readonly(np.ones((1, 1, 1)))
@@ -65,6 +76,9 @@ def _compile():
     k.run_2d(*([one2] * 5), empty2, empty2, *([one1] * 16), _readonly([True], bool),
              _readonly([False], bool), one1, xs, cs, one1, one1, np.zeros((1, 20)),
              np.zeros(1, bool))
+    kcf.run_cf_2d(*([one2] * 7), _readonly(np.ones((1, 1)), bool), one2, empty2, empty2,
+                *([one1] * 11), _readonly([True], bool), _readonly([False], bool), 1e-6,
+                np.zeros((1, 20)), np.zeros(1, bool))
     return k
 
 
@@ -282,4 +296,48 @@ def run(car, gears, vb, v_after, x_shift, ts, lau, level, v_level, v_t, x_t, v1,
     pieces = car.pieces
     k.run_2d(*two, *shifts, *one, *flags, _readonly(car.breaks), pieces.breaks,
              pieces.coefficients, _readonly(nodes), _readonly(weights), out, done)
+    return out, done
+
+
+def applies_cf(car):
+    """True when the compiled closed-form driver (:func:`run_cf`) takes `car`
+    (a quadratic torque curve on every design, numba in use)."""
+    return car.poly is not None and car.cf_bad is None and _kernels() is not None
+
+
+def _view(a, shape, dtype=float):
+    """:func:`_readonly` of `a` broadcast to `shape` (no broadcast view where
+    `a` already has it: the per-call cost of a one-design call)."""
+    a = np.asarray(a)
+    if a.shape != shape:
+        a = np.broadcast_to(a, shape)
+    return _readonly(a, dtype)
+
+
+def run_cf(car, pre, v_t, x_t, v1, v2, tail):
+    """The segments and events of the closed-form driver per design, compiled
+    (:func:`drivetrain.performance._kernels_cf.run_cf_designs`), from the
+    coefficients and speeds of :func:`~drivetrain.performance.driver._cf_prelude`
+    (`pre`).
+
+    Returns the measures (N, 20) as :func:`run` does (of the targets left to
+    the numpy driver only the distance covered during a shift) and the mask
+    of the designs done (the others go to the general driver as in
+    :func:`~drivetrain.performance.driver._run_cf_numpy`). None where the
+    kernels do not apply."""
+    if not applies_cf(car):
+        return None
+    from drivetrain.performance import _kernels_cf as k  # compiled in _compile
+    nd, ng = car.n.shape
+    full, shift, col = (nd, ng), (nd, ng - 1), (nd,)
+    two = [_view(a, full) for a in (car.n, *pre.coef, pre.gears.mass)]
+    shifts = [_view(a, shift) for a in (pre.v_after, pre.x_shift)]
+    one = [_view(np.reshape(a, -1) if np.ndim(a) == 2 else a, col) for a in
+           (car.r, car.w_idle, car.w_max, pre.ts, pre.lau.time, pre.lau.distance,
+            pre.lau.speed, v_t, x_t, v1, v2)]
+    flags = [_view(a, col, bool) for a in (pre.lau.feasible, pre.level)]
+    out = np.empty((nd, 20))
+    done = np.empty(nd, dtype=bool)
+    k.run_cf_2d(*two, _view(pre.eng, full, bool), _view(pre.vb, full), *shifts, *one,
+                *flags, float(tail), out, done)
     return out, done

@@ -9,7 +9,8 @@ definition: :class:`drivetrain.engine.PiecewiseCubic` for the torque and
 signatures are explicit, so the kernels compile once (cached on disk) and
 load in milliseconds afterwards. :func:`run_designs` is the per-design
 driver of the quadrature path (``_segments`` and ``_run_general`` of
-:mod:`drivetrain.performance.driver`, rule by rule).
+:mod:`drivetrain.performance.driver`, rule by rule); that of the closed form is
+in :mod:`drivetrain.performance._kernels_cf`.
 """
 
 from __future__ import annotations
