@@ -324,7 +324,7 @@ def main(argv=None):
           f"repeats, {procs} worker processes; load average at start {la0[0]:.2f}")
     print("  compiled kernels (numba, drivetrain[fast]): "
           + ("in use" if _fast.available() else
-             f"not in use ({_fast._STATE['error'] or 'DRIVETRAIN_NUMBA=0'})"))
+             f"not in use ({_fast._kernels.error or 'DRIVETRAIN_NUMBA=0'})"))
     for name, e in ENGINES.items():
         print(f"  engine {name}: {e.name or 'Example 4.3.3 (library example_4_3_3)'}; "
               f"{e.max_power / 1e3:.1f} kW at {e.max_power_speed / RPM:.0f} rpm, "

@@ -38,15 +38,12 @@ call that can use them -- never on ``import drivetrain``.
 
 from __future__ import annotations
 
-import os
-
 import numpy as np
+
+from drivetrain._numba import KernelLoader
 
 __all__ = ["available", "balance_speed", "crossing", "gauss", "integrals", "run", "run_cf",
            "torque"]
-
-_STATE: dict = {"tried": False, "kernels": None, "error": None}
-
 
 def _readonly(a, dtype=float):
     """A read-only C-contiguous view of `a` (a copy only where it is not
@@ -82,17 +79,8 @@ def _compile():
     return k
 
 
-def _kernels():
-    if os.environ.get("DRIVETRAIN_NUMBA", "1").strip().lower() in ("0", "no", "false",
-                                                                   "off"):
-        return None
-    if not _STATE["tried"]:
-        _STATE["tried"] = True
-        try:
-            _STATE["kernels"] = _compile()
-        except Exception as exc:  # numba absent or broken: the numpy path runs
-            _STATE["error"] = f"{type(exc).__name__}: {exc}"
-    return _STATE["kernels"]
+#: the compiled kernels (compiled or loaded at the first call), or None
+_kernels = KernelLoader(_compile)
 
 
 def available() -> bool:
