@@ -638,15 +638,7 @@ def _run_compiled(car, shift_speed, shift_time, launch_speed, target_speed,
                           pre.lau, pre.level, pre.v_level, v_t, x_t, v1, v2, nodes,
                           weights)
     _finish_compiled(car, pre, out, v_t, nodes, weights)
-    reason = out[:, 9].astype(np.int64)
-    res = PerformanceMeasures(
-        time_to_speed=out[:, 0], speed_reached=out[:, 1] != 0,
-        time_to_distance=out[:, 2], distance_exit_speed=out[:, 3],
-        distance_reached=out[:, 4] != 0,
-        passing_time=out[:, 5], passing_gear=out[:, 6].astype(np.int64),
-        passing_possible=out[:, 7] != 0, max_speed_attained=out[:, 8],
-        upshift_speeds=pre.v_up, lockup_speed=pre.lau.speed,
-        feasible=np.isin(reason, _COMPLETE), reason=reason)
+    res = _kernel_measures(out, pre)
     if not done.all():
         idx = np.flatnonzero(~done)
         # (the rule's engine speeds as given speeds; one gear has no upshift)
@@ -774,17 +766,24 @@ def _run_cf_compiled(car, ts, w_l, w_up, v_t, x_t, v1, v2, nodes, weights):
     pre = _cf_prelude(car, ts, w_l, w_up, nodes, weights)
     out, done = _fast.run_cf(car, pre, v_t, x_t, v1, v2, _TAIL)
     _finish_compiled(car, pre, out, v_t, nodes, weights)
-    reason = out[:, 9].astype(np.int64)
-    res = PerformanceMeasures(
-        time_to_speed=out[:, 0], speed_reached=out[:, 1] != 0,
-        time_to_distance=out[:, 2], distance_exit_speed=out[:, 3],
-        distance_reached=out[:, 4] != 0,
-        passing_time=out[:, 5], passing_gear=out[:, 6].astype(np.int64),
-        passing_possible=out[:, 7] != 0, max_speed_attained=out[:, 8],
-        upshift_speeds=pre.v_up, lockup_speed=pre.lau.speed,
-        feasible=np.isin(reason, _COMPLETE), reason=reason)
+    res = _kernel_measures(out, pre)
     return res, ~done
 
+
+
+def _kernel_measures(out, pre):
+    """The measures from a compiled driver's (designs, 20) output row block and
+    its prelude. The columns are copied, so that the work block is freed (a
+    chunked call keeps only its outputs: about 0.1 kB per design)."""
+    reason = out[:, 9].astype(np.int64)
+    return PerformanceMeasures(
+        time_to_speed=out[:, 0].copy(), speed_reached=out[:, 1] != 0,
+        time_to_distance=out[:, 2].copy(), distance_exit_speed=out[:, 3].copy(),
+        distance_reached=out[:, 4] != 0,
+        passing_time=out[:, 5].copy(), passing_gear=out[:, 6].astype(np.int64),
+        passing_possible=out[:, 7] != 0, max_speed_attained=out[:, 8].copy(),
+        upshift_speeds=pre.v_up, lockup_speed=pre.lau.speed,
+        feasible=np.isin(reason, _COMPLETE), reason=reason)
 
 def _run_cf(car, ts, w_l, w_up, v_t, x_t, v1, v2, nodes, weights):
     """The batch engine in closed form (quadratic torque curve, own launch):
