@@ -337,12 +337,18 @@ def acceleration_performance(overall_ratios, torque_curve, idle_speed, max_speed
         passing_speeds=passing_speeds, quadrature_order=quadrature_order)
     n = np.asarray(overall_ratios, dtype=float) if not callable(overall_ratios) else None
     if n is not None and n.ndim == 2 and n.shape[0] > CHUNK_SIZE:
-        # bounded memory at any size: the work arrays are per chunk
-        parts = [_measures(n[i:i + CHUNK_SIZE],
-                           **{k: _chunk(v, i, n.shape[0]) for k, v in args.items()})
-                 for i in range(0, n.shape[0], CHUNK_SIZE)]
-        return PerformanceMeasures(*(np.concatenate([getattr(p, f) for p in parts])
-                                     for f in PerformanceMeasures._fields))
+        # bounded memory at any size: the work arrays are per chunk, each
+        # chunk's measures written into the outputs allocated once
+        total, out = n.shape[0], None
+        for i in range(0, total, CHUNK_SIZE):
+            part = _measures(n[i:i + CHUNK_SIZE],
+                             **{k: _chunk(v, i, total) for k, v in args.items()})
+            if out is None:
+                out = [np.empty((total, *np.shape(a)[1:]), np.asarray(a).dtype)
+                       for a in part]
+            for o, a in zip(out, part, strict=True):
+                o[i:i + CHUNK_SIZE] = a
+        return PerformanceMeasures(*out)
     return _measures(overall_ratios, **args)
 
 
