@@ -47,6 +47,11 @@ workers; speed-ups are per core (1 process against 1 process, P against P).
 Start-up (interpreter and imports, worker start, the first call) is
 reported separately and is in no rate. The peak memory of one unchunked
 call is measured in a fresh child process. Tests never run this script.
+The one-design rows run in this process after the batches, i.e. with numba
+loaded: a call of fewer than ``performance._fast.MIN_DESIGNS`` designs in a
+process that has not loaded numba takes the numpy path (loading numba and the
+cached kernels costs ~0.5 s, more than one design saves), which is what
+``drivetrain design`` does.
 
 Targets (issue 10): table ≥ 1 M designs/s on 2 cores and ≥ 0.5 M/s per core;
 quadratic ≥ 2 M designs/s on 2 cores; one design with its full time history

@@ -38,6 +38,8 @@ call that can use them -- never on ``import drivetrain``.
 
 from __future__ import annotations
 
+import sys
+
 import numpy as np
 
 from drivetrain._numba import KernelLoader
@@ -86,6 +88,23 @@ _kernels = KernelLoader(_compile)
 def available() -> bool:
     """True when the compiled kernels are in use (numba installed, not disabled)."""
     return _kernels() is not None
+
+
+#: calls of fewer designs use the compiled kernels only once numba is loaded
+#: in the process: loading it (and the kernels from the on-disk cache) costs
+#: ~0.5 s, more than a one-design call saves (the numpy path's one design
+#: takes 1-3 ms), so a command that studies one design -- ``drivetrain
+#: design`` -- never pays it, while a process that has run a batch (a sweep,
+#: the page of ``drivetrain serve`` after one, a benchmark) keeps the speed
+MIN_DESIGNS = 64
+
+
+def _for(car):
+    """The kernels for a call on `car`, or None (numba off or absent, or a
+    small call in a process that has not loaded numba: :data:`MIN_DESIGNS`)."""
+    if car.n.shape[0] < MIN_DESIGNS and "numba" not in sys.modules:
+        return None
+    return _kernels()
 
 
 #: at most this many elements per argument, the kernels' inputs are copied into
@@ -145,7 +164,7 @@ def torque(car, w):
     pieces = car.pieces
     if pieces is None:
         return None
-    k = _kernels()
+    k = _for(car)
     if k is None:
         return None
     args, shape = _as_3d([w])
@@ -164,7 +183,7 @@ def gauss(car, lo, hi, gear, nodes, weights):
     pieces = car.pieces
     if pieces is None or car.adh_args is not None:
         return None
-    k = _kernels()
+    k = _for(car)
     if k is None:
         return None
     w_fixed = np.nan if gear.w_fixed is None else gear.w_fixed
@@ -184,7 +203,7 @@ def _applies(car):
     adhesion limit, no closed form), or None."""
     if car.pieces is None or car.adh_args is not None or car.poly is not None:
         return None
-    return _kernels()
+    return _for(car)
 
 
 def integrals(car, va, vb, gear, nodes, weights, vk=None, skip=None, ratio=0.25):
@@ -290,7 +309,7 @@ def run(car, gears, vb, v_after, x_shift, ts, lau, level, v_level, v_t, x_t, v1,
 def applies_cf(car):
     """True when the compiled closed-form driver (:func:`run_cf`) takes `car`
     (a quadratic torque curve on every design, numba in use)."""
-    return car.poly is not None and car.cf_bad is None and _kernels() is not None
+    return car.poly is not None and car.cf_bad is None and _for(car) is not None
 
 
 def _view(a, shape, dtype=float):
