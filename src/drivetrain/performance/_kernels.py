@@ -467,6 +467,41 @@ def _start_value(v):
     return v
 
 
+@numba.njit(cache=True, inline="always", error_model="numpy")
+def distance_in_shift(i, ng, last, x_start, x_seg, t_start, t_seg, x_shift, x_t, vb, out,
+                      t_dist):
+    """The target distance covered during a shift (the numpy driver's coast
+    solution, finished there: ``out[i, 11] = 2``); both compiled drivers."""
+    if ng > 1:
+        for j in range(ng - 1):
+            d_end = x_start[j + 1] + x_seg[j + 1]
+            later = j + 1 >= last
+            if not later and d_end < x_t[i] and d_end + x_shift[i, j] >= x_t[i]:
+                out[i, 11] = 2.0
+                out[i, 14] = t_start[j + 1] + t_seg[j + 1]
+                out[i, 15] = x_t[i] - d_end
+                out[i, 16] = vb[j]
+                return out[i, 14]
+    return t_dist
+
+
+@numba.njit(cache=True, inline="always", error_model="numpy")
+def distance_after_the_run(i, ng, ns, x_start, x_seg, t_start, t_seg, x_t, vb,
+                           engine_limited_end, t_dist, v_exit, v_run_max):
+    """Beyond the end of a run that ends at the top gear's engine-speed limit
+    (at that speed); whether the distance is reached, else the exit speed is
+    the run's highest. Returns (t_dist, v_exit, reached); both compiled drivers."""
+    t_end = t_start[ns - 1] + t_seg[ns - 1]
+    x_end = x_start[ns - 1] + x_seg[ns - 1]
+    if engine_limited_end and math.isfinite(x_end) and x_end < x_t[i]:
+        t_dist = t_end + (x_t[i] - x_end) / vb[ng - 1]
+        v_exit = vb[ng - 1]
+    reached = math.isfinite(t_dist)
+    if not reached:
+        v_exit = v_run_max
+    return t_dist, v_exit, reached
+
+
 @numba.njit(cache=True, error_model="numpy")
 def run_designs(nd, n, ws, kf, m_lock, vb0, v_after, x_shift, a0, rc, fa, mm, r, w_idle,
                w_max, ts, lau_t, lau_x, v_lock, lau_ok, level, v_level, v_t, x_t, v1,
@@ -677,27 +712,12 @@ def run_designs(nd, n, ws, kf, m_lock, vb0, v_after, x_shift, a0, rc, fa, mm, r,
                     break
             t_dist = t_start[kd] + t_new
             v_exit = v
-        elif ng > 1:
-            # covered during a shift: the numpy driver's coast solution
-            for j in range(ng - 1):
-                d_end = x_start[j + 1] + x_seg[j + 1]
-                later = j + 1 >= last
-                if not later and d_end < x_t[i] and d_end + x_shift[i, j] >= x_t[i]:
-                    out[i, 11] = 2.0
-                    out[i, 14] = t_start[j + 1] + t_seg[j + 1]
-                    out[i, 15] = x_t[i] - d_end
-                    out[i, 16] = vb[j]
-                    t_dist = out[i, 14]
-                    break
-        # beyond the end of a run that ends at the top gear's engine-speed limit
-        t_end = t_start[ns - 1] + t_seg[ns - 1]
-        x_end = x_start[ns - 1] + x_seg[ns - 1]
-        if engine_limited_end and math.isfinite(x_end) and x_end < x_t[i]:
-            t_dist = t_end + (x_t[i] - x_end) / vb[ng - 1]
-            v_exit = vb[ng - 1]
-        reached_x = math.isfinite(t_dist)
-        if not reached_x:
-            v_exit = v_run_max
+        else:
+            t_dist = distance_in_shift(i, ng, last, x_start, x_seg, t_start, t_seg,
+                                       x_shift, x_t, vb, out, t_dist)
+        t_dist, v_exit, reached_x = distance_after_the_run(
+            i, ng, ns, x_start, x_seg, t_start, t_seg, x_t, vb, engine_limited_end,
+            t_dist, v_exit, v_run_max)
 
         # --- kick-down passing (Example 4.3.9): the first gear within the speed
         # range if it pulls at both speeds, else the first such gear that does

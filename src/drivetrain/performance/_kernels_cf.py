@@ -17,7 +17,16 @@ import numba
 import numpy as np
 from numba import types
 
-from drivetrain.performance._kernels import _B1, _F, _R1, _R2A, _W2, _nan_to_num
+from drivetrain.performance._kernels import (
+    _B1,
+    _F,
+    _R1,
+    _R2A,
+    _W2,
+    _nan_to_num,
+    distance_after_the_run,
+    distance_in_shift,
+)
 
 
 # --------------------------------------------------------------------------
@@ -358,27 +367,12 @@ def run_cf_designs(nd, n, ae, be, ce, aa, ca, eng, m_lock, vb0, v_after, x_shift
                 continue
             t_dist = t_start[kd] + t
             v_exit = v
-        elif ng > 1:
-            # covered during a shift: the numpy driver's coast solution
-            for j in range(ng - 1):
-                d_end = x_start[j + 1] + x_seg[j + 1]
-                later = j + 1 >= last
-                if not later and d_end < x_t[i] and d_end + x_shift[i, j] >= x_t[i]:
-                    out[i, 11] = 2.0
-                    out[i, 14] = t_start[j + 1] + t_seg[j + 1]
-                    out[i, 15] = x_t[i] - d_end
-                    out[i, 16] = vb[j]
-                    t_dist = out[i, 14]
-                    break
-        # beyond the end of a run that ends at the top gear's engine-speed limit
-        t_end = t_start[ns - 1] + t_seg[ns - 1]
-        x_end = x_start[ns - 1] + x_seg[ns - 1]
-        if engine_limited_end and math.isfinite(x_end) and x_end < x_t[i]:
-            t_dist = t_end + (x_t[i] - x_end) / vb[ng - 1]
-            v_exit = vb[ng - 1]
-        reached_x = math.isfinite(t_dist)
-        if not reached_x:
-            v_exit = v_run_max
+        else:
+            t_dist = distance_in_shift(i, ng, last, x_start, x_seg, t_start, t_seg,
+                                       x_shift, x_t, vb, out, t_dist)
+        t_dist, v_exit, reached_x = distance_after_the_run(
+            i, ng, ns, x_start, x_seg, t_start, t_seg, x_t, vb, engine_limited_end,
+            t_dist, v_exit, v_run_max)
 
         # --- kick-down passing (Example 4.3.9): the first gear within the speed
         # range that pulls at both speeds
