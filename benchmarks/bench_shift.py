@@ -7,7 +7,9 @@ says 2 processes. Prints
 * one 1–2 upshift (:func:`simulate_shift`, 1.5 s simulated, sampled every
   0.5 ms) on the compiled kernel (numba; the first call compiles or loads
   it, outside the timing), target <= 5 ms (issue 13), beside the solve_ivp
-  reference of the same shift and their largest difference;
+  reference of the same shift and their largest difference (a process that
+  has not loaded numba -- one shift from the command line -- runs the
+  solve_ivp path: loading numba costs more than a few shifts);
 * a 10,000-shift quality map (ramp time 25 × overlap 20 × throttle 20) by
   :func:`upshift_quality_map` on the compiled kernel (every scenario
   ``simulate_shift``'s RK45 hybrid run, figures of merit sampled every 2 ms),

@@ -68,6 +68,7 @@ References
 from __future__ import annotations
 
 import math
+import sys
 from dataclasses import dataclass
 from typing import ClassVar
 
@@ -888,7 +889,8 @@ def simulate_shift(
         'auto': the compiled kernel of
         :mod:`drivetrain.dynamics.two_clutch_kernel` (the same RK45, events
         and right-hand side in one compiled loop) where numba is installed
-        and the shift uses a constant engine torque or an
+        and already loaded in the process (see ``_compiled_run``), and the
+        shift uses a constant engine torque or an
         :class:`~drivetrain.dynamics.two_clutch_mechanics.EngineTorqueCurve`,
         a friction model of the registry (with or without the slip
         controller); else, and with 'solve_ivp', the hybrid driver over
@@ -962,7 +964,15 @@ _kernel = KernelLoader("drivetrain.dynamics.two_clutch_kernel")
 
 def _compiled_run(p, engine_torque, knots, y0, t_end, opts, sample_step, wheel_radius,
                   release):
-    """(solution, columns) by the compiled kernel, or None where it does not apply."""
+    """(solution, columns) by the compiled kernel, or None where it does not
+    apply -- also in a process that has not loaded numba: loading it and the
+    kernel from the on-disk cache costs ~0.25 s (compiling it the first time
+    after an install 12-16 s), more than a few shifts on solve_ivp (~20 ms
+    each), so one shift from the command line never pays it, while a process
+    that has loaded numba (a quality map, a sweep, a benchmark) keeps the
+    speed."""
+    if "numba" not in sys.modules:
+        return None
     k = _kernel()
     if k is None:
         return None
