@@ -468,6 +468,35 @@ def _start_value(v):
 
 
 @numba.njit(cache=True, inline="always", error_model="numpy")
+def run_reason(i, ng, ns, first_bad, first_stall, n, v_after, r, w_idle, leveled):
+    """How design `i`'s run ends, from its first bad and first stalling
+    segment: (stalls, last driven segment, reason code of
+    :data:`~drivetrain.performance.results.REASONS`); `leveled`: its launch
+    levels off (a bad first gear is then reason 5). Both compiled drivers."""
+    stalls = first_stall < first_bad
+    last = first_stall if stalls else first_bad - 1
+    if ng > 1:
+        fb = min(max(first_bad, 2), ns - 1) - 2
+        if v_after[i, fb] <= 0:
+            code_bad = 3
+        elif n[i, fb + 1] * v_after[i, fb] / r[i] < w_idle[i] * (1 - 1e-9):
+            code_bad = 2
+        else:
+            code_bad = 4
+    else:
+        code_bad = 4
+    if first_bad == 0:
+        code_bad = 1
+    elif first_bad == 1:
+        code_bad = 5 if leveled else 4
+    if stalls:
+        reason = 4 if first_stall < ns - 1 else 0
+    else:
+        reason = code_bad if first_bad < ns else 0
+    return stalls, last, reason
+
+
+@numba.njit(cache=True, inline="always", error_model="numpy")
 def distance_in_shift(i, ng, last, x_start, x_seg, t_start, t_seg, x_shift, x_t, vb, out,
                       t_dist):
     """The target distance covered during a shift (the numpy driver's coast
@@ -554,26 +583,8 @@ def run_designs(nd, n, ws, kf, m_lock, vb0, v_after, x_shift, a0, rc, fa, mm, r,
                 first_stall = s
             if first_bad < ns and first_stall < ns:
                 break
-        stalls = first_stall < first_bad
-        last = first_stall if stalls else first_bad - 1
-        if ng > 1:
-            fb = min(max(first_bad, 2), ns - 1) - 2
-            if v_after[i, fb] <= 0:
-                code_bad = 3
-            elif n[i, fb + 1] * v_after[i, fb] / r[i] < w_idle[i] * (1 - 1e-9):
-                code_bad = 2
-            else:
-                code_bad = 4
-        else:
-            code_bad = 4
-        if first_bad == 0:
-            code_bad = 1
-        elif first_bad == 1:
-            code_bad = 5 if level[i] else 4
-        if stalls:
-            reason = 4 if first_stall < ns - 1 else 0
-        else:
-            reason = code_bad if first_bad < ns else 0
+        stalls, last, reason = run_reason(i, ng, ns, first_bad, first_stall, n, v_after,
+                                          r, w_idle, level[i])
         stall_g = last - 1 if stalls else -1          # the gear that ends at a balance speed
         if stall_g >= 0:
             g = stall_g

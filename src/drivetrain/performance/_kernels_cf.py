@@ -26,6 +26,7 @@ from drivetrain.performance._kernels import (
     _nan_to_num,
     distance_after_the_run,
     distance_in_shift,
+    run_reason,
 )
 
 
@@ -255,26 +256,8 @@ def run_cf_designs(nd, n, ae, be, ce, aa, ca, eng, m_lock, vb0, v_after, x_shift
                 first_stall = s
             if first_bad < ns and first_stall < ns:
                 break
-        stalls = first_stall < first_bad
-        last = first_stall if stalls else first_bad - 1
-        if ng > 1:
-            fb = min(max(first_bad, 2), ns - 1) - 2
-            if v_after[i, fb] <= 0:
-                code_bad = 3
-            elif n[i, fb + 1] * v_after[i, fb] / r[i] < w_idle[i] * (1 - 1e-9):
-                code_bad = 2
-            else:
-                code_bad = 4
-        else:
-            code_bad = 4
-        if first_bad == 0:
-            code_bad = 1
-        elif first_bad == 1:
-            code_bad = 4
-        if stalls:
-            reason = 4 if first_stall < ns - 1 else 0
-        else:
-            reason = code_bad if first_bad < ns else 0
+        stalls, last, reason = run_reason(i, ng, ns, first_bad, first_stall, n, v_after,
+                                          r, w_idle, False)
         stall_g = last - 1 if stalls else -1      # the gear that ends at a balance speed
         if stall_g >= 0:
             g = stall_g
