@@ -59,6 +59,30 @@ def _engine(w, theta, law, w_p, x, c):
     return t * a / b, dt * (a / b) - t * dg * q / ww
 
 
+@njit(inline="always")
+def _newton_step(x, f, df, a, b, pos, dx_old, tol):
+    """One step of the safeguarded Newton of
+    :func:`drivetrain._roots.newton_bracketed` at `x` with f(x), f'(x): the
+    bracket [a, b] narrowed, the next iterate and its step, the root so far and
+    whether it has converged. Returns (a, b, x_next, dx, root, done)."""
+    if (f > 0) == pos:
+        a = x
+    else:
+        b = x
+    if f == 0:
+        return a, b, x, dx_old, x, True
+    step = f / df
+    newton = x - step
+    if abs(step) <= tol:
+        return a, b, x, dx_old, min(max(newton, min(a, b)), max(a, b)), True
+    if (newton - a) * (newton - b) < 0 and abs(2.0 * f) <= abs(dx_old * df):
+        x_new = newton
+    else:
+        x_new = 0.5 * (a + b)
+    dx = x_new - x
+    return a, b, x_new, dx, x_new, abs(dx) <= tol or abs(b - a) <= tol
+
+
 @njit
 def match_roots(w_t, theta, var, lo, hi, f_lo, f_hi, grid, c_knots, c_coef, nu_max, tol,
                 law, w_p, ex, ec, out):
@@ -104,27 +128,9 @@ def match_roots(w_t, theta, var, lo, hi, f_lo, f_hi, grid, c_knots, c_coef, nu_m
             t_e, dt_e = _engine(x, th, law, w_p, ex, ec)
             f = t_e - cc * x * x
             df = ((dc * nu - 2.0 * cc) * x) + dt_e
-            if (f > 0) == pos:
-                a = x
-            else:
-                b = x
-            if f == 0:
-                root = x
+            a, b, x, dx_old, root, done = _newton_step(x, f, df, a, b, pos, dx_old, tol)
+            if done:
                 break
-            step = f / df
-            newton = x - step
-            if abs(step) <= tol:
-                root = min(max(newton, min(a, b)), max(a, b))
-                break
-            if (newton - a) * (newton - b) < 0 and abs(2.0 * f) <= abs(dx_old * df):
-                x_new = newton
-            else:
-                x_new = 0.5 * (a + b)
-            dx = x_new - x
-            root = x_new
-            if abs(dx) <= tol or abs(b - a) <= tol:
-                break
-            x, dx_old = x_new, dx
         out[i] = root
 
 
@@ -153,25 +159,7 @@ def fixed_ratio_roots(c, theta, lo, hi, f_lo, tol, law, w_p, ex, ec, out):
             t_e, dt_e = _engine(x, th, law, w_p, ex, ec)
             f = t_e - ci * x * x
             df = dt_e - 2.0 * ci * x
-            if (f > 0) == pos:
-                a = x
-            else:
-                b = x
-            if f == 0:
-                root = x
+            a, b, x, dx_old, root, done = _newton_step(x, f, df, a, b, pos, dx_old, tol)
+            if done:
                 break
-            step = f / df
-            newton = x - step
-            if abs(step) <= tol:
-                root = min(max(newton, min(a, b)), max(a, b))
-                break
-            if (newton - a) * (newton - b) < 0 and abs(2.0 * f) <= abs(dx_old * df):
-                x_new = newton
-            else:
-                x_new = 0.5 * (a + b)
-            dx = x_new - x
-            root = x_new
-            if abs(dx) <= tol or abs(b - a) <= tol:
-                break
-            x, dx_old = x_new, dx
         out[i] = root
