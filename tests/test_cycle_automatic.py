@@ -191,3 +191,62 @@ def test_cli_automatic_beside_the_manual_and_cvt(capsys):
         err = capsys.readouterr().err.strip()
         assert exc.value.code == 2 and msg in err, (args, err)
         assert len(err.splitlines()) == 1
+
+
+def test_generated_schedule_with_economy_lines_burns_less(auto):
+    """The cycle's generated schedule with economy part-throttle lines (the next
+    gear is taken where it burns less fuel for the same wheel power) against the
+    default engine-speed lines: less fuel on the WLTC, the same lock-up rule, and
+    the study's own fuel map is the one the lines are made from."""
+    vehicle, pt = auto
+    cycle = library.cycle("wltc3b")
+    base = CycleStudy(vehicle, pt, cycle).run().results
+    eco_study = CycleStudy(vehicle, pt, cycle, part_throttle_rule="economy").run()
+    eco = eco_study.results
+    assert eco.schedule_name.endswith("economy part-throttle lines")
+    assert base.schedule_name == "generated for the cycle"
+    assert eco.fuel_l_per_100km < base.fuel_l_per_100km - 0.05
+    assert eco.rule_fuel_l_per_100km == pytest.approx(base.rule_fuel_l_per_100km)
+    # a fuel map given to the study is the one the economy lines are made from
+    fm = library.fuel_map()
+    doubled = replace(fm, bsfc=fm.bsfc * np.linspace(1.0, 2.0, fm.speed.size)[:, None])
+    other = CycleStudy(vehicle, pt, cycle, fuel=doubled, part_throttle_rule="economy")
+    mine = CycleStudy(vehicle, pt, cycle, part_throttle_rule="economy")
+    assert not np.array_equal(other.shift_options["schedule"].upshift,
+                              mine.shift_options["schedule"].upshift)
+    explicit = CycleStudy(vehicle, pt, cycle, part_throttle_rule="engine_speed")
+    assert np.array_equal(explicit.shift_options["schedule"].upshift,
+                          CycleStudy(vehicle, pt, cycle).shift_options["schedule"].upshift)
+
+
+def test_part_throttle_rule_only_shapes_a_generated_schedule(auto, car):
+    vehicle, pt = auto
+    cycle = library.cycle("hwfet")
+    with pytest.raises(ParameterError, match="it needs shift 'schedule'"):
+        CycleStudy(vehicle, Powertrain(car[1], car[2]), cycle,
+                   part_throttle_rule="economy")
+    given = ShiftSchedule.generate(pt, vehicle)
+    with pytest.raises(ParameterError, match="a schedule was given"):
+        CycleStudy(vehicle, pt, cycle, shift_options={"schedule": given},
+                   part_throttle_rule="economy")
+    with pytest.raises(ParameterError, match="part_throttle_rule must be one of"):
+        CycleStudy(vehicle, pt, cycle, part_throttle_rule="sporty")
+
+
+def test_cli_part_throttle(capsys):
+    run = CliRunner().invoke
+    eco = run(cli, ["cycle", "--transmission", "automatic", "--part-throttle", "economy",
+                    "--cycle", "hwfet", "--json"])
+    assert eco.exit_code == 0, eco.output
+    base = run(cli, ["cycle", "--transmission", "automatic", "--cycle", "hwfet", "--json"])
+    e, b = json.loads(eco.output), json.loads(base.output)
+    assert "economy" in e["schedule_name"] and "economy" not in b["schedule_name"]
+    assert e["fuel_l_per_100km"] != b["fuel_l_per_100km"]
+    for args in (["--part-throttle", "economy"],
+                 ["--transmission", "automatic", "--schedule", "passenger_car_4speed",
+                  "--part-throttle", "economy"]):
+        with pytest.raises(SystemExit) as exc:
+            main(["cycle", *args])
+        err = capsys.readouterr().err.strip()
+        assert exc.value.code == 2 and "--part-throttle" in err, (args, err)
+        assert len(err.splitlines()) == 1

@@ -8,7 +8,9 @@ infeasible seconds; ``-o`` writes an HTML report with the plots.
 the library's passenger-car converter) between the engine and the file's own
 gearbox (the same ratios as the manual, so the comparison isolates converter
 and schedule) and runs a shift schedule (``--schedule``, default one generated
-for this powertrain with lock-up from third); the manual's figure (the rule)
+for this powertrain with lock-up from third, engine-speed part-throttle lines
+or, with ``--part-throttle economy``, economy lines from the fuel map); the
+manual's figure (the rule)
 is printed beside it. ``--transmission cvt`` replaces the gearbox by a CVT
 (``--cvt``, default the library's push-belt CVT) on its operating line.
 """
@@ -50,6 +52,12 @@ DEFAULT_SOURCE = "built-in default vehicle (Example 4.3.1/4.3.3)"
               help="--transmission automatic: a library shift schedule or a schedule "
                    "file with the gearbox's gear count (default: generated for the "
                    "powertrain, lock-up from third).")
+@click.option("--part-throttle", "part_throttle",
+              type=click.Choice(["engine_speed", "economy"]), default=None,
+              help="--transmission automatic with a generated schedule: its "
+                   "part-throttle lines, engine-speed lines rising with throttle "
+                   "(default) or economy lines from the fuel map (upshift where the "
+                   "next gear burns less fuel for the same wheel power).")
 @click.option("--cvt", "cvt_name", default=None,
               help="--transmission cvt: a library CVT or a CVT file (default: the "
                    "library's push-belt CVT); its operating line, or the best-BSFC "
@@ -66,7 +74,7 @@ DEFAULT_SOURCE = "built-in default vehicle (Example 4.3.1/4.3.3)"
               type=click.Path(dir_okay=False), help="Also write an HTML report.")
 def command(vehicle_file, cycle_name, shift, transmission, converter_name,
             schedule_name, cvt_name, min_dwell, no_skip_shifts, fuel_map, as_json,
-            report_path):
+            report_path, part_throttle=None):
     """Fuel and energy of VEHICLE_FILE over a driving cycle."""
     from drivetrain.cycles import GEAR_CHOICES
     from drivetrain.exceptions import ParameterError
@@ -80,6 +88,11 @@ def command(vehicle_file, cycle_name, shift, transmission, converter_name,
         raise ParameterError("--converter and --schedule need --transmission automatic")
     if cvt_name and transmission != "cvt":
         raise ParameterError("--cvt needs --transmission cvt")
+    if part_throttle and (transmission != "automatic" or schedule_name):
+        raise ParameterError("--part-throttle shapes the generated schedule of "
+                             "--transmission automatic (not with --schedule)",
+                             "part_throttle", part_throttle,
+                             "--transmission automatic without --schedule")
     if shift is None:
         shift = {"automatic": "schedule", "cvt": "cvt"}.get(transmission, "rule")
     if transmission == "automatic" and shift != "schedule":
@@ -106,7 +119,8 @@ def command(vehicle_file, cycle_name, shift, transmission, converter_name,
         powertrain = _powertrain(inputs, gearbox, transmission, converter_name,
                                  schedule_name, cvt_name)
         study = CycleStudy(inputs.vehicle, powertrain, cycle,
-                           fuel=fuel, shift=shift, shift_options=options).run()
+                           fuel=fuel, shift=shift, shift_options=options,
+                           part_throttle_rule=part_throttle).run()
     r = study.results
     html = None
     if report_path:

@@ -65,7 +65,8 @@ def automatic_text(r) -> str | None:
             f"{b['converter']:+.3f} (slip while open, {100 * b['converter_loss_share']:.2f} %"
             f" of the fuel energy, and idling instead of fuel cut-off while coasting "
             f"open) and the schedule against the rule {b['schedule']:+.3f} (other "
-            f"gears, same rigid coupling); lock-up closed {fmt(r.lockup_seconds)} s.")
+            f"gears, same rigid coupling); lock-up closed {fmt(r.lockup_seconds)} s"
+            + (f"; schedule: {r.schedule_name}." if r.schedule_name else "."))
 
 
 def gear_rows(r):

@@ -146,29 +146,69 @@ def default_shift(powertrain) -> str:
     return {"cvt": "cvt", "automatic": "schedule"}.get(_kind(powertrain), "rule")
 
 
-def shift_options_for(vehicle, powertrain, shift, options):
+def shift_options_for(vehicle, powertrain, shift, options, part_throttle_rule=None,
+                      fuel=None):
     """The gear choice's options with the powertrain's defaults filled in:
     the schedule of ``"schedule"`` (the powertrain's ShiftLogic rule if it is a
     ShiftSchedule, else one generated for it with lock-up from third,
-    :meth:`ShiftSchedule.generate`), the CVT's operating line and rate
-    limit of ``"cvt"``."""
+    :meth:`ShiftSchedule.generate`, its part-throttle lines by
+    `part_throttle_rule` -- 'engine_speed' by default, 'economy' with the fuel
+    model `fuel` or, where that is not an engine's fuel model, the shipped
+    map scaled to the engine), the CVT's operating line and rate limit of
+    ``"cvt"``."""
     opts = dict(options or {})
+    if part_throttle_rule is not None and shift != "schedule":
+        raise ParameterError(
+            f"part_throttle_rule = {part_throttle_rule!r} shapes a generated shift "
+            f"schedule: it needs shift 'schedule', got {shift!r}", "part_throttle_rule",
+            part_throttle_rule, "only with shift 'schedule'")
     if shift == "schedule" and opts.get("schedule") is None:
         from drivetrain.components.shift_schedule import ShiftSchedule
 
         rule = powertrain.shift.rule
         if isinstance(rule, ShiftSchedule):
+            if part_throttle_rule is not None:
+                raise ParameterError(
+                    f"part_throttle_rule = {part_throttle_rule!r} shapes a generated "
+                    f"shift schedule, but the powertrain has its own schedule "
+                    f"({rule.name!r})", "part_throttle_rule", part_throttle_rule,
+                    "only for a generated schedule")
             opts["schedule"] = rule
         else:
+            gen = {}
+            if part_throttle_rule is not None:
+                gen["part_throttle_rule"] = part_throttle_rule
+                if part_throttle_rule == "economy":
+                    gen["fuel"] = _engine_fuel_model(fuel)
             opts["schedule"] = ShiftSchedule.generate(
                 powertrain, vehicle, lockup_from_gear=min(3, powertrain.number_of_gears),
-                name="generated for the cycle")
+                name="generated for the cycle" + (
+                    f", {part_throttle_rule.replace('_', '-')} part-throttle lines"
+                    if part_throttle_rule else ""), **gen)
+    elif part_throttle_rule is not None:
+        raise ParameterError(
+            f"part_throttle_rule = {part_throttle_rule!r} shapes a generated shift "
+            f"schedule, but a schedule was given", "part_throttle_rule",
+            part_throttle_rule, "only for a generated schedule")
     if shift == "cvt" and powertrain.is_continuous:
         ctl = powertrain.transmission.control
         opts.setdefault("line_power", ctl.line_power)
         opts.setdefault("line_speed", ctl.line_speed)
         opts.setdefault("max_ratio_rate", ctl.max_ratio_rate)
     return opts
+
+
+def _engine_fuel_model(fuel):
+    """The fuel model of an economy schedule: `fuel` where it is an engine's
+    (a FuelMap or WillansFuel), else the shipped map (scaled to the engine by
+    :meth:`ShiftSchedule.generate`)."""
+    from drivetrain.components.cycle import FuelMap, WillansFuel
+
+    if isinstance(fuel, (FuelMap, WillansFuel)):
+        return fuel
+    from drivetrain import library
+
+    return library.fuel_map()
 
 
 def _choose(candidates, shift, options):
@@ -245,6 +285,9 @@ class CycleResult(Result):
         the difference to ``rule_fuel_l_per_100km`` the schedule's. [L/100 km]
     overall_ratio : ndarray or None
         Overall ratio per interval (a CVT's ratio; stepped boxes: the gear's). [-]
+    schedule_name : str or None
+        Automatic: the name of the shift schedule that ran (a generated one
+        says its part-throttle rule).
     """
 
     TABLE_FIELDS: ClassVar = ("time", "speed", "gear", "engine_speed",
@@ -283,6 +326,7 @@ class CycleResult(Result):
     lockup_seconds: float | None = None
     rigid_fuel_l_per_100km: float | None = None
     overall_ratio: np.ndarray | None = field(default=None, repr=False)
+    schedule_name: str | None = None
 
     def automatic_breakdown(self) -> dict | None:
         """An automatic against the manual on the same ratios (None otherwise).
@@ -359,6 +403,14 @@ class CycleStudy:
         When `shift` is not 'rule', also run the rule and report its figure
         (an automatic: the rule on the same ratios with a rigid coupling, the
         manual; and the schedule's gears without converter slip).
+    part_throttle_rule : {'engine_speed', 'economy'}, optional
+        The part-throttle lines of the schedule generated for the cycle
+        (shift 'schedule' without a schedule of its own): 'engine_speed'
+        lines rising with throttle (the default) or 'economy' lines, where
+        the next gear burns less fuel for the same wheel power
+        (:func:`~drivetrain.components.shift_schedule.economy_fuel_model`,
+        with `fuel` where it is an engine's fuel model, else the shipped
+        map).
 
     Notes
     -----
@@ -378,7 +430,8 @@ class CycleStudy:
     """
 
     def __init__(self, vehicle: Vehicle, powertrain: Powertrain, cycle: DrivingCycle,
-                 fuel=None, shift=None, shift_options=None, compare_rule=True):
+                 fuel=None, shift=None, shift_options=None, compare_rule=True,
+                 part_throttle_rule=None):
         if not isinstance(cycle, DrivingCycle):
             raise ParameterError(f"cycle must be a DrivingCycle, got "
                                  f"{type(cycle).__name__}", "cycle",
@@ -394,7 +447,7 @@ class CycleStudy:
                 self.shift, "'schedule' with a torque converter")
         cyc.GEAR_CHOICES.resolve(self.shift, "shift")
         self.shift_options = shift_options_for(vehicle, powertrain, self.shift,
-                                               shift_options)
+                                               shift_options, part_throttle_rule, fuel)
         self.compare_rule = compare_rule and self.transmission != "cvt"
         self.results: CycleResult | None = None
         #: the fuel model after scaling to the engine (set by :meth:`run`)
@@ -440,6 +493,7 @@ class CycleStudy:
             moving = cand.demand.moving
             extra["lockup_seconds"] = float(cand.demand.duration[locked[0] & moving].sum())
             extra["rigid_fuel_l_per_100km"] = rigid
+            extra["schedule_name"] = self.shift_options["schedule"].name
         self.results = replace(self.results, **extra)
         return self
 
