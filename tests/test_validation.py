@@ -170,8 +170,16 @@ def test_aggregates_recomputed_from_rows(result):
     ev = np.array([r["error_top_speed_pct"] for r in scored])
     assert_allclose(result.aggregate["all"]["top_speed"]["mape_pct"],
                     np.mean(np.abs(ev)))
+    # excluded: the 250 km/h limits and those of the unmarked-limit rule
+    unmarked = [r for r in rows if r["top_speed_unmarked_limit"]]
+    assert all(r["top_speed_limited"] for r in unmarked)
+    assert result.aggregate["all"]["top_speed_excluded_unmarked"] == len(unmarked)
     assert result.aggregate["all"]["top_speed_excluded_limited"] == sum(
-        r["published_top_speed_kph"] == pytest.approx(250.0) for r in rows)
+        r["published_top_speed_kph"] == pytest.approx(250.0) for r in rows) \
+        + len(unmarked)
+    for r in unmarked:
+        pub, pred = r["published_top_speed_kph"], r["predicted_top_speed_kph"]
+        assert pub % 5 == pytest.approx(0.0, abs=0.5) and pred > 1.1 * pub
     for split in ("drive", "fuel", "transmission"):
         assert sum(b["cars"] for b in result.aggregate[split].values()) == 101
     # the power law is the least-squares fit in logs of these rows
@@ -206,3 +214,14 @@ def test_power_law_and_score():
     a, b = power_law_fit([2.0, 4.0, 8.0], 3.0 * np.array([2.0, 4.0, 8.0]) ** 0.8)
     assert_allclose([a, b], [3.0, 0.8])
     assert score([], []) == {"n": 0, "mape_pct": None, "bias_pct": None}
+
+
+def test_report_marks_the_unmarked_limits(result):
+    from drivetrain.report.validation import car_rows
+
+    shown = {row[0]: row[8] for row in car_rows(result)}
+    for r in result.rows:
+        if r["top_speed_unmarked_limit"]:
+            assert shown[r["id"]].endswith("(unmarked limit, by rule)")
+        elif r["top_speed_limited"]:
+            assert shown[r["id"]].endswith("(limit)")

@@ -10,6 +10,7 @@ from numpy.testing import assert_allclose
 from drivetrain import library
 from drivetrain.exceptions import ParameterError, RangeWarning
 from drivetrain.schemas.fleet import FleetRules, parse_fleet
+from drivetrain.units import KPH as KPH_
 from drivetrain.units import RPM
 from drivetrain.workflows.validation import VARIANTS, fleet_arrays, normalized_curve
 
@@ -346,6 +347,10 @@ def test_a_lower_stall_speed_launches_a_converter_car_later():
     ("converter_open_max_gears", 0),
     ("dct_top_ratio", 0.1),
     ("dct_max_gears", True),
+    ("drag_era_year", 1800.0),
+    ("drag_era_rate", -0.01),
+    ("unmarked_limit_margin", float("nan")),
+    ("unmarked_limit_step_kph", 0.0),
 ])
 def test_rules_reject_values_out_of_range(name, value):
     with pytest.raises(ParameterError, match=name) as exc:
@@ -549,3 +554,101 @@ def test_each_upshift_below_100_kph_costs_its_interruption_and_some_coast():
     st = rules.shift_time("manual", car.max_power, car.test_mass)
     assert below >= 1
     assert below * st < dt < 1.3 * below * st
+
+
+# --- round 3 (issue 16): the drag era and the unmarked-limit rule, on constructed rows
+
+YEAR = "General Specifications-Release date"
+TOP = "Performance-Top speed"
+
+
+def test_release_year_is_read_and_checked():
+    assert _car(**{YEAR: "1994"}).release_year == 1994.0
+    assert _car(**{YEAR: ""}).release_year is None
+    with pytest.warns(RangeWarning, match="Release date = '19x4'"):
+        table = parse_fleet(_one_row(**{YEAR: "19x4"}) + _one_row().split("\n", 1)[1],
+                            "two.csv")
+    assert len(table.cars) == 1 and len(table.skipped) == 1
+
+
+def test_drag_era_raises_the_drag_of_older_designs_only():
+    """C_d × (1 + 0.01 (2010 − year)) before 2010; the body value from 2010 on,
+    without a year, or with the rule off — and only the drag part of the v²
+    term moves (the rolling-resistance speed term stays)."""
+    old, new, none = (_car(**{YEAR: y}) for y in ("1994", "2014", ""))
+    rules = FleetRules()
+    base = {"base": VARIANTS["base"]}
+    c = fleet_arrays([old, new, none], rules, base)["aerodynamic_coefficient"]
+    off = fleet_arrays([old, new, none], FleetRules(drag_era_year=None), base)[
+        "aerodynamic_coefficient"]
+    no_rr = FleetRules(rolling_resistance_speed_coefficient=0.0)
+    drag = fleet_arrays([old], no_rr, base)["aerodynamic_coefficient"][0]
+    drag_off = fleet_arrays([old], FleetRules(rolling_resistance_speed_coefficient=0.0,
+                                              drag_era_year=None), base)[
+        "aerodynamic_coefficient"][0]
+    assert_allclose(drag / drag_off, 1 + 0.01 * (2010 - 1994), rtol=1e-12)
+    assert c[0] > off[0]
+    assert_allclose(c[1:], off[1:], rtol=0)
+    assert rules.drag_coefficient("sedan", 2010) == rules.drag_coefficient("sedan") \
+        == rules.drag_coefficients["sedan"]
+
+
+def test_drag_era_lowers_the_top_speed_of_an_older_car():
+    from drivetrain.workflows.validation import FleetValidation
+
+    table = parse_fleet(_one_row(**{YEAR: "1994"}), "one.csv")
+    v_on = FleetValidation(table, FleetRules()).predictions()[1][0]
+    v_off = FleetValidation(table, FleetRules(drag_era_year=None)).predictions()[1][0]
+    assert v_on < v_off
+
+
+def _unmarked(published_kph, rules=None):
+    """The run of the first row with its published top speed replaced."""
+    from drivetrain.workflows.validation import FleetValidation
+
+    text = _one_row(**{TOP: f"{published_kph:g}"})
+    table = parse_fleet(text + text.split("\n", 1)[1], "two.csv")
+    return FleetValidation(table, rules or FleetRules()).run().results
+
+
+def test_round_top_speed_far_below_the_prediction_is_an_unmarked_limit():
+    """The row's predicted top speed (~ 175 km/h): a published 150 km/h (a
+    multiple of 5, 17 % below) is excluded as a limit the table does not mark,
+    listed in the notes and out of the score; 152 km/h (not round) and 170 km/h
+    (within 10 %) are scored; with the rule off nothing is excluded."""
+    res = _unmarked(150)
+    pred = res.rows[0]["predicted_top_speed_kph"]
+    assert pred > 1.1 * 150
+    assert all(r["top_speed_unmarked_limit"] and r["top_speed_limited"]
+               for r in res.rows)
+    assert res.aggregate["all"]["top_speed"]["n"] == 0
+    assert res.aggregate["all"]["top_speed_excluded_unmarked"] == 2
+    assert any("unmarked-limit rule" in n and "150 km/h" in n for n in res.notes)
+    assert pred < 1.1 * 170
+    for pub, rules in ((152, None), (170, None),
+                       (150, FleetRules(unmarked_limit_margin=None))):
+        res = _unmarked(pub, rules)
+        assert not any(r["top_speed_unmarked_limit"] for r in res.rows)
+        assert res.aggregate["all"]["top_speed"]["n"] == 2
+        assert not any("unmarked-limit rule" in n for n in res.notes)
+
+
+def test_unmarked_limit_rule_step_and_margin():
+    v = np.array([155.0, 152.0, 155.0, 160.0]) * KPH_
+    pred = v * np.array([1.2, 1.2, 1.08, 1.2])
+    assert FleetRules().unmarked_limits(v, pred).tolist() == [True, False, False, True]
+    assert FleetRules(unmarked_limit_step_kph=10).unmarked_limits(v, pred).tolist() \
+        == [False, False, False, True]
+    assert FleetRules(unmarked_limit_margin=0.05).unmarked_limits(v, pred).tolist() \
+        == [True, False, True, True]
+
+
+def test_round_3_rules_are_stated_and_marked():
+    rules = FleetRules()
+    text = " ".join(rules.assumptions())
+    assert "released before 2010" in text and "a rule of the data, not physics" in text
+    chosen = " ".join(rules.chosen_on_table())
+    assert "+1 %/year before 2010" in chosen and "unmarked electronic limits" in chosen
+    off = FleetRules(drag_era_year=None, unmarked_limit_margin=None)
+    assert "before 2010" not in " ".join(off.assumptions() + off.chosen_on_table())
+    assert "unmarked" not in " ".join(off.assumptions() + off.chosen_on_table())

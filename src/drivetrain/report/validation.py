@@ -40,7 +40,8 @@ def car_rows(result):
              fmt(r["error_bar_0_100_s"], 2), fmt(r["power_law_0_100_s"], 3),
              fmt(r["published_top_speed_kph"], 4),
              fmt(r["predicted_top_speed_kph"], 4)
-             + (" (limit)" if r["top_speed_limited"] else ""),
+             + (" (unmarked limit, by rule)" if r.get("top_speed_unmarked_limit")
+                else " (limit)" if r["top_speed_limited"] else ""),
              "stand-in" if r["stand_in"] else "")
             for r in result.rows]
 

@@ -87,6 +87,7 @@ COLUMNS = {
     "top_speed": ("Performance-Top speed", KPH, True),              # km/h
     "speed_limited": ("Performance-Top speed limited", None, False),
     "automatic_type": ("General Specifications-Automatic type", None, False),
+    "release_year": ("General Specifications-Release date", 1.0, False),  # year
 }
 
 #: plausible ranges of the table's numbers, in the units of the table
@@ -98,6 +99,7 @@ LIMITS = {
     "running_order_mass": (400.0, 4100.0),
     "frontal_area": (1.0, 6.0), "width": (1.2, 2.5), "height": (0.9, 2.5),
     "wheelbase": (1.5, 4.0), "time_0_100": (1.5, 40.0), "top_speed": (60.0, 450.0),
+    "release_year": (1900.0, 2100.0),
 }
 
 DRIVES = {"front": "fwd", "rear": "rwd", "front+rear": "awd", "fwd": "fwd",
@@ -147,6 +149,7 @@ class FleetCar:
     speed_limited: bool
     estimates: dict
     turbo: bool = True      #: turbocharged (the table's column, else the rule)
+    release_year: float | None = None   #: the model's release year (optional)
 
     @property
     def gear_count(self) -> int:
@@ -479,7 +482,8 @@ def _car(rec, row, rules):
         test_mass=base + rules.test_load, frontal_area=val["frontal_area"],
         height=val["height"], wheelbase=val["wheelbase"],
         time_0_100=val["time_0_100"], top_speed=val["top_speed"],
-        speed_limited=limited, estimates=est, turbo=turbo)
+        speed_limited=limited, estimates=est, turbo=turbo,
+        release_year=val["release_year"])
 
 
 #: largest number of data rows read from one table

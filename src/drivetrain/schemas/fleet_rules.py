@@ -195,6 +195,28 @@ class FleetRules:
         shape (``NA_FULL_LOAD_SHAPE`` of :mod:`drivetrain.workflows.validation`:
         a torque peak near 0.65 ω_P, no plateau) and turbocharged ones on the
         plateau shape; False: every engine on the turbocharged shape. [-]
+    drag_era_year : float or None, default 2010
+        The body-type drag coefficients are those of 2005–2015 designs (the
+        middle year 2010); a model released before it gets
+        :math:`C_d` × (1 + ``drag_era_rate`` × (2010 − year)) (the
+        table's 'Release date'; :meth:`drag_coefficient`). None, or no
+        release year: the body type's value. [year]
+    drag_era_rate : float, default 0.01
+        Relative fall of production cars' mean drag coefficient per year
+        (from about 0.33–0.34 around 2000 to 0.30 around 2012, roughly 0.003
+        a year: 1 % of the value); the base year and the rate were tried on
+        the table (2010 and 2013, 0.5–2 %/year). [1/year]
+    unmarked_limit_margin : float or None, default 0.10
+        A rule of the data, not physics: a published top speed that is a
+        multiple of ``unmarked_limit_step_kph`` and that the model's
+        power-limited top speed exceeds by more than this fraction is taken
+        as an electronic limit (or a limit to the tyres' speed rating) that
+        the table does not mark, and is excluded from the top-speed score
+        like the marked ones (:meth:`unmarked_limits`; the report lists
+        them). 10 %: about three times the model's top-speed MAPE. None: only
+        marked and ``speed_limit_kph`` limits. [-]
+    unmarked_limit_step_kph : float, default 5
+        The round numbers of that rule. [km/h]
     natural_aspiration_torque_speed_ratio : float, default 0.55
         Where the table's 'Turbo' column is empty: a diesel is turbocharged
         (every passenger-car diesel of the period is), a petrol engine is
@@ -250,6 +272,10 @@ class FleetRules:
     acceleration_anchor: str = "both_peaks"
     full_load_shape_by_aspiration: bool = True
     natural_aspiration_torque_speed_ratio: float = 0.55
+    drag_era_year: float | None = 2010.0
+    drag_era_rate: float = 0.01
+    unmarked_limit_margin: float | None = 0.10
+    unmarked_limit_step_kph: float = 5.0
 
     def is_turbocharged(self, fuel, max_torque_speed, max_power_speed):
         """The aspiration rule where the table does not say (see
@@ -300,9 +326,17 @@ class FleetRules:
              "in [0.5, 1]"),
             ("dct_top_ratio", self.dct_top_ratio, 0.2, 2.0, "None or in [0.2, 2]"),
             ("dct_max_gears", self.dct_max_gears, 1, 20, "an integer in [1, 20]"),
+            ("drag_era_year", self.drag_era_year, 1900.0, 2100.0,
+             "None or in [1900, 2100]"),
+            ("drag_era_rate", self.drag_era_rate, 0.0, 0.1, "in [0, 0.1] per year"),
+            ("unmarked_limit_margin", self.unmarked_limit_margin, 0.0, 1.0,
+             "None or in [0, 1]"),
+            ("unmarked_limit_step_kph", self.unmarked_limit_step_kph, 1.0, 100.0,
+             "in [1, 100] km/h"),
         )
         optional = ("converter_stall_speed_rpm", "fast_shift_power_to_mass",
-                    "dct_top_ratio")
+                    "dct_top_ratio", "drag_era_year",
+                    "unmarked_limit_margin")
         integers = ("converter_open_gears", "converter_open_max_gears", "dct_max_gears")
         for name, value, lo, hi, rule in checks:
             if value is None and name in optional:
@@ -423,6 +457,70 @@ class FleetRules:
                 self.converter_slip_efficiency
         return out
 
+    def drag_coefficient(self, body, year=None):
+        r"""Drag coefficient of a car by its body type and release year.
+
+        :math:`C_d` of ``drag_coefficients[body]`` (else 'other'), times
+        :math:`1 + r\,\max(0, y_0 - y)` with :math:`y_0` =
+        ``drag_era_year`` and :math:`r` = ``drag_era_rate``: designs older
+        than the body-type values are less streamlined.
+
+        Parameters
+        ----------
+        body : str
+            Body type (``FleetCar.body``). [-]
+        year : float, optional
+            Release year (``FleetCar.release_year``); None: no era factor. [year]
+
+        Returns
+        -------
+        float
+            :math:`C_d`. [-]
+
+        Examples
+        --------
+        >>> r = FleetRules()
+        >>> r.drag_coefficient("sedan", 2014), round(r.drag_coefficient("sedan", 1994), 6)
+        (0.29, 0.3364)
+        """
+        cd = self.drag_coefficients.get(body, self.drag_coefficients["other"])
+        if self.drag_era_year is None or year is None:
+            return float(cd)
+        return float(cd * (1.0 + self.drag_era_rate * max(0.0, self.drag_era_year - year)))
+
+    def unmarked_limits(self, published, predicted):
+        r"""Which published top speeds the unmarked-limit rule excludes.
+
+        A rule of the data: a published top speed that is a multiple of
+        ``unmarked_limit_step_kph`` (within 0.5 km/h) and below the model's
+        power-limited top speed by more than ``unmarked_limit_margin``
+        (predicted > published × (1 + margin)).
+
+        Parameters
+        ----------
+        published, predicted : array_like
+            Published and predicted top speeds. [m/s]
+
+        Returns
+        -------
+        ndarray of bool
+            True: taken as a limit the table does not mark. [-]
+
+        Examples
+        --------
+        >>> v = np.array([210.0, 213.0, 210.0]) * KPH
+        >>> FleetRules().unmarked_limits(v, v * [1.12, 1.12, 1.05]).tolist()
+        [True, False, False]
+        """
+        pub = np.atleast_1d(np.asarray(published, dtype=float))
+        pred = np.atleast_1d(np.asarray(predicted, dtype=float))
+        if self.unmarked_limit_margin is None:
+            return np.zeros(pub.shape, dtype=bool)
+        kph = pub / KPH
+        step = self.unmarked_limit_step_kph
+        rem = np.abs(kph - step * np.round(kph / step))
+        return (rem < 0.5) & (pred > pub * (1.0 + self.unmarked_limit_margin))
+
     def rolling_resistance(self, speed):
         r"""Rolling resistance coefficient at a speed, :math:`f_0 + f_2 (v/v_{100})^2`.
 
@@ -529,6 +627,17 @@ class FleetRules:
                 f"DCT by a top gearbox ratio below {self.dct_top_ratio:g} "
                 f"(at most {self.dct_max_gears} gears)"]),
             f"frontal area {self.area_fill:g} × width × height",
+            *([] if self.drag_era_year is None else [
+                f"drag coefficient +{100 * self.drag_era_rate:g} %/year before "
+                f"{self.drag_era_year:g} (base years 2010 and 2013, rates 0.5–2 %/year "
+                "tried)"]),
+            *([] if self.unmarked_limit_margin is None else [
+                "unmarked electronic limits: published top speeds that are a "
+                f"multiple of {self.unmarked_limit_step_kph:g} km/h that the "
+                "power-limited prediction exceeds by more than "
+                f"{100 * self.unmarked_limit_margin:g} %, excluded from the "
+                "top-speed score (a rule of the data; "
+                "8, 10, 12 and 15 % and multiples of 10 km/h tried)"]),
         ]
 
     def assumptions(self) -> list[str]:
@@ -544,7 +653,11 @@ class FleetRules:
         return [
             f"test mass = {self.mass_column.replace('_', ' ')} (includes a 75 kg "
             f"driver) + {self.test_load:g} kg (second occupant/instruments)",
-            f"drag coefficient by body type: {cd}",
+            f"drag coefficient by body type: {cd}"
+            + ("" if self.drag_era_year is None else
+               f"; models released before {self.drag_era_year:g}: "
+               f"× (1 + {self.drag_era_rate:g} × ({self.drag_era_year:g} − year)) "
+               "(the table's release date; older designs less streamlined)"),
             f"frontal area = {self.area_fill:g} × the table's 'frontal area' "
             "(width × height)",
             f"rolling resistance coefficient f_R(v) = "
@@ -613,5 +726,12 @@ class FleetRules:
             "published top speeds of "
             + ", ".join(f"{v:g}" for v in self.speed_limit_kph)
             + " km/h (or marked in the table) are electronic limits and are not "
-            "scored",
+            "scored"
+            + ("" if self.unmarked_limit_margin is None else
+               "; a rule of the data, not physics: a published top speed that is a "
+               f"multiple of {self.unmarked_limit_step_kph:g} km/h that the "
+               "model's power-limited top speed exceeds by more than "
+               f"{100 * self.unmarked_limit_margin:g} % is taken as a limit the "
+               "table does not mark (an electronic limit, or one to the tyres' "
+               "speed rating) and is not scored either"),
         ]

@@ -292,7 +292,7 @@ def fleet_arrays(cars, rules: FleetRules, variants=VARIANTS, curve=None):
         c["P"][i], c["wP"][i], c["T"][i] = (car.max_power, car.max_power_speed,
                                             car.max_torque)
         c["m"][i], c["r"][i] = car.test_mass, car.wheel_radius
-        cd = rules.drag_coefficients.get(car.body, rules.drag_coefficients["other"])
+        cd = rules.drag_coefficient(car.body, car.release_year)
         c["cda"][i] = cd * rules.area_fill * car.frontal_area
         eta = rules.driveline_efficiencies[car.drive]
         if car.automatic_type is not None:
@@ -626,6 +626,10 @@ class FleetValidation:
         for fac, names in FACTORS.items():
             share[fac] = np.max([np.abs(times[v] - t0) for v in names], axis=0)
         bar = np.sqrt(sum(s ** 2 for s in share.values()))
+        # the unmarked-limit rule (a rule of the data): round published top
+        # speeds far below the power-limited prediction are limits
+        marked = np.array([c.speed_limited for c in cars], dtype=bool)
+        unmarked = ~marked & self.rules.unmarked_limits(pub_v, top)
         rows = []
         for i, c in enumerate(cars):
             err = (t0[i] - pub_t[i]) / pub_t[i] * 100 if np.isfinite(t0[i]) else None
@@ -649,7 +653,8 @@ class FleetValidation:
                 "published_top_speed_kph": pub_v[i] / KPH,
                 "predicted_top_speed_kph": float(top[i] / KPH),
                 "error_top_speed_pct": float(v_err),
-                "top_speed_limited": c.speed_limited,
+                "top_speed_limited": bool(marked[i] or unmarked[i]),
+                "top_speed_unmarked_limit": bool(unmarked[i]),
                 "stand_in": c.automatic_type == "cvt",
                 "likely_reason": _reason(c, err, share, i),
             })
@@ -657,9 +662,20 @@ class FleetValidation:
         worst = sorted((r for r in rows if r["error_0_100_pct"] is not None),
                        key=lambda r: -abs(r["error_0_100_pct"]))[:10]
         notes = [
-            f"{sum(r['top_speed_limited'] for r in rows)} top speeds at an "
-            "electronic limit are excluded from the top-speed score",
+            f"{int(marked.sum())} top speeds at an electronic limit (marked in "
+            "the table, or " + ", ".join(f"{v:g}" for v in self.rules.speed_limit_kph)
+            + " km/h) are excluded from the top-speed score",
         ]
+        if unmarked.any():
+            notes.append(
+                f"{int(unmarked.sum())} more excluded by the unmarked-limit rule (a "
+                "rule of the data, not physics: a published top speed that is a "
+                f"multiple of {self.rules.unmarked_limit_step_kph:g} km/h that the "
+                "power-limited prediction exceeds by more than "
+                f"{100 * self.rules.unmarked_limit_margin:g} %): "
+                + ", ".join(f"{c.id} ({c.top_speed / KPH:.0f} km/h, predicted "
+                            f"{top[i] / KPH:.0f})" for i, c in enumerate(cars)
+                            if unmarked[i]))
         if any(r["stand_in"] for r in rows):
             notes.append(
                 f"{sum(r['stand_in'] for r in rows)} CVT automatics run through "
@@ -675,7 +691,7 @@ class FleetValidation:
                     "likely_reason": r["likely_reason"]} for r in worst],
             cross_validation=cross_validate(
                 m_over_p, pub_t, t0, top_speed=(
-                    top, pub_v, np.array([not c.speed_limited for c in cars]))),
+                    top, pub_v, ~(marked | unmarked))),
             assumptions=self.rules.assumptions(), skipped=list(self.table.skipped),
             notes=notes, targets=targets(agg),
             chosen_on_table=self.rules.chosen_on_table())
@@ -789,6 +805,8 @@ def aggregate(rows):
             "top_speed": score([r["predicted_top_speed_kph"] for r in scored],
                                [r["published_top_speed_kph"] for r in scored]),
             "top_speed_excluded_limited": len(sel) - len(scored),
+            "top_speed_excluded_unmarked": sum(
+                bool(r.get("top_speed_unmarked_limit")) for r in sel),
         }
 
     out = {"all": block(rows)}
