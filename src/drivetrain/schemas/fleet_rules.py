@@ -42,7 +42,8 @@ class FleetRules:
         Added to it: a second occupant (or the instrumentation) of a
         magazine/manufacturer acceleration run. [kg]
     drag_coefficients : dict, default by body type
-        Drag coefficient :math:`C_d` by body type (typical 2005–2015 values). [-]
+        Drag coefficient :math:`C_d` by body type (typical 2005–2015 values;
+        older models: ``drag_era_year``). [-]
     area_fill : float, default 0.84
         Frontal area over the table's 'frontal area', which is width × height
         (the bounding rectangle: checked on the rows). [-]

@@ -49,6 +49,16 @@ coefficient is a rule of the car's power-to-weight
 (``FleetRules.adhesion_coefficients``: performance tyres, :math:`\mu_p` =
 1.15, from 150 W/kg; touring tyres 1.0 below).
 
+Drag and the scored top speeds
+------------------------------
+The drag coefficient is the body type's, raised by 1 % a year for a model
+released before 2010 (``FleetRules.drag_coefficient``). Published top speeds
+at an electronic limit (250 km/h, or marked) are not scored, nor — a rule of
+the data, not physics — those that are a multiple of 5 km/h and that the
+predicted power-limited top speed exceeds by more than 10 %
+(``FleetRules.unmarked_limits``; rows flagged ``top_speed_unmarked_limit``
+and listed in the notes).
+
 Uncertainty
 -----------
 Each car's 0–100 km/h time is rerun with C_d ±10 %, with the curve-shape
