@@ -608,14 +608,16 @@ def _unmarked(published_kph, rules=None):
 
     text = _one_row(**{TOP: f"{published_kph:g}"})
     table = parse_fleet(text + text.split("\n", 1)[1], "two.csv")
-    return FleetValidation(table, rules or FleetRules()).run().results
+    return FleetValidation(table, rules or FleetRules(unmarked_limit_margin=0.10)).run() \
+        .results
 
 
 def test_round_top_speed_far_below_the_prediction_is_an_unmarked_limit():
     """The row's predicted top speed (~ 175 km/h): a published 150 km/h (a
     multiple of 5, 17 % below) is excluded as a limit the table does not mark,
     listed in the notes and out of the score; 152 km/h (not round) and 170 km/h
-    (within 10 %) are scored; with the rule off nothing is excluded."""
+    (within 10 %) are scored; with the rule off (the default) nothing is
+    excluded."""
     res = _unmarked(150)
     pred = res.rows[0]["predicted_top_speed_kph"]
     assert pred > 1.1 * 150
@@ -626,7 +628,7 @@ def test_round_top_speed_far_below_the_prediction_is_an_unmarked_limit():
     assert any("unmarked-limit rule" in n and "150 km/h" in n for n in res.notes)
     assert pred < 1.1 * 170
     for pub, rules in ((152, None), (170, None),
-                       (150, FleetRules(unmarked_limit_margin=None))):
+                       (150, FleetRules(unmarked_limit_margin=None)), (150, FleetRules())):
         res = _unmarked(pub, rules)
         assert not any(r["top_speed_unmarked_limit"] for r in res.rows)
         assert res.aggregate["all"]["top_speed"]["n"] == 2
@@ -636,15 +638,18 @@ def test_round_top_speed_far_below_the_prediction_is_an_unmarked_limit():
 def test_unmarked_limit_rule_step_and_margin():
     v = np.array([155.0, 152.0, 155.0, 160.0]) * KPH_
     pred = v * np.array([1.2, 1.2, 1.08, 1.2])
-    assert FleetRules().unmarked_limits(v, pred).tolist() == [True, False, False, True]
-    assert FleetRules(unmarked_limit_step_kph=10).unmarked_limits(v, pred).tolist() \
+    on = FleetRules(unmarked_limit_margin=0.10)
+    assert on.unmarked_limits(v, pred).tolist() == [True, False, False, True]
+    assert not FleetRules().unmarked_limits(v, pred).any()      # off by default
+    assert FleetRules(unmarked_limit_margin=0.10,
+                      unmarked_limit_step_kph=10).unmarked_limits(v, pred).tolist() \
         == [False, False, False, True]
     assert FleetRules(unmarked_limit_margin=0.05).unmarked_limits(v, pred).tolist() \
         == [True, False, True, True]
 
 
 def test_round_3_rules_are_stated_and_marked():
-    rules = FleetRules()
+    rules = FleetRules(unmarked_limit_margin=0.10)
     text = " ".join(rules.assumptions())
     assert "released before 2010" in text and "a rule of the data, not physics" in text
     chosen = " ".join(rules.chosen_on_table())

@@ -207,15 +207,18 @@ class FleetRules:
         (from about 0.33–0.34 around 2000 to 0.30 around 2012, roughly 0.003
         a year: 1 % of the value); the base year and the rate were tried on
         the table (2010 and 2013, 0.5–2 %/year). [1/year]
-    unmarked_limit_margin : float or None, default 0.10
-        A rule of the data, not physics: a published top speed that is a
-        multiple of ``unmarked_limit_step_kph`` and that the model's
-        power-limited top speed exceeds by more than this fraction is taken
-        as an electronic limit (or a limit to the tyres' speed rating) that
-        the table does not mark, and is excluded from the top-speed score
-        like the marked ones (:meth:`unmarked_limits`; the report lists
-        them). 10 %: about three times the model's top-speed MAPE. None: only
-        marked and ``speed_limit_kph`` limits. [-]
+    unmarked_limit_margin : float or None, default None
+        A rule of the data, not physics, and off by default: a published top
+        speed that is a multiple of ``unmarked_limit_step_kph`` and that the
+        model's power-limited top speed exceeds by more than this fraction is
+        taken as an electronic limit (or a limit to the tyres' speed rating)
+        that the table does not mark, and is excluded from the top-speed
+        score like the marked ones (:meth:`unmarked_limits`; the report
+        lists them). It selects cars by the model's own error, so a score
+        with it on is not a test of the model: the default scores every top
+        speed but the marked and ``speed_limit_kph`` limits. 0.10 (about
+        three times the model's top-speed MAPE) excludes 3 of the bundled
+        cars (top-speed MAPE 3.16 -> 2.73 %). [-]
     unmarked_limit_step_kph : float, default 5
         The round numbers of that rule. [km/h]
     natural_aspiration_torque_speed_ratio : float, default 0.55
@@ -275,7 +278,7 @@ class FleetRules:
     natural_aspiration_torque_speed_ratio: float = 0.55
     drag_era_year: float | None = 2010.0
     drag_era_rate: float = 0.01
-    unmarked_limit_margin: float | None = 0.10
+    unmarked_limit_margin: float | None = None
     unmarked_limit_step_kph: float = 5.0
 
     def is_turbocharged(self, fuel, max_torque_speed, max_power_speed):
