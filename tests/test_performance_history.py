@@ -72,6 +72,21 @@ def _studies():
 STUDIES = _studies()
 
 
+def _assert_same_bits(a, b, name):
+    """`a` and `b` equal to the bit: arrays (dtype, shape and bytes), tuples
+    of them (a launch, gear factors) field by field, other values by ==."""
+    if isinstance(a, tuple):
+        assert isinstance(b, tuple) and len(a) == len(b), name
+        for i, (x, y) in enumerate(zip(a, b, strict=True)):
+            _assert_same_bits(x, y, f"{name}[{i}]")
+    elif isinstance(a, np.ndarray) or isinstance(b, np.ndarray):
+        a, b = np.asarray(a), np.asarray(b)
+        assert a.dtype == b.dtype and a.shape == b.shape, name
+        assert a.tobytes() == b.tobytes(), name
+    else:
+        assert a == b or (a is None and b is None), name
+
+
 def _inputs(study):
     """The layer-1 arguments of a study's time history."""
     opts = study.run_options()
@@ -245,8 +260,10 @@ def test_the_driver_segments_reused_give_the_same_history_bitwise(name, numba,
         a, b = getattr(hist[0], field), getattr(hist[1], field)
         assert a.dtype == b.dtype and a.tobytes() == b.tobytes(), field
     assert hist[0].events == hist[1].events
-    if numba == "0" and car.poly is None:
-        # the quadrature path without the compiled driver: segments reused
-        assert sg is not None
-    elif car.poly is not None:
-        assert sg is None           # the closed-form driver has none to give
+    # every driver pass gives the segments (the general driver its own, the
+    # compiled and closed-form drivers those of the same rules, once)
+    assert sg is not None
+    fresh = _segments(car, opts["shift_speed"], opts["shift_time"], pt.launch_speed,
+                      None, nodes, weights)
+    for field, a, b in zip(sg._fields, sg, fresh, strict=True):
+        _assert_same_bits(a, b, field)

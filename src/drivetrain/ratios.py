@@ -748,6 +748,28 @@ def top_speed_in_gear(
     >>> round(v * 3.6, 1)
     180.0
     """
+    return scalar_or_array(_top_speed(
+        overall_ratio, torque_curve, idle_speed, max_speed, vehicle_mass,
+        wheel_radius, rolling_resistance_coefficient, aerodynamic_coefficient,
+        driveline_efficiency, slope, grid_points, iterations))
+
+
+def _top_speed(overall_ratio, torque_curve, idle_speed, max_speed, vehicle_mass,
+               wheel_radius, rolling_resistance_coefficient, aerodynamic_coefficient,
+               driveline_efficiency=1.0, slope=0.0, grid_points=129, iterations=50,
+               root=None):
+    r""":func:`top_speed_in_gear` as an array, with an optional solver of the
+    root inside the scan's bracket.
+
+    `root`, if given, is called as ``root(lo, hi, f_lo, f_hi, eta_n, n, r, c,
+    load)`` on the (M, 1) columns of the entries to solve (the bracket in
+    engine speed [rad/s], the excess force at its ends [N], and the factors
+    of :math:`\eta_d n T_e(\omega)/r_w - F_{R0} - c v^2`): it returns the
+    engine speeds of the roots (M, 1), NaN where it leaves an entry to the
+    Illinois iteration, or None for all of them. The scan, the bracket and
+    the cases at the speed limit and below idle are the same whichever
+    solves the root (a closed form for a quadratic curve, a compiled
+    kernel: :func:`drivetrain.performance.top_speeds_per_gear`)."""
     n = np.asarray(overall_ratio, dtype=float)[..., None]
     m = np.asarray(vehicle_mass, dtype=float)[..., None]
     r = np.asarray(wheel_radius, dtype=float)[..., None]
@@ -788,18 +810,36 @@ def top_speed_in_gear(
         f_lo, f_hi = e_rows[k, i_lo][:, None], e_rows[k, i_lo + 1][:, None]
 
         def entries(x):
-            return np.broadcast_to(x, (*shape, 1)).reshape(-1, 1)[idx]
+            # (a fresh array filled by broadcasting: for the few entries of a
+            # call cheaper than the set-up of np.broadcast_to, the same values)
+            full = np.empty((*shape, 1))
+            full[...] = x
+            return full.reshape(-1, 1)[idx]
 
         sub = dict(eta_n=entries(eta_n), n=entries(n), r=entries(r), c=entries(c),
                    load=entries(load))
-        w_root = illinois(lambda w: excess(w, **sub), lo, hi, f_lo, f_hi,
-                          xtol=1e-13 * np.maximum(hi, 1.0),
-                          max_iterations=max(int(iterations), 1) + 150)
-        w_top = np.array(np.broadcast_to(w_top, shape))
-        w_top.reshape(-1)[idx] = w_root[:, 0]
+        w_root = None if root is None else root(lo, hi, f_lo, f_hi, **sub)
+        left = None if w_root is None else ~np.isfinite(w_root[:, 0])
+        if w_root is None or left.any():
+            # the Illinois iteration: the definition (all entries, or those
+            # the given solver leaves)
+            if w_root is not None:
+                j = np.flatnonzero(left)
+                lo, hi, f_lo, f_hi = lo[j], hi[j], f_lo[j], f_hi[j]
+                sub = {key: a[j] for key, a in sub.items()}
+            w_ill = illinois(lambda w: excess(w, **sub), lo, hi, f_lo, f_hi,
+                             xtol=1e-13 * np.maximum(hi, 1.0),
+                             max_iterations=max(int(iterations), 1) + 150)
+            if w_root is None:
+                w_root = w_ill
+            else:
+                w_root[j] = w_ill
+        w_full = np.empty(shape)
+        w_full[...] = w_top
+        w_full.reshape(-1)[idx] = w_root[:, 0]
+        w_top = w_full
     w_top = np.where(any_pos, w_top, 0.0)
-    v = r[..., 0] * w_top / n[..., 0]
-    return scalar_or_array(v)
+    return r[..., 0] * w_top / n[..., 0]
 
 
 def top_gear_ratio_iterative(

@@ -9,16 +9,22 @@ is described in the package docstring of :mod:`drivetrain.performance`.
 
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numpy as np
 
 from drivetrain import ratios
 from drivetrain._validation import as_float_array
 from drivetrain.exceptions import ParameterError
+from drivetrain.performance import _fast
 from drivetrain.performance.car import (
     _COMMON_DOC,
+    _Gear,
     _gear_factors,
     _per_design,
     _per_gear,
+    _pieces_of,
+    _quadratic_fit,
     build_car,
 )
 from drivetrain.performance.driver import (
@@ -31,6 +37,7 @@ from drivetrain.performance.history import _sampled_history
 from drivetrain.performance.launch import _default_launch_speed, _launch
 from drivetrain.performance.quadrature import _integrals, _nodes
 from drivetrain.performance.results import LaunchResult, PerformanceMeasures
+from drivetrain.performance.roots import _first_root
 from drivetrain.performance.shifting import (
     _early_upshifts,
     _shift_context,
@@ -542,14 +549,71 @@ def top_speeds_per_gear(overall_ratios, torque_curve, idle_speed, max_speed,
     n = _designs(overall_ratios)
     nd = n.shape[0]
     col = lambda x, name: _per_design(x, name, nd)  # noqa: E731
-    per_gear = np.asarray(ratios.top_speed_in_gear(
+    per_gear = np.asarray(ratios._top_speed(
         n, torque_curve, idle_speed, max_speed, col(vehicle_mass, "vehicle_mass"),
         col(wheel_radius, "wheel_radius"),
         col(rolling_resistance_coefficient, "rolling_resistance_coefficient"),
         col(aerodynamic_coefficient, "aerodynamic_coefficient"),
         _per_gear(driveline_efficiency, "driveline_efficiency", n.shape),
-        col(slope, "slope")), dtype=float).reshape(n.shape)
+        col(slope, "slope"), root=_top_speed_root(torque_curve, idle_speed, max_speed)),
+        dtype=float).reshape(n.shape)
     return per_gear, per_gear.max(axis=1)
+
+
+def _top_speed_root(torque_curve, idle_speed, max_speed):
+    r"""The solver of the balance root in the bracket of
+    :func:`drivetrain.ratios.top_speed_in_gear` (its `root` contract), or None
+    for the Illinois iteration.
+
+    A quadratic curve (the probe of the batch engine,
+    :func:`~drivetrain.performance.car._quadratic_fit`) makes the excess force
+    :math:`\eta_d n T_e(\omega)/r_w - F_{R0} - c (r_w\omega/n)^2` a
+    quadratic in :math:`\omega`: its root in the bracket in closed form
+    (:func:`~drivetrain.performance.roots._first_root`, the closed-form
+    driver's root). A tabulated curve goes to the compiled Illinois kernel
+    (:func:`drivetrain.performance._fast.balance_speed`, the engine branch
+    only: no adhesion limit) where the kernels are in use. Entries either
+    leaves are solved by the Illinois iteration."""
+    if np.ndim(idle_speed) or np.ndim(max_speed):
+        return None
+    lo_w, hi_w = float(idle_speed), float(max_speed)
+    poly = _quadratic_fit(torque_curve, lo_w, hi_w) if hi_w > lo_w else None
+    if poly is not None:
+        p2, p1, p0 = poly
+
+        def quadratic_root(lo, hi, f_lo, f_hi, eta_n, n, r, c, load):
+            k, s = eta_n / r, r / n
+            w = _first_root(k * p2 - c * s * s, k * p1, k * p0 - load, lo, hi)
+            return np.where(np.isfinite(w), w, np.nan)
+
+        return quadratic_root
+    pieces = _pieces_of(torque_curve)
+    if pieces is None:
+        return None
+
+    def kernel_root(lo, hi, f_lo, f_hi, eta_n, n, r, c, load):
+        # the net force of a locked gear in the engine speed (ws = 1, unit
+        # mass), without an adhesion limit (f_adh = inf)
+        s = r / n
+        arrays = _TopSpeedArrays(lo, load, c * s * s, np.inf, 1.0, pieces)
+        return _fast.balance_speed(arrays, lo, hi, f_lo, f_hi,
+                                   _Gear(1.0, eta_n / r, 1.0), 0, 1e-13)
+
+    return kernel_root
+
+
+class _TopSpeedArrays(NamedTuple):
+    """The fields of :class:`~drivetrain.performance.car.DesignArrays` the
+    compiled root kernel reads, for :func:`_top_speed_root`."""
+
+    n: np.ndarray
+    a0: np.ndarray
+    c: np.ndarray
+    f_adh: float
+    m: float
+    pieces: object
+    adh_args: None = None
+    poly: None = None
 
 
 def gradeability_per_gear(overall_ratios, engine_max_torque, vehicle_mass,
@@ -741,8 +805,8 @@ def _history_of(car, shift_speed, shift_time, launch_speed, target_speed,
                 segments=None):
     """:func:`time_history` from built arrays `car` (one design).
 
-    `segments`, the :class:`~drivetrain.performance.driver._Segments` the
-    measures' driver computed on this same `car` with these same options
+    `segments`, the :class:`~drivetrain.performance.driver._Segments` of the
+    measures' driver pass on this same `car` with these same options
     (``_run(..., return_segments=True)``), are used as they are instead of
     computing them again: the same function of the same inputs, so the
     history is the same to the bit."""
@@ -848,7 +912,7 @@ def full_throttle_run(overall_ratios, torque_curve, idle_speed, max_speed,
         raise ParameterError(
             f"overall_ratios of full_throttle_run must be one design, got "
             f"{car.n.shape[0]} rows", "overall_ratios", car.n.shape, "one design")
-    # the segments of the general driver, where it runs, are the history's too
+    # one driver pass: the measures and the segments the history samples
     measures, segments = _measures_of(car, shift_speed, shift_time, launch_speed,
                                       launch, target_speed, target_distance,
                                       passing_speeds, quadrature_order,

@@ -52,14 +52,16 @@ class DesignArrays(NamedTuple):
 
 
 def _per_design(x, name, n_designs):
-    if isinstance(x, float) and math.isfinite(x):
+    if isinstance(x, (float, int, np.floating, np.integer)) and math.isfinite(x):
         # the usual scalar (one value for all designs): no array round trip
         return np.full((n_designs, 1), float(x))
     a = as_float_array(x, name)
     if a.ndim == 0:
         return np.full((n_designs, 1), float(a))
     if a.size in (1, n_designs) and (a.ndim == 1 or a.shape == (a.size, 1)):
-        return np.broadcast_to(a.reshape(-1, 1), (n_designs, 1)).copy()
+        out = np.empty((n_designs, 1))
+        out[...] = a.reshape(-1, 1)
+        return out
     raise ParameterError(
         f"{name} must be a scalar or have one value per design ({n_designs}), "
         f"got shape {a.shape}")
@@ -67,12 +69,19 @@ def _per_design(x, name, n_designs):
 
 def _per_gear(x, name, shape):
     a = as_float_array(x, name)
+    # a fresh array filled by broadcasting (the values of
+    # np.broadcast_to(a, shape).copy(), without its set-up cost); no more
+    # axes than `shape`, as np.broadcast_to requires
+    out = np.empty(shape)
     try:
-        return np.broadcast_to(a, shape).copy()
+        if a.ndim > len(shape):
+            raise ValueError
+        out[...] = a
     except ValueError:
         raise ParameterError(
             f"{name} must broadcast against the overall ratios of shape {shape}, "
             f"got shape {a.shape}") from None
+    return out
 
 
 #: numpydoc of the parameters the batch functions share with :func:`build_car`
@@ -180,7 +189,7 @@ def build_car(overall_ratios, torque_curve, idle_speed, max_speed, vehicle_mass,
             f"overall_ratios must have shape (n_designs, n_gears), got {n.shape}")
     if (n <= 0).any():
         raise ParameterError("overall_ratios must be > 0")
-    if n.shape[1] > 1 and (np.diff(n, axis=1) >= 0).any():
+    if n.shape[1] > 1 and (n[:, 1:] >= n[:, :-1]).any():   # np.diff(n) >= 0
         raise ParameterError(
             "overall_ratios must strictly decrease from first to top gear in every "
             "design")
@@ -243,9 +252,10 @@ def build_car(overall_ratios, torque_curve, idle_speed, max_speed, vehicle_mass,
         # the knots of a tabulated curve are its corners, declared or not
         torque_curve = pieces
         breaks = np.concatenate([breaks, pieces.breaks])
-    breaks = breaks[(breaks > w_idle.min()) & (breaks < w_max.max())]
+    if breaks.size:
+        breaks = np.unique(breaks[(breaks > w_idle.min()) & (breaks < w_max.max())])
     car = DesignArrays(n, eta, m, r, a0, c, f_adh, adh_args, m_lock, m_slip, m_coast,
-                       torque_curve, w_idle, w_max, np.unique(breaks), pieces=pieces)
+                       torque_curve, w_idle, w_max, breaks, pieces=pieces)
     return _closed_form_car(car, closed_form_rows)
 
 
@@ -388,7 +398,13 @@ def _gather(a, k):
 
 
 def _rows(car, idx):
-    """The designs `idx` of `car` only."""
+    """The designs `idx` of `car` only (`car` itself where `idx` is its one
+    design: the same values)."""
+    if car.n.shape[0] == 1:
+        i = np.asarray(idx)
+        if i.shape == (1,) and i.dtype.kind in "iu" and i[0] == 0:
+            return car
+
     def take(a):
         return a[idx] if isinstance(a, np.ndarray) and a.ndim == 2 else a
 

@@ -221,40 +221,55 @@ def _run(car, shift_speed, shift_time, launch_speed, launch, target_speed,
     """The batch engine: closed form where it applies (:func:`_run_cf`),
     the general speed-domain quadrature otherwise (:func:`_run_general`).
 
-    With `return_segments`, returns ``(measures, segments)``: the
-    :class:`_Segments` of :func:`_segments` where the general driver ran on
-    `car` as it is (the time history reuses them), else None."""
+    With `return_segments`, returns ``(measures, segments)``: the measures as
+    without it (the same driver, bit for bit) and the :class:`_Segments` of
+    :func:`_segments` on `car` with these options (the time history's
+    input): those the general driver's events came from where it ran on
+    `car` as it is, else computed here once (the compiled and the
+    closed-form drivers keep theirs per design); None where the designs are
+    split between the closed form and the quadrature (``car.cf_bad``)."""
+    sg = None
     if car.cf_bad is not None:
         res = _run_split(car, shift_speed, shift_time, launch_speed, launch,
                          target_speed, target_distance, passing_speeds, nodes, weights)
-        return (res, None) if return_segments else res
-    if car.poly is None or launch is not None:
+    elif car.poly is None or launch is not None:
         if launch is None and _fast.applies(car):
             res = _run_compiled(car, shift_speed, shift_time, launch_speed,
                                 target_speed, target_distance, passing_speeds, nodes,
                                 weights)
-            return (res, None) if return_segments else res
-        return _run_general(car, shift_speed, shift_time, launch_speed, launch,
-                            target_speed, target_distance, passing_speeds, nodes,
-                            weights, return_segments=return_segments)
-    nd = car.n.shape[0]
-    ts = _shift_times(car, shift_time)
-    w_l = _launch_speeds(car, launch_speed)
-    w_up = _upshift_engine_speeds(car, shift_speed)
-    v_t = _per_design(target_speed, "target_speed", nd)
-    x_t = _per_design(target_distance, "target_distance", nd)[:, 0]
-    v1, v2 = _passing_speeds(car, passing_speeds)
-    res, redo = _run_cf(car, ts, w_l, w_up, v_t, x_t, v1, v2, nodes, weights)
-    if np.any(redo):
-        # the few designs the closed-form driver leaves: the general driver
-        idx = np.flatnonzero(redo)
-        # (the rule's engine speeds as given speeds; one gear has no upshift)
-        sub = _run_general(_rows(car, idx), w_up[idx] if w_up.shape[1] else "max_speed",
-                           ts[idx], w_l[idx], None, v_t[idx], x_t[idx], (v1[idx], v2[idx]),
-                           nodes, weights)
-        for name, arr in zip(res._fields, res, strict=True):
-            arr[idx] = getattr(sub, name)
-    return (res, None) if return_segments else res
+        else:
+            res = _run_general(car, shift_speed, shift_time, launch_speed, launch,
+                               target_speed, target_distance, passing_speeds, nodes,
+                               weights, return_segments=return_segments)
+            if return_segments:
+                res, sg = res
+    else:
+        nd = car.n.shape[0]
+        ts = _shift_times(car, shift_time)
+        w_l = _launch_speeds(car, launch_speed)
+        w_up = _upshift_engine_speeds(car, shift_speed)
+        v_t = _per_design(target_speed, "target_speed", nd)
+        x_t = _per_design(target_distance, "target_distance", nd)[:, 0]
+        v1, v2 = _passing_speeds(car, passing_speeds)
+        res, redo = _run_cf(car, ts, w_l, w_up, v_t, x_t, v1, v2, nodes, weights)
+        if np.any(redo):
+            # the few designs the closed-form driver leaves: the general driver
+            idx = np.flatnonzero(redo)
+            # (the rule's engine speeds as given speeds; one gear has no upshift)
+            sub = _run_general(_rows(car, idx),
+                               w_up[idx] if w_up.shape[1] else "max_speed", ts[idx],
+                               w_l[idx], None, v_t[idx], x_t[idx], (v1[idx], v2[idx]),
+                               nodes, weights)
+            for name, arr in zip(res._fields, res, strict=True):
+                arr[idx] = getattr(sub, name)
+    if not return_segments:
+        return res
+    if sg is None and car.cf_bad is None:
+        # the drivers that keep their segments per design (compiled, closed
+        # form): the segments of the general driver's rules, once
+        sg = _segments(car, shift_speed, shift_time, launch_speed, launch, nodes,
+                       weights)
+    return res, sg
 
 
 def _run_split(car, shift_speed, shift_time, launch_speed, launch, target_speed,
@@ -420,7 +435,7 @@ def _segments(car, shift_speed, shift_time, launch_speed, launch, nodes, weights
     stalls = first_stall < first_bad
     last = np.where(stalls, first_stall, first_bad - 1)   # last segment driven
     stall &= seg == last[:, None]
-    fb = np.clip(first_bad, 2, ns - 1) - 2
+    fb = np.minimum(np.maximum(first_bad, 2), ns - 1) - 2   # np.clip, cheaper
     if ng > 1:
         code_bad = np.where(stopped[rows, fb], 3, np.where(below_idle[rows, fb], 2, 4))
     else:
@@ -448,7 +463,7 @@ def _segments(car, shift_speed, shift_time, launch_speed, launch, nodes, weights
     t_seg = np.where(gone, np.inf, t_seg)
     x_seg = np.where(gone, np.inf, x_seg)
     later = seg[:, 1:-1] >= last[:, None]
-    t_sh = np.where(later, np.inf, np.broadcast_to(ts, (nd, max(ng - 1, 0))))
+    t_sh = np.where(later, np.inf, ts)               # (N, G - 1): ts broadcast
     x_sh = np.where(later, np.inf, x_shift)
     with np.errstate(invalid="ignore"):
         t_start = np.nan_to_num(_cumulative(t_seg, t_sh), nan=np.inf)
