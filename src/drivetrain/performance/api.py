@@ -481,10 +481,11 @@ def _passing_of(car, passing_speeds, quadrature_order):
     nodes, weights = _nodes(quadrature_order)
     gears = _gear_factors(car, car.n, car.eta, car.m_lock)
     ok = _passing_possible(car, gears, v1, v2)
+    lo, hi = np.empty((nd, ng)), np.empty((nd, ng))   # v1, v2 in every gear
+    lo[...] = v1
+    hi[...] = v2
     with np.errstate(all="ignore"):
-        t, _, _ = _integrals(car, np.broadcast_to(v1, (nd, ng)).copy(),
-                             np.broadcast_to(v2, (nd, ng)).copy(), gears, nodes,
-                             weights)
+        t, _, _ = _integrals(car, lo, hi, gears, nodes, weights)
     return np.where(ok & np.isfinite(t), t, np.inf)
 
 

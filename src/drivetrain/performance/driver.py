@@ -408,6 +408,10 @@ def _prelude(car, shift_speed, shift_time, launch_speed, launch, nodes, weights)
                     v_after, x_shift, va)
 
 
+#: the largest float, what np.nan_to_num makes of inf
+_BIG = np.finfo(float).max
+
+
 def _segments(car, shift_speed, shift_time, launch_speed, launch, nodes, weights):
     """Segment speeds, feasibility and integrals of the run (quadrature path)."""
     nd, ng = car.n.shape
@@ -466,8 +470,10 @@ def _segments(car, shift_speed, shift_time, launch_speed, launch, nodes, weights
     t_sh = np.where(later, np.inf, ts)               # (N, G - 1): ts broadcast
     x_sh = np.where(later, np.inf, x_shift)
     with np.errstate(invalid="ignore"):
-        t_start = np.nan_to_num(_cumulative(t_seg, t_sh), nan=np.inf)
-        x_start = np.nan_to_num(_cumulative(x_seg, x_sh), nan=np.inf)
+        # np.nan_to_num(., nan=np.inf): NaN -> inf, +-inf -> +-the largest float
+        t_start, x_start = (np.where(np.isnan(y), np.inf,
+                                     np.minimum(np.maximum(y, -_BIG), _BIG))
+                            for y in (_cumulative(t_seg, t_sh), _cumulative(x_seg, x_sh)))
     vb_s = np.concatenate([v_lock, vb], axis=1)
     va_s = np.concatenate([np.zeros((nd, 1)), va], axis=1)
     # (a coast downhill can end faster than it started). The start speed of

@@ -87,12 +87,12 @@ def _drive_samples(car, gear, va, vb, stall, k, nodes, weights):
         mass = float(np.ravel(gear.mass)[0])
         u_end = BALANCE_ACCELERATION * mass / slope if slope > 0 else gap
         s_end = float(np.clip(np.log(gap / u_end), 1.0, 40.0)) if gap > 0 else 0.0
-        s = np.linspace(0.0, s_end, k)[:, None]
+        s = _line(0.0, s_end, k)[:, None]
         col = (k, 1)
         t, x, v, _ = _graded_log(car, np.full(col, va), s, np.full(col, vb),
                                  _wide(gear, k, col), np.full(col, vb), nodes, weights)
         return v[:, 0], t[:, 0], x[:, 0]
-    v = np.linspace(va, vb, k)[None, :]
+    v = _line(va, vb, k)[None, :]
     t, x, _ = _integrals(car, lo, v, g, nodes, weights)
     return v[0], t[0], x[0]
 
@@ -121,6 +121,12 @@ def _grid(lo, hi, k):
     return y
 
 
+def _line(lo, hi, k):
+    """``np.linspace(lo, hi, k)`` of two floats, by :func:`_grid` (the same
+    arithmetic and samples, without linspace's set-up)."""
+    return _grid(np.array([lo]), np.array([hi]), k)[0]
+
+
 def _columns(gears, idx, k):
     """The factors of the gears `idx` of a one-design :class:`_Gear` (1, G),
     each repeated `k` times: one (1, len(idx) k) row of columns."""
@@ -143,11 +149,14 @@ def _gear_samples(car, sg, n_drive, k, nodes, weights):
     v = np.empty((n_drive, k))
     t = np.empty((n_drive, k))
     x = np.empty((n_drive, k))
+    cols = _columns(sg.gears, np.arange(n_drive), k)   # all gears' columns
     if smooth:
         v[:smooth] = _grid(va[:smooth], vb[:smooth], k)
         lo = np.repeat(va[:smooth], k)[None, :]
-        ti, xi, _ = _integrals(car, lo, v[:smooth].reshape(1, -1),
-                               _columns(sg.gears, np.arange(smooth), k), nodes, weights)
+        # (the columns of the smooth gears: all, or those before the last)
+        g_s = cols if smooth == n_drive else _Gear(
+            *(None if a is None else a[:, :smooth * k] for a in cols))
+        ti, xi, _ = _integrals(car, lo, v[:smooth].reshape(1, -1), g_s, nodes, weights)
         t[:smooth] = ti.reshape(smooth, k)
         x[:smooth] = xi.reshape(smooth, k)
     if stall:
@@ -155,7 +164,7 @@ def _gear_samples(car, sg, n_drive, k, nodes, weights):
         v[i], t[i], x[i] = _drive_samples(car, sg.gears.take(np.array([i])),
                                           float(va[i]), float(vb[i]), True, k, nodes,
                                           weights)
-    a, grip = _drive_state(car, _columns(sg.gears, np.arange(n_drive), k), v.ravel())
+    a, grip = _drive_state(car, cols, v.ravel())
     return v, t, x, a.reshape(n_drive, k), grip.reshape(n_drive, k)
 
 
@@ -221,10 +230,11 @@ def _sampled_history(car, sg, target_speed, target_distance, nodes, weights,
     # the coasts after each gear (the torque interrupted), all at once
     ts = float(sg.ts[0, 0])
     if ts > 0:
-        tt = np.linspace(0.0, ts, k)
+        tt = _line(0.0, ts, k)
         m_c, a0, c = car.m_coast[0, 0], car.a0[0, 0], car.c[0, 0]
         vc, xc = _coast(sg.vb[0, :n_drive, None], tt[None, :], m_c, a0, c)
         ac = -(a0 + c * vc * vc) / m_c
+    in_shift = (np.full(k, -1), np.full(k, np.nan), np.zeros(k, bool))
     for i in range(n_drive):
         s = i + 1
         t_end = float(t_g[i, -1])
@@ -241,7 +251,7 @@ def _sampled_history(car, sg, target_speed, target_distance, nodes, weights,
         events.append((t_end, f"upshift {s}-{s + 1}"))
         if ts > 0:
             parts.append((t_g[i, -1] + tt, x_g[i, -1] + xc[i], vc[i], ac[i],
-                          np.full(k, -1), np.full(k, np.nan), np.zeros(k, bool)))
+                          *in_shift))
             events.append((float(t_g[i, -1] + ts), f"shift {s}-{s + 1} done"))
         if s == last:
             # the run could not go on in the next gear
