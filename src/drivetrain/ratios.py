@@ -749,33 +749,22 @@ def top_speed_in_gear(
     180.0
     """
     return scalar_or_array(_top_speed(
-        overall_ratio, torque_curve, idle_speed, max_speed, vehicle_mass,
-        wheel_radius, rolling_resistance_coefficient, aerodynamic_coefficient,
-        driveline_efficiency, slope, grid_points, iterations))
+        overall_ratio, torque_curve, idle_speed, max_speed, vehicle_mass, wheel_radius,
+        rolling_resistance_coefficient, aerodynamic_coefficient, driveline_efficiency,
+        slope, grid_points, iterations))
 
 
-def _top_speed(overall_ratio, torque_curve, idle_speed, max_speed, vehicle_mass,
-               wheel_radius, rolling_resistance_coefficient, aerodynamic_coefficient,
-               driveline_efficiency=1.0, slope=0.0, grid_points=129, iterations=50,
-               root=None):
-    r""":func:`top_speed_in_gear` as an array, with an optional solver of the
-    root inside the scan's bracket.
-
-    `root`, if given, is called as ``root(lo, hi, f_lo, f_hi, eta_n, n, r, c,
-    load)`` on the (M, 1) columns of the entries to solve (the bracket in
-    engine speed [rad/s], the excess force at its ends [N], and the factors
-    of :math:`\eta_d n T_e(\omega)/r_w - F_{R0} - c v^2`): it returns the
-    engine speeds of the roots (M, 1), NaN where it leaves an entry to the
-    Illinois iteration, or None for all of them. The scan, the bracket and
-    the cases at the speed limit and below idle are the same whichever
-    solves the root (a closed form for a quadratic curve, a compiled
-    kernel: :func:`drivetrain.performance.top_speeds_per_gear`)."""
-    n = np.asarray(overall_ratio, dtype=float)[..., None]
-    m = np.asarray(vehicle_mass, dtype=float)[..., None]
-    r = np.asarray(wheel_radius, dtype=float)[..., None]
-    f = np.asarray(rolling_resistance_coefficient, dtype=float)[..., None]
-    c = np.asarray(aerodynamic_coefficient, dtype=float)[..., None]
-    eta = np.asarray(driveline_efficiency, dtype=float)[..., None]
+def _top_speed(ratio, torque_curve, idle_speed, max_speed, mass, radius, f_r, c_aero,
+               eta=1.0, slope=0.0, grid_points=129, iterations=50, root=None):
+    r""":func:`top_speed_in_gear` as an array; ``root(lo, hi, f_lo, f_hi, **factors
+    of excess)`` on (M, 1) columns, if given, returns the bracket's roots [rad/s]
+    in place of the Illinois iteration (NaN: left to it)."""
+    n = np.asarray(ratio, dtype=float)[..., None]
+    m = np.asarray(mass, dtype=float)[..., None]
+    r = np.asarray(radius, dtype=float)[..., None]
+    f = np.asarray(f_r, dtype=float)[..., None]
+    c = np.asarray(c_aero, dtype=float)[..., None]
+    eta = np.asarray(eta, dtype=float)[..., None]
     th = np.asarray(slope, dtype=float)[..., None]
     # the factors that do not depend on the engine speed, once (the same
     # operations in the same order as the force balance evaluated whole)
@@ -796,11 +785,8 @@ def _top_speed(overall_ratio, torque_curve, idle_speed, max_speed, vehicle_mass,
     solve = any_pos & ~at_max
     w_top = np.where(at_max, max_speed, 0.0)
     if solve.any():
-        # the root of the excess force in the grid bracket [lo, hi] of the
-        # entries whose balance lies inside the speed range (not at the
-        # speed limit, some positive excess), and of those only: regula falsi
-        # (Illinois) with a bisection safeguard, converged to 1e-13 of the speed
-        # (the excess at the bracket ends is that of the scan)
+        # the root in the grid bracket [lo, hi] of the entries whose balance lies
+        # inside the speed range: Illinois (converged to 1e-13) or `root`
         shape = solve.shape
         idx = np.flatnonzero(solve)
         i_lo = last.reshape(-1)[idx]
@@ -809,35 +795,18 @@ def _top_speed(overall_ratio, torque_curve, idle_speed, max_speed, vehicle_mass,
         k = np.arange(idx.size)
         f_lo, f_hi = e_rows[k, i_lo][:, None], e_rows[k, i_lo + 1][:, None]
 
-        def entries(x):
-            # (a fresh array filled by broadcasting: for the few entries of a
-            # call cheaper than the set-up of np.broadcast_to, the same values)
-            full = np.empty((*shape, 1))
-            full[...] = x
-            return full.reshape(-1, 1)[idx]
-
-        sub = dict(eta_n=entries(eta_n), n=entries(n), r=entries(r), c=entries(c),
-                   load=entries(load))
-        w_root = None if root is None else root(lo, hi, f_lo, f_hi, **sub)
-        left = None if w_root is None else ~np.isfinite(w_root[:, 0])
-        if w_root is None or left.any():
-            # the Illinois iteration: the definition (all entries, or those
-            # the given solver leaves)
-            if w_root is not None:
-                j = np.flatnonzero(left)
-                lo, hi, f_lo, f_hi = lo[j], hi[j], f_lo[j], f_hi[j]
-                sub = {key: a[j] for key, a in sub.items()}
-            w_ill = illinois(lambda w: excess(w, **sub), lo, hi, f_lo, f_hi,
-                             xtol=1e-13 * np.maximum(hi, 1.0),
-                             max_iterations=max(int(iterations), 1) + 150)
-            if w_root is None:
-                w_root = w_ill
-            else:
-                w_root[j] = w_ill
-        w_full = np.empty(shape)
-        w_full[...] = w_top
-        w_full.reshape(-1)[idx] = w_root[:, 0]
-        w_top = w_full
+        sub = {key: np.broadcast_to(x, (*shape, 1)).reshape(-1, 1)[idx] for key, x in
+               dict(eta_n=eta_n, n=n, r=r, c=c, load=load).items()}
+        w_root = np.full((idx.size, 1), np.nan) if root is None else root(
+            lo, hi, f_lo, f_hi, **sub)
+        j = np.flatnonzero(~np.isfinite(w_root[:, 0]))     # left to Illinois
+        if j.size:
+            s_j = {key: a[j] for key, a in sub.items()}
+            w_root[j] = illinois(lambda w: excess(w, **s_j), lo[j], hi[j], f_lo[j],
+                                 f_hi[j], xtol=1e-13 * np.maximum(hi[j], 1.0),
+                                 max_iterations=max(int(iterations), 1) + 150)
+        w_top = np.broadcast_to(w_top, shape).copy()
+        w_top.reshape(-1)[idx] = w_root[:, 0]
     w_top = np.where(any_pos, w_top, 0.0)
     return r[..., 0] * w_top / n[..., 0]
 

@@ -574,7 +574,7 @@ def _top_speed_root(torque_curve, idle_speed, max_speed):
     driver's root). A tabulated curve goes to the compiled Illinois kernel
     (:func:`drivetrain.performance._fast.balance_speed`, the engine branch
     only: no adhesion limit) where the kernels are in use. Entries either
-    leaves are solved by the Illinois iteration."""
+    leaves (NaN) are solved by the Illinois iteration."""
     if np.ndim(idle_speed) or np.ndim(max_speed):
         return None
     lo_w, hi_w = float(idle_speed), float(max_speed)
@@ -597,8 +597,9 @@ def _top_speed_root(torque_curve, idle_speed, max_speed):
         # mass), without an adhesion limit (f_adh = inf)
         s = r / n
         arrays = _TopSpeedArrays(lo, load, c * s * s, np.inf, 1.0, pieces)
-        return _fast.balance_speed(arrays, lo, hi, f_lo, f_hi,
-                                   _Gear(1.0, eta_n / r, 1.0), 0, 1e-13)
+        w = _fast.balance_speed(arrays, lo, hi, f_lo, f_hi, _Gear(1.0, eta_n / r, 1.0),
+                                0, 1e-13)
+        return np.full(lo.shape, np.nan) if w is None else w   # None: kernels off
 
     return kernel_root
 
