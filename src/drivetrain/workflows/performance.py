@@ -492,7 +492,7 @@ class PerformanceStudy:
             self.road.adhesion_coefficient, v.front_weight_fraction, v.cg_height_ratio,
             v.drive, v.front_torque_share, eta)[0]
         self._engagement = None
-        diag_v, diag_f, road_v, road_f, f_path = self._traction(run)
+        diag_v, diag_f, road_v, road_f, f_path = self._traction(run, n=n, eta=eta)
         reached_v = bool(m.speed_reached[0])
         reached_x = bool(m.distance_reached[0])
         possible = bool(m.passing_possible[0])
@@ -578,14 +578,15 @@ class PerformanceStudy:
             target_speed=self.target_speed, target_distance=self.target_distance,
             **options)
 
-    def _traction(self, run, points=80):
-        """Traction diagram (per gear, adhesion-capped), road load and the path."""
+    def _traction(self, run, points=80, n=None, eta=None):
+        """Traction diagram (per gear, adhesion-capped), road load and the path
+        (`n`, `eta`: the overall ratios and efficiencies where known)."""
         v, e, road = self.vehicle, self.engine, self.road
-        n = self.gearbox.overall_ratios
-        eta = self.powertrain.efficiencies(v.driveline_efficiency)
+        n = self.gearbox.overall_ratios if n is None else n
+        eta = self.powertrain.efficiencies(v.driveline_efficiency) if eta is None else eta
         lo = np.maximum(e.idle_speed, 1e-9) * v.wheel_radius / n
         hi = e.max_speed * v.wheel_radius / n
-        speed = lo[:, None] + (hi - lo)[:, None] * np.linspace(0, 1, points)[None, :]
+        speed = lo[:, None] + (hi - lo)[:, None] * _linspace(0.0, 1.0, points)[None, :]
 
         # all gears at once: row i is gear i (elementwise as one gear at a time)
         col_n, col_eta = n[:, None], np.asarray(eta, dtype=float)[:, None]
@@ -593,7 +594,7 @@ class PerformanceStudy:
             e.torque(col_n * speed / v.wheel_radius), col_n, v.wheel_radius,
             v.max_tractive_force(road.adhesion_coefficient, road.slope, speed),
             col_eta), dtype=float).reshape(speed.shape)
-        road_v = np.linspace(0.0, 1.05 * float(hi.max()), 120)
+        road_v = _linspace(0.0, 1.05 * float(hi.max()), 120)
         road_f = np.asarray(v.resistive_force(road_v, road.slope))
         # the force the tyres pass along the run: F_x = m a + F_R (without
         # wheel slip the rotating parts take the rest of the engine's force;
@@ -705,6 +706,14 @@ class PerformanceStudy:
             reached_400m=cat("distance_reached"),
             max_speed_attained=cat("max_speed_attained"), feasible=cat("feasible"),
             reason=cat("reason"))
+
+
+def _linspace(lo, hi, k):
+    """``np.linspace(lo, hi, k)`` of two floats (its arithmetic: the step, then
+    the end point set exactly), without its set-up cost."""
+    y = np.arange(k, dtype=float) * ((hi - lo) / (k - 1)) + lo
+    y[-1] = hi
+    return y
 
 
 def _batch_efficiency(vehicle, powertrain, n_gears):
