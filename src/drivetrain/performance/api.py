@@ -502,7 +502,12 @@ def top_speeds_per_gear(overall_ratios, torque_curve, idle_speed, max_speed,
     The force balance of Fig. 4.6 of [1]_ in every gear
     (:func:`drivetrain.ratios.top_speed_in_gear`): the highest speed at which
     the full-throttle tractive force equals the road load, or the kinematic
-    limit at the maximum engine speed.
+    limit at the maximum engine speed. The scan and its bracket are that
+    function's; the root in the bracket is solved in closed form where the
+    torque curve is a quadratic (the excess force is then a quadratic in the
+    engine speed), by the compiled Illinois kernel for a tabulated curve
+    where the kernels are in use, else by the Illinois iteration (all agree
+    to 1e-13 of the speed).
 
     Parameters
     ----------
