@@ -748,12 +748,23 @@ def top_speed_in_gear(
     >>> round(v * 3.6, 1)
     180.0
     """
-    n = np.asarray(overall_ratio, dtype=float)[..., None]
-    m = np.asarray(vehicle_mass, dtype=float)[..., None]
-    r = np.asarray(wheel_radius, dtype=float)[..., None]
-    f = np.asarray(rolling_resistance_coefficient, dtype=float)[..., None]
-    c = np.asarray(aerodynamic_coefficient, dtype=float)[..., None]
-    eta = np.asarray(driveline_efficiency, dtype=float)[..., None]
+    return scalar_or_array(_top_speed(
+        overall_ratio, torque_curve, idle_speed, max_speed, vehicle_mass, wheel_radius,
+        rolling_resistance_coefficient, aerodynamic_coefficient, driveline_efficiency,
+        slope, grid_points, iterations))
+
+
+def _top_speed(ratio, torque_curve, idle_speed, max_speed, mass, radius, f_r, c_aero,
+               eta=1.0, slope=0.0, grid_points=129, iterations=50, root=None):
+    r""":func:`top_speed_in_gear` as an array; ``root(lo, hi, f_lo, f_hi, **factors
+    of excess)`` on (M, 1) columns, if given, returns the bracket's roots [rad/s]
+    in place of the Illinois iteration (NaN: left to it)."""
+    n = np.asarray(ratio, dtype=float)[..., None]
+    m = np.asarray(mass, dtype=float)[..., None]
+    r = np.asarray(radius, dtype=float)[..., None]
+    f = np.asarray(f_r, dtype=float)[..., None]
+    c = np.asarray(c_aero, dtype=float)[..., None]
+    eta = np.asarray(eta, dtype=float)[..., None]
     th = np.asarray(slope, dtype=float)[..., None]
     # the factors that do not depend on the engine speed, once (the same
     # operations in the same order as the force balance evaluated whole)
@@ -774,11 +785,8 @@ def top_speed_in_gear(
     solve = any_pos & ~at_max
     w_top = np.where(at_max, max_speed, 0.0)
     if solve.any():
-        # the root of the excess force in the grid bracket [lo, hi] of the
-        # entries whose balance lies inside the speed range (not at the
-        # speed limit, some positive excess), and of those only: regula falsi
-        # (Illinois) with a bisection safeguard, converged to 1e-13 of the speed
-        # (the excess at the bracket ends is that of the scan)
+        # the root in the grid bracket [lo, hi] of the entries whose balance lies
+        # inside the speed range: Illinois (converged to 1e-13) or `root`
         shape = solve.shape
         idx = np.flatnonzero(solve)
         i_lo = last.reshape(-1)[idx]
@@ -787,19 +795,20 @@ def top_speed_in_gear(
         k = np.arange(idx.size)
         f_lo, f_hi = e_rows[k, i_lo][:, None], e_rows[k, i_lo + 1][:, None]
 
-        def entries(x):
-            return np.broadcast_to(x, (*shape, 1)).reshape(-1, 1)[idx]
-
-        sub = dict(eta_n=entries(eta_n), n=entries(n), r=entries(r), c=entries(c),
-                   load=entries(load))
-        w_root = illinois(lambda w: excess(w, **sub), lo, hi, f_lo, f_hi,
-                          xtol=1e-13 * np.maximum(hi, 1.0),
-                          max_iterations=max(int(iterations), 1) + 150)
-        w_top = np.array(np.broadcast_to(w_top, shape))
+        sub = {key: np.broadcast_to(x, (*shape, 1)).reshape(-1, 1)[idx] for key, x in
+               dict(eta_n=eta_n, n=n, r=r, c=c, load=load).items()}
+        w_root = np.full((idx.size, 1), np.nan) if root is None else root(
+            lo, hi, f_lo, f_hi, **sub)
+        j = np.flatnonzero(~np.isfinite(w_root[:, 0]))     # left to Illinois
+        if j.size:
+            s_j = {key: a[j] for key, a in sub.items()}
+            w_root[j] = illinois(lambda w: excess(w, **s_j), lo[j], hi[j], f_lo[j],
+                                 f_hi[j], xtol=1e-13 * np.maximum(hi[j], 1.0),
+                                 max_iterations=max(int(iterations), 1) + 150)
+        w_top = np.broadcast_to(w_top, shape).copy()
         w_top.reshape(-1)[idx] = w_root[:, 0]
     w_top = np.where(any_pos, w_top, 0.0)
-    v = r[..., 0] * w_top / n[..., 0]
-    return scalar_or_array(v)
+    return r[..., 0] * w_top / n[..., 0]
 
 
 def top_gear_ratio_iterative(
