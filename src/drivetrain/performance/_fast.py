@@ -43,6 +43,7 @@ import sys
 import numpy as np
 
 from drivetrain._numba import KernelLoader
+from drivetrain.performance.results import LaunchResult
 
 __all__ = ["available", "balance_speed", "crossing", "gauss", "integrals", "run", "run_cf",
            "torque"]
@@ -58,6 +59,7 @@ def _readonly(a, dtype=float):
 def _compile():
     from drivetrain.performance import _kernels as k
     from drivetrain.performance import _kernels_cf as kcf
+    from drivetrain.performance import _kernels_prelude  # noqa: F401 (compiled on import)
 
     # compile (or load from the on-disk cache) now, so that a failure shows here
     one = _readonly(np.ones((1, 1, 1)))
@@ -265,15 +267,51 @@ def applies(car):
     return _applies(car) is not None
 
 
-def _column(a, nd):
-    return _readonly(np.broadcast_to(np.asarray(a, dtype=float).reshape(-1), (nd,)))
+def _flat(a):
+    """An (N, 1) or (N,) array as a C-contiguous (N,) float array (a view
+    where it already is one; the kernels' signatures accept writable arrays
+    as read-only ones, so nothing is copied for them)."""
+    return np.ascontiguousarray(a, dtype=float).reshape(-1)
 
 
-def run(car, gears, vb, v_after, x_shift, ts, lau, level, v_level, v_t, x_t, v1, v2,
-        nodes, weights):
-    """The segments and events of the quadrature driver per design, compiled
-    (:func:`drivetrain.performance._kernels.run_designs`), from the speeds of
-    :func:`~drivetrain.performance.driver._prelude`.
+def _c2(a):
+    """`a` as a C-contiguous 2-D float array (itself where it already is)."""
+    return np.ascontiguousarray(a, dtype=float)
+
+
+def _prelude_outputs(pre, nd, ng, extra=0):
+    """The prelude arrays the kernels fill, set on `pre` (the upshift speeds,
+    the gears' end speeds, the coasts, the launch, whether it levels off)
+    and returned with the measures block and the done mask: ``(vb, v_up,
+    v_after, x_shift, lau_t, lau_x, v_lock, lau_ok, level, v_level, out,
+    done, more)``, `more` `extra` further (N, G) float arrays."""
+    block = np.empty((1 + extra, nd, ng))
+    vb, *more = block
+    v_up, v_after, x_shift = np.empty((3, nd, ng - 1))
+    lau_t, lau_x, v_lock, v_level = np.empty((4, nd))
+    lau_ok, level, done = np.empty((3, nd), dtype=bool)
+    out = np.zeros((nd, 20))       # (rows of designs handed back stay 0)
+    pre.vb, pre.v_up, pre.v_after, pre.x_shift = vb, v_up, v_after, x_shift
+    pre.lau = LaunchResult(lau_t, lau_x, v_lock, lau_ok)
+    pre.level, pre.v_level = level, v_level
+    return (vb, v_up, v_after, x_shift, lau_t, lau_x, v_lock, lau_ok, level, v_level,
+            out, done, more)
+
+
+def run(car, pre, v_t, x_t, v1, v2, nodes, weights, rtol, tie):
+    """The whole run of the quadrature driver per design, compiled: the
+    prelude (:func:`drivetrain.performance._kernels_prelude.prelude_designs`:
+    launch, level-off, early upshifts, coasts, as
+    :func:`~drivetrain.performance.driver._prelude` computes them) and then
+    the segments and events
+    (:func:`drivetrain.performance._kernels.run_designs`), in one call.
+
+    `pre` holds the inputs of the prelude -- ``ts`` shift times (N, 1),
+    ``w_l`` launch engine speeds (N, 1), ``w_up`` the rule's upshift engine
+    speeds (N, G - 1), ``gears`` the locked gears -- and receives its
+    outputs: ``vb``, ``v_up``, ``v_after``, ``x_shift``, ``lau``,
+    ``level``, ``v_level``. `rtol` and `tie` are the roots' tolerance and
+    the relative force difference taken as equal.
 
     Returns the measures (N, 20): time to speed, reached, time to distance,
     exit speed, reached, passing time, passing gear, possible, highest speed
@@ -285,24 +323,22 @@ def run(car, gears, vb, v_after, x_shift, ts, lau, level, v_level, v_t, x_t, v1,
     and the mask of the designs done (the others, with a target inside the
     launch, are left to the numpy driver as a whole). None where the
     kernels do not apply."""
-    k = _applies(car)
-    if k is None:
+    if _applies(car) is None:
         return None
+    from drivetrain.performance import _kernels_prelude as kp  # loaded in _compile
     nd, ng = car.n.shape
-    full = (nd, ng)
-    two = [_readonly(np.broadcast_to(a, full)) for a in
-           (car.n, gears.ws, gears.kf, gears.mass, vb)]
-    shifts = [_readonly(np.broadcast_to(a, (nd, ng - 1))) for a in (v_after, x_shift)]
-    one = [_column(a, nd) for a in
-           (car.a0, car.c, car.f_adh, car.m, car.r, car.w_idle, car.w_max, ts, lau.time,
-            lau.distance, lau.speed, v_level, v_t, x_t, v1, v2)]
-    flags = [_readonly(np.broadcast_to(np.asarray(a).reshape(-1), (nd,)), bool)
-             for a in (lau.feasible, level)]
-    out = np.zeros((nd, 20))
-    done = np.empty(nd, dtype=bool)
+    (vb, v_up, v_after, x_shift, lau_t, lau_x, v_lock, lau_ok, level, v_level, out,
+     done, _) = _prelude_outputs(pre, nd, ng)
     pieces = car.pieces
-    k.run_2d(*two, *shifts, *one, *flags, _readonly(car.breaks), pieces.breaks,
-             pieces.coefficients, _readonly(nodes), _readonly(weights), out, done)
+    gears = pre.gears
+    kp.prelude_run_2d(
+        _c2(car.n), _c2(gears.ws), _c2(gears.kf), _c2(car.m_lock),
+        *(_flat(a) for a in (car.m_slip, car.m_coast, car.m, car.r, car.a0, car.c,
+                             car.f_adh, car.w_idle, car.w_max, pre.ts, pre.w_l)),
+        car.breaks, _c2(pre.w_up), *(_flat(a) for a in (v_t, x_t, v1, v2)),
+        pieces.breaks, pieces.coefficients, nodes, weights, float(rtol), float(tie),
+        vb, v_up, v_after, x_shift, lau_t, lau_x, v_lock, lau_ok, level, v_level, out,
+        done)
     return out, done
 
 
@@ -321,11 +357,21 @@ def _view(a, shape, dtype=float):
     return _readonly(a, dtype)
 
 
-def run_cf(car, pre, v_t, x_t, v1, v2, tail):
-    """The segments and events of the closed-form driver per design, compiled
-    (:func:`drivetrain.performance._kernels_cf.run_cf_designs`), from the
-    coefficients and speeds of :func:`~drivetrain.performance.driver._cf_prelude`
-    (`pre`).
+def run_cf(car, pre, v_t, x_t, v1, v2, tail, tie):
+    """The whole run of the closed-form driver per design, compiled.
+
+    Where `pre` is the numpy :func:`~drivetrain.performance.driver._cf_prelude`
+    (the coefficients ``coef`` given), the segments and events only
+    (:func:`drivetrain.performance._kernels_cf.run_cf_designs`) from its
+    coefficients and speeds. Otherwise `pre` holds the inputs of the prelude
+    (``ts``, ``w_l``, ``w_up`` as for :func:`run`) and the prelude runs in
+    the same compiled call first
+    (:func:`drivetrain.performance._kernels_prelude.cf_prelude_designs`:
+    net-force quadratics, closed-form launch, level-off, early upshifts,
+    coasts; a speed-independent adhesion limit), its outputs set on `pre`
+    (``coef``, ``eng``, ``vb``, ``v_up``, ``v_after``, ``x_shift``, ``lau``,
+    ``level``). `tail` is the closest approach to a balance speed resolved,
+    `tie` the relative force difference taken as equal.
 
     Returns the measures (N, 20) as :func:`run` does (of the targets left to
     the numpy driver only the distance covered during a shift) and the mask
@@ -334,6 +380,29 @@ def run_cf(car, pre, v_t, x_t, v1, v2, tail):
     kernels do not apply."""
     if not applies_cf(car):
         return None
+    nd, ng = car.n.shape
+    if getattr(pre, "coef", None) is not None:
+        return _run_cf_given(car, pre, v_t, x_t, v1, v2, tail)
+    from drivetrain.performance import _kernels_prelude as kp  # loaded in _compile
+    (vb, v_up, v_after, x_shift, lau_t, lau_x, v_lock, lau_ok, level, _, out, done,
+     coef) = _prelude_outputs(pre, nd, ng, extra=5)
+    eng = np.empty((nd, ng), dtype=bool)
+    pre.coef, pre.eng = tuple(coef), eng
+    p2, p1, p0 = car.poly
+    kp.prelude_run_cf_2d(
+        _c2(car.n), _c2(car.eta), _c2(car.m_lock),
+        *(_flat(a) for a in (car.m_slip, car.m_coast, car.m, car.r, car.a0, car.c,
+                             car.f_adh, car.k_adh, car.w_idle, car.w_max, pre.ts,
+                             pre.w_l)),
+        _c2(pre.w_up), float(p2), float(p1), float(p0), float(tie),
+        *(_flat(a) for a in (v_t, x_t, v1, v2)), float(tail), *coef, eng, vb, v_up,
+        v_after, x_shift, lau_t, lau_x, v_lock, lau_ok, level, out, done)
+    return out, done
+
+
+def _run_cf_given(car, pre, v_t, x_t, v1, v2, tail):
+    """:func:`run_cf` after the numpy prelude `pre`
+    (:func:`drivetrain.performance._kernels_cf.run_cf_2d`)."""
     from drivetrain.performance import _kernels_cf as k  # compiled in _compile
     nd, ng = car.n.shape
     full, shift, col = (nd, ng), (nd, ng - 1), (nd,)

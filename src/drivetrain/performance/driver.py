@@ -55,7 +55,9 @@ from drivetrain.performance.quadrature import (
 )
 from drivetrain.performance.results import _COMPLETE, LaunchResult, PerformanceMeasures
 from drivetrain.performance.roots import (
+    _RTOL,
     _TAIL,
+    _TIE,
     _balance_speed,
     _hermite_inverse,
     _quadratic_balance_speed,
@@ -621,22 +623,41 @@ def _run_general(car, shift_speed, shift_time, launch_speed, launch, target_spee
     return (res, sg) if return_segments else res
 
 
+class _KernelPrelude:
+    """The prelude of a compiled driver (launch, level-off, upshift speeds,
+    coasts), computed in its kernel: the inputs ``ts`` (N, 1), ``w_l``
+    (N, 1), ``w_up`` (N, G - 1) and, for the quadrature driver, the locked
+    ``gears``; the kernel's wrapper (:func:`drivetrain.performance._fast.run`,
+    :func:`~drivetrain.performance._fast.run_cf`) sets the outputs -- ``lau``,
+    ``level``, ``v_level``, ``v_up``, ``vb``, ``v_after``, ``x_shift`` and,
+    in closed form, ``coef`` and ``eng`` -- with the meaning they have in
+    :class:`_Prelude` and :class:`_CfPrelude` (the numpy definitions)."""
+
+    __slots__ = ("coef", "eng", "gears", "lau", "level", "ts", "v_after", "v_level",
+                 "v_up", "vb", "w_l", "w_up", "x_shift")
+
+    def __init__(self, ts, w_l, w_up, gears=None):
+        self.ts, self.w_l, self.w_up, self.gears = ts, w_l, w_up, gears
+        self.coef = self.eng = None
+
+
 def _run_compiled(car, shift_speed, shift_time, launch_speed, target_speed,
                   target_distance, passing_speeds, nodes, weights):
-    """:func:`_run_general` (own launch) with its segments and events per
-    design in the compiled driver (:func:`drivetrain.performance._fast.run`,
-    numba), after the same :func:`_prelude`; the targets in a gear that
-    approaches its balance speed or in a shift are finished by the numpy
-    driver's own solutions (:func:`_finish_compiled`), and the designs with
-    a target inside the launch go to :func:`_run_general` as they are."""
+    """:func:`_run_general` (own launch) with its prelude, segments and events
+    per design in one compiled call (:func:`drivetrain.performance._fast.run`,
+    numba; the numpy :func:`_prelude` is its definition); the targets in a
+    gear that approaches its balance speed or in a shift are finished by the
+    numpy driver's own solutions (:func:`_finish_compiled`), and the designs
+    with a target inside the launch go to :func:`_run_general` as they are."""
     nd = car.n.shape[0]
-    pre = _prelude(car, shift_speed, shift_time, launch_speed, None, nodes, weights)
+    ts = _shift_times(car, shift_time)
+    w_l = _launch_speeds(car, launch_speed)
+    w_up = _upshift_engine_speeds(car, shift_speed)
     v_t = _per_design(target_speed, "target_speed", nd)
     x_t = _per_design(target_distance, "target_distance", nd)[:, 0]
     v1, v2 = _passing_speeds(car, passing_speeds)
-    out, done = _fast.run(car, pre.gears, pre.vb, pre.v_after, pre.x_shift, pre.ts,
-                          pre.lau, pre.level, pre.v_level, v_t, x_t, v1, v2, nodes,
-                          weights)
+    pre = _KernelPrelude(ts, w_l, w_up, _gear_factors(car, car.n, car.eta, car.m_lock))
+    out, done = _fast.run(car, pre, v_t, x_t, v1, v2, nodes, weights, _RTOL, _TIE)
     _finish_compiled(car, pre, out, v_t, nodes, weights)
     res = _kernel_measures(out, pre)
     if not done.all():
@@ -656,9 +677,12 @@ def _finish_compiled(car, pre, out, v_t, nodes, weights):
     or distance in a gear approaching its balance speed (``_graded``,
     ``_stall_distance``) and a distance covered during a shift
     (``_coast_time_to_distance``)."""
-    speed = np.flatnonzero(out[:, 10] != 0)
-    in_stall = np.flatnonzero(out[:, 11] == 1)
-    in_shift = np.flatnonzero(out[:, 11] == 2)
+    pending = out[:, 10:12]
+    if not pending.any():
+        return
+    speed = np.flatnonzero(pending[:, 0] != 0)
+    in_stall = np.flatnonzero(pending[:, 1] == 1)
+    in_shift = np.flatnonzero(pending[:, 1] == 2)
     for ri, done in ((speed, "speed"), (in_stall, "stall"), (in_shift, "shift")):
         if not ri.size:
             continue
@@ -757,33 +781,42 @@ def _cf_prelude(car, ts, w_l, w_up, nodes, weights):
 
 
 def _run_cf_compiled(car, ts, w_l, w_up, v_t, x_t, v1, v2, nodes, weights):
-    """:func:`_run_cf_numpy` with its segments and events per design in the compiled
-    driver (:func:`drivetrain.performance._fast.run_cf`, numba), after the
-    same :func:`_cf_prelude`; a distance covered during a shift is finished
-    by the numpy driver's coast solution (:func:`_finish_compiled`). The
-    designs of reasons 1-3 run in the kernel with the general driver's
+    """:func:`_run_cf_numpy` with its prelude, segments and events per design
+    in one compiled call (:func:`drivetrain.performance._fast.run_cf`, numba;
+    the numpy :func:`_cf_prelude` is its definition, and runs instead where
+    the adhesion limit depends on speed); a distance covered during a shift
+    is finished by the numpy driver's coast solution (:func:`_finish_compiled`).
+    The designs of reasons 1-3 run in the kernel with the general driver's
     reasons; the others :func:`_run_cf_numpy` leaves (``redo``) are left alike."""
-    pre = _cf_prelude(car, ts, w_l, w_up, nodes, weights)
-    out, done = _fast.run_cf(car, pre, v_t, x_t, v1, v2, _TAIL)
+    if car.adh_args is None:
+        pre = _KernelPrelude(ts, w_l, w_up)
+    else:
+        pre = _cf_prelude(car, ts, w_l, w_up, nodes, weights)
+    out, done = _fast.run_cf(car, pre, v_t, x_t, v1, v2, _TAIL, _TIE)
     _finish_compiled(car, pre, out, v_t, nodes, weights)
     res = _kernel_measures(out, pre)
     return res, ~done
-
 
 
 def _kernel_measures(out, pre):
     """The measures from a compiled driver's (designs, 20) output row block and
     its prelude. The columns are copied, so that the work block is freed (a
     chunked call keeps only its outputs: about 0.1 kB per design)."""
-    reason = out[:, 9].astype(np.int64)
+    cols = out[:, :10].T.copy()          # one copy, then rows of it
+    reason = cols[9].astype(np.int64)
+    # (np.isin(reason, _COMPLETE) without its set-up)
+    feasible = reason == _COMPLETE[0]
+    for code in _COMPLETE[1:]:
+        feasible |= reason == code
     return PerformanceMeasures(
-        time_to_speed=out[:, 0].copy(), speed_reached=out[:, 1] != 0,
-        time_to_distance=out[:, 2].copy(), distance_exit_speed=out[:, 3].copy(),
-        distance_reached=out[:, 4] != 0,
-        passing_time=out[:, 5].copy(), passing_gear=out[:, 6].astype(np.int64),
-        passing_possible=out[:, 7] != 0, max_speed_attained=out[:, 8].copy(),
+        time_to_speed=cols[0], speed_reached=cols[1] != 0,
+        time_to_distance=cols[2], distance_exit_speed=cols[3],
+        distance_reached=cols[4] != 0,
+        passing_time=cols[5], passing_gear=cols[6].astype(np.int64),
+        passing_possible=cols[7] != 0, max_speed_attained=cols[8],
         upshift_speeds=pre.v_up, lockup_speed=pre.lau.speed,
-        feasible=np.isin(reason, _COMPLETE), reason=reason)
+        feasible=feasible, reason=reason)
+
 
 def _run_cf(car, ts, w_l, w_up, v_t, x_t, v1, v2, nodes, weights):
     """The batch engine in closed form (quadratic torque curve, own launch):
