@@ -145,7 +145,7 @@ def test_compiled_cf_prelude_equals_numpy(monkeypatch, engine, shift, gears):
     launch_rpm = rng.uniform(1200.0, 5500.0, n)            # given per design
     ts, w_l, w_up = _inputs(car, shift, launch_rpm)
     pre = driver._KernelPrelude(ts, w_l, w_up)
-    _, done = _fast.run_cf(car, pre, *_targets(n), _TAIL, _TIE)
+    _, done = _fast.run_cf(car, pre, *_targets(n), _TAIL, _TIE, keep=True)
     with monkeypatch.context() as mp:
         mp.setenv("DRIVETRAIN_NUMBA", "0")
         ref = driver._cf_prelude(car, ts, w_l, w_up, nodes, weights)
@@ -184,7 +184,8 @@ def test_compiled_table_prelude_equals_numpy(monkeypatch, engine, shift, gears):
     ts, w_l, w_up = _inputs(car, shift, launch_rpm)
     pre = driver._KernelPrelude(ts, w_l, w_up,
                                 _gear_factors(car, car.n, car.eta, car.m_lock))
-    _, done = _fast.run(car, pre, *_targets(n), nodes, weights, _RTOL, _TIE)
+    _, done = _fast.run(car, pre, *_targets(n), nodes, weights, _RTOL, _TIE,
+                        keep=True)
     with monkeypatch.context() as mp:
         mp.setenv("DRIVETRAIN_NUMBA", "0")
         ref = driver._prelude(car, shift, 0.5, launch_rpm * RPM, None, nodes, weights)
@@ -227,7 +228,7 @@ def test_fused_drivers_equal_numpy_with_handed_back_designs(monkeypatch, engine,
 
     def spy(car, pre, *rest):
         res = real(car, pre, *rest)
-        assert pre.coef is None or engine == "quadratic"
+        assert pre.coef is None and pre.vb is None        # kept in the kernel
         handed.append(~res[1])
         return res
 

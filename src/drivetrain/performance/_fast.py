@@ -275,30 +275,37 @@ def _flat(a):
 
 
 def _c2(a):
-    """`a` as a C-contiguous 2-D float array (itself where it already is)."""
-    return np.ascontiguousarray(a, dtype=float)
+    """`a` as a 2-D float array (itself where it already is one, whatever
+    its layout: the prelude kernels take any strides)."""
+    return a if type(a) is np.ndarray and a.dtype == np.float64 else np.asarray(
+        a, dtype=float)
 
 
-def _prelude_outputs(pre, nd, ng, extra=0):
-    """The prelude arrays the kernels fill, set on `pre` (the upshift speeds,
-    the gears' end speeds, the coasts, the launch, whether it levels off)
-    and returned with the measures block and the done mask: ``(vb, v_up,
-    v_after, x_shift, lau_t, lau_x, v_lock, lau_ok, level, v_level, out,
-    done, more)``, `more` `extra` further (N, G) float arrays."""
-    block = np.empty((1 + extra, nd, ng))
-    vb, *more = block
-    v_up, v_after, x_shift = np.empty((3, nd, ng - 1))
+def _prelude_outputs(pre, nd, ng, keep, extra=0, zero=True):
+    """The prelude arrays the kernels fill, set on `pre`: the upshift speeds
+    ``v_up``, the launch ``lau``, ``level`` and ``v_level`` and, with `keep`,
+    the gears' end speeds ``vb`` and the coasts ``v_after``, ``x_shift``
+    (else None: the kernel keeps them in work arrays). Returned as ``(vb,
+    v_up, v_after, x_shift, lau_t, lau_x, v_lock, lau_ok, level, v_level,
+    out, done, more)`` with the measures block `out` (at 0 with `zero`, for
+    a driver that leaves the rows of the designs it hands back), the done
+    mask and `extra` further (N, G) float arrays `more` (zero rows unless
+    `keep`)."""
+    rows = nd if keep else 0
+    vb, *more = np.empty((1 + extra, rows, ng))
+    v_after, x_shift = np.empty((2, rows, ng - 1))
+    v_up = np.empty((nd, ng - 1))
     lau_t, lau_x, v_lock, v_level = np.empty((4, nd))
     lau_ok, level, done = np.empty((3, nd), dtype=bool)
-    out = np.zeros((nd, 20))       # (rows of designs handed back stay 0)
-    pre.vb, pre.v_up, pre.v_after, pre.x_shift = vb, v_up, v_after, x_shift
-    pre.lau = LaunchResult(lau_t, lau_x, v_lock, lau_ok)
+    out = np.zeros((nd, 20)) if zero else np.empty((nd, 20))
+    pre.v_up, pre.lau = v_up, LaunchResult(lau_t, lau_x, v_lock, lau_ok)
     pre.level, pre.v_level = level, v_level
+    pre.vb, pre.v_after, pre.x_shift = (vb, v_after, x_shift) if keep else (None,) * 3
     return (vb, v_up, v_after, x_shift, lau_t, lau_x, v_lock, lau_ok, level, v_level,
             out, done, more)
 
 
-def run(car, pre, v_t, x_t, v1, v2, nodes, weights, rtol, tie):
+def run(car, pre, v_t, x_t, v1, v2, nodes, weights, rtol, tie, keep=False):
     """The whole run of the quadrature driver per design, compiled: the
     prelude (:func:`drivetrain.performance._kernels_prelude.prelude_designs`:
     launch, level-off, early upshifts, coasts, as
@@ -310,8 +317,9 @@ def run(car, pre, v_t, x_t, v1, v2, nodes, weights, rtol, tie):
     ``w_l`` launch engine speeds (N, 1), ``w_up`` the rule's upshift engine
     speeds (N, G - 1), ``gears`` the locked gears -- and receives its
     outputs: ``vb``, ``v_up``, ``v_after``, ``x_shift``, ``lau``,
-    ``level``, ``v_level``. `rtol` and `tie` are the roots' tolerance and
-    the relative force difference taken as equal.
+    ``level``, ``v_level`` (``vb``, ``v_after``, ``x_shift`` only with
+    `keep`, else None). `rtol` and `tie` are the roots' tolerance and the
+    relative force difference taken as equal.
 
     Returns the measures (N, 20): time to speed, reached, time to distance,
     exit speed, reached, passing time, passing gear, possible, highest speed
@@ -328,7 +336,7 @@ def run(car, pre, v_t, x_t, v1, v2, nodes, weights, rtol, tie):
     from drivetrain.performance import _kernels_prelude as kp  # loaded in _compile
     nd, ng = car.n.shape
     (vb, v_up, v_after, x_shift, lau_t, lau_x, v_lock, lau_ok, level, v_level, out,
-     done, _) = _prelude_outputs(pre, nd, ng)
+     done, _) = _prelude_outputs(pre, nd, ng, keep)
     pieces = car.pieces
     gears = pre.gears
     kp.prelude_run_2d(
@@ -357,7 +365,7 @@ def _view(a, shape, dtype=float):
     return _readonly(a, dtype)
 
 
-def run_cf(car, pre, v_t, x_t, v1, v2, tail, tie):
+def run_cf(car, pre, v_t, x_t, v1, v2, tail, tie, keep=False):
     """The whole run of the closed-form driver per design, compiled.
 
     Where `pre` is the numpy :func:`~drivetrain.performance.driver._cf_prelude`
@@ -369,8 +377,9 @@ def run_cf(car, pre, v_t, x_t, v1, v2, tail, tie):
     (:func:`drivetrain.performance._kernels_prelude.cf_prelude_designs`:
     net-force quadratics, closed-form launch, level-off, early upshifts,
     coasts; a speed-independent adhesion limit), its outputs set on `pre`
-    (``coef``, ``eng``, ``vb``, ``v_up``, ``v_after``, ``x_shift``, ``lau``,
-    ``level``). `tail` is the closest approach to a balance speed resolved,
+    (``eng``, ``v_up``, ``lau``, ``level`` and, with `keep`, ``coef``,
+    ``vb``, ``v_after``, ``x_shift``; else the kernel keeps those in work
+    arrays). `tail` is the closest approach to a balance speed resolved,
     `tie` the relative force difference taken as equal.
 
     Returns the measures (N, 20) as :func:`run` does (of the targets left to
@@ -385,9 +394,9 @@ def run_cf(car, pre, v_t, x_t, v1, v2, tail, tie):
         return _run_cf_given(car, pre, v_t, x_t, v1, v2, tail)
     from drivetrain.performance import _kernels_prelude as kp  # loaded in _compile
     (vb, v_up, v_after, x_shift, lau_t, lau_x, v_lock, lau_ok, level, _, out, done,
-     coef) = _prelude_outputs(pre, nd, ng, extra=5)
+     coef) = _prelude_outputs(pre, nd, ng, keep, extra=5, zero=False)
     eng = np.empty((nd, ng), dtype=bool)
-    pre.coef, pre.eng = tuple(coef), eng
+    pre.eng = eng
     p2, p1, p0 = car.poly
     kp.prelude_run_cf_2d(
         _c2(car.n), _c2(car.eta), _c2(car.m_lock),
@@ -397,6 +406,8 @@ def run_cf(car, pre, v_t, x_t, v1, v2, tail, tie):
         _c2(pre.w_up), float(p2), float(p1), float(p0), float(tie),
         *(_flat(a) for a in (v_t, x_t, v1, v2)), float(tail), *coef, eng, vb, v_up,
         v_after, x_shift, lau_t, lau_x, v_lock, lau_ok, level, out, done)
+    if keep:
+        pre.coef = tuple(coef)
     return out, done
 
 

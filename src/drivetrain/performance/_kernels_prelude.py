@@ -42,6 +42,7 @@ from drivetrain.performance._kernels import (
     _R2A,
     _W2,
     _grades,
+    _nan_to_num,
     illinois,
     integral,
     net_force,
@@ -56,6 +57,9 @@ from drivetrain.performance._kernels_cf import (
     run_cf_designs,
 )
 
+#: (N, G) inputs of any layout (a ratio array built column by column is
+#: Fortran-ordered: not copied)
+_A2 = types.Array(types.float64, 2, "A", readonly=True)
 _W1 = types.Array(types.float64, 1, "C")
 _WB1 = types.Array(types.boolean, 1, "C")
 _WB2 = types.Array(types.boolean, 2, "C")
@@ -142,6 +146,39 @@ def _shift_coasts(i, ng, vb, ts, m_coast, a0, rc, v_lock, v_after, x_shift):
 #: designs per block of the fused calls: the prelude of a block, then its
 #: driver, so that the prelude's arrays are read back from the cache
 _BLOCK = 256
+
+
+#: tolerance and steps of the Newton iteration of a distance covered during
+#: a shift (those of :func:`~drivetrain.performance.equations._coast_time_to_distance`)
+_SHIFT_TOL, _SHIFT_STEPS = 1e-9, 6
+
+
+@numba.njit(cache=True, error_model="numpy")
+def finish_in_shift(nd, out, m_coast, a0, rc):
+    """The target distances the per-design drivers leave in a shift
+    (``out[i, 11] == 2``: the start time of the coast in column 14, the
+    distance left in 15, the speed at its start in 16), finished here as
+    :func:`~drivetrain.performance.equations._coast_time_to_distance` does
+    (Newton in time on :func:`coast`, from t = distance / v0, each design
+    stopping at its own convergence), with the reached flag and exit speed
+    of ``_finish_compiled``. The flag stays 2."""
+    for i in range(nd):
+        if out[i, 11] != 2.0:
+            continue
+        v0 = out[i, 16]
+        rem = out[i, 15]
+        t = _nan_to_num(rem / v0) if v0 > 0 else 0.0
+        for _ in range(_SHIFT_STEPS):
+            v, x = coast(v0, t, m_coast[i], a0[i], rc[i])
+            miss = rem - x
+            t = t + _nan_to_num(miss / v if v > 0 else 0.0)
+            if abs(miss) <= _SHIFT_TOL * max(rem, 1.0):
+                break
+        v, _x = coast(v0, t, m_coast[i], a0[i], rc[i])
+        out[i, 2] = out[i, 14] + t
+        reached = math.isfinite(out[i, 2])
+        out[i, 3] = v if reached else out[i, 8]
+        out[i, 4] = 1.0 if reached else 0.0
 
 
 @numba.njit(cache=True, error_model="numpy")
@@ -240,7 +277,14 @@ def cf_prelude_designs(nd, n, eta, m_lock, m_slip, m_coast, mm, r, a0, rc, fa, k
         _shift_coasts(i, ng, vb, ts, m_coast, a0, rc, v_lock, v_after, x_shift)
 
 
-@numba.njit(types.void(*([_R2A] * 3), *([_R1] * 12), _R2A, *([_F] * 4), *([_R1] * 4), _F,
+@numba.njit(cache=True, inline="always")
+def _part(full, work, a, b, keep):
+    """Rows a .. b - 1 of `full` where it is kept (`keep`), else the first
+    b - a rows of the block's work array."""
+    return full[a:b] if keep else work[:b - a]
+
+
+@numba.njit(types.void(*([_A2] * 3), *([_R1] * 12), _A2, *([_F] * 4), *([_R1] * 4), _F,
                        *([_W2] * 5), _WB2, *([_W2] * 4), *([_W1] * 3), _WB1, _WB1, _W2,
                        _WB1),
             cache=True, error_model="numpy")
@@ -250,11 +294,21 @@ def prelude_run_cf_2d(n, eta, m_lock, m_slip, m_coast, mm, r, a0, rc, fa, k_adh,
                       lau_x, v_lock, lau_ok, level, out, done):
     """:func:`cf_prelude_designs` and then
     :func:`~drivetrain.performance._kernels_cf.run_cf_designs` on its
-    outputs: the whole closed-form run of every design in one call. The
-    prelude's arrays are outputs (the caller keeps the upshift speeds and
-    the launch); `out` and `done` as in
-    :func:`~drivetrain.performance._kernels_cf.run_cf_2d`."""
+    outputs, block by block (:data:`_BLOCK` designs): the whole closed-form
+    run of every design in one call. The upshift speeds, ``eng`` and the
+    launch are outputs; the coefficients ``ae`` .. ``ca``, the end speeds
+    `vb` and the coasts `v_after`, `x_shift` too where they have a row per
+    design, else (zero rows) they stay in per-block work arrays (no fresh
+    memory per call). `out` and `done` as in
+    :func:`~drivetrain.performance._kernels_cf.run_cf_2d`, the distances
+    covered during a shift finished (:func:`finish_in_shift`)."""
     nd, ng = n.shape
+    keep = ae.shape[0] == nd
+    blk = 1 if keep else _BLOCK
+    w_ae, w_be, w_ce = np.empty((blk, ng)), np.empty((blk, ng)), np.empty((blk, ng))
+    w_aa, w_ca, w_vb = np.empty((blk, ng)), np.empty((blk, ng)), np.empty((blk, ng))
+    w_after = np.empty((blk, max(ng - 1, 0)))
+    w_shift = np.empty((blk, max(ng - 1, 0)))
     va = np.empty(ng)
     vbw = np.empty(ng)
     t_seg = np.empty(ng + 1)
@@ -263,19 +317,24 @@ def prelude_run_cf_2d(n, eta, m_lock, m_slip, m_coast, mm, r, a0, rc, fa, k_adh,
     x_start = np.empty(ng + 1)
     for a in range(0, nd, _BLOCK):
         b = min(nd, a + _BLOCK)
-        cf_prelude_designs(b - a, n[a:b], eta[a:b], m_lock[a:b], m_slip[a:b],
-                           m_coast[a:b], mm[a:b], r[a:b], a0[a:b], rc[a:b], fa[a:b],
-                           k_adh[a:b], w_idle[a:b], w_max[a:b], ts[a:b], w_l[a:b],
-                           w_up[a:b], p2, p1, p0, tie, ae[a:b], be[a:b], ce[a:b],
-                           aa[a:b], ca[a:b], eng[a:b], vb[a:b], v_up[a:b], v_after[a:b],
-                           x_shift[a:b], lau_t[a:b], lau_x[a:b], v_lock[a:b],
+        m = b - a
+        ae_, be_ = _part(ae, w_ae, a, b, keep), _part(be, w_be, a, b, keep)
+        ce_, aa_ = _part(ce, w_ce, a, b, keep), _part(aa, w_aa, a, b, keep)
+        ca_, vb_ = _part(ca, w_ca, a, b, keep), _part(vb, w_vb, a, b, keep)
+        after = _part(v_after, w_after, a, b, keep)
+        shift = _part(x_shift, w_shift, a, b, keep)
+        cf_prelude_designs(m, n[a:b], eta[a:b], m_lock[a:b], m_slip[a:b], m_coast[a:b],
+                           mm[a:b], r[a:b], a0[a:b], rc[a:b], fa[a:b], k_adh[a:b],
+                           w_idle[a:b], w_max[a:b], ts[a:b], w_l[a:b], w_up[a:b], p2, p1,
+                           p0, tie, ae_, be_, ce_, aa_, ca_, eng[a:b], vb_, v_up[a:b],
+                           after, shift, lau_t[a:b], lau_x[a:b], v_lock[a:b],
                            lau_ok[a:b], level[a:b])
-        run_cf_designs(b - a, n[a:b], ae[a:b], be[a:b], ce[a:b], aa[a:b], ca[a:b],
-                       eng[a:b], m_lock[a:b], vb[a:b], v_after[a:b], x_shift[a:b],
-                       r[a:b], w_idle[a:b], w_max[a:b], ts[a:b], lau_t[a:b], lau_x[a:b],
-                       v_lock[a:b], lau_ok[a:b], level[a:b], v_t[a:b], x_t[a:b],
-                       v1[a:b], v2[a:b], tail, va, vbw, t_seg, x_seg, t_start, x_start,
-                       out[a:b], done[a:b])
+        run_cf_designs(m, n[a:b], ae_, be_, ce_, aa_, ca_, eng[a:b], m_lock[a:b], vb_,
+                       after, shift, r[a:b], w_idle[a:b], w_max[a:b], ts[a:b],
+                       lau_t[a:b], lau_x[a:b], v_lock[a:b], lau_ok[a:b], level[a:b],
+                       v_t[a:b], x_t[a:b], v1[a:b], v2[a:b], tail, va, vbw, t_seg, x_seg,
+                       t_start, x_start, out[a:b], done[a:b])
+        finish_in_shift(m, out[a:b], m_coast[a:b], a0[a:b], rc[a:b])
 
 
 @numba.njit(cache=True, error_model="numpy")
@@ -361,7 +420,7 @@ def prelude_designs(nd, n, ws, kf, m_lock, m_slip, m_coast, mm, r, a0, rc, fa, w
         _shift_coasts(i, ng, vb, ts, m_coast, a0, rc, v_lock, v_after, x_shift)
 
 
-@numba.njit(types.void(*([_R2A] * 4), *([_R1] * 12), _R2A, *([_R1] * 5), _R2A, _R1, _R1,
+@numba.njit(types.void(*([_A2] * 4), *([_R1] * 12), _A2, *([_R1] * 5), _R2A, _R1, _R1,
                        _F, _F, *([_W2] * 4), *([_W1] * 3), _WB1, _WB1, _W1, _W2, _WB1),
             cache=True, error_model="numpy")
 def prelude_run_2d(n, ws, kf, m_lock, m_slip, m_coast, mm, r, a0, rc, fa, w_idle, w_max,
@@ -369,18 +428,23 @@ def prelude_run_2d(n, ws, kf, m_lock, m_slip, m_coast, mm, r, a0, rc, fa, w_idle
                    weights, rtol, tie, vb, v_up, v_after, x_shift, lau_t, lau_x, v_lock,
                    lau_ok, level, v_level, out, done):
     """:func:`prelude_designs` and then
-    :func:`~drivetrain.performance._kernels.run_designs` on its outputs: the
-    whole run of every design with a tabulated curve in one call (`xk`, `ck`
-    the curve's knots and cubic coefficients). The prelude's arrays are
-    outputs; `out` and `done` as in
-    :func:`~drivetrain.performance._kernels.run_2d`."""
+    :func:`~drivetrain.performance._kernels.run_designs` on its outputs,
+    block by block (:data:`_BLOCK` designs): the whole run of every design
+    with a tabulated curve in one call (`xk`, `ck` the curve's knots and
+    cubic coefficients). The upshift speeds, the launch and its level-off
+    are outputs; the end speeds `vb` and the coasts `v_after`, `x_shift` too
+    where they have a row per design, else (zero rows) they stay in
+    per-block work arrays. `out` and `done` as in
+    :func:`~drivetrain.performance._kernels.run_2d`, the distances covered
+    during a shift finished (:func:`finish_in_shift`)."""
     nd, ng = n.shape
+    keep = vb.shape[0] == nd
+    blk = 1 if keep else _BLOCK
+    w_vb = np.empty((blk, ng))
+    w_after = np.empty((blk, max(ng - 1, 0)))
+    w_shift = np.empty((blk, max(ng - 1, 0)))
     pts = np.empty(2 * (breaks.size + 40))
     grade = _grades()
-    prelude_designs(nd, n, ws, kf, m_lock, m_slip, m_coast, mm, r, a0, rc, fa, w_idle,
-                    w_max, ts, w_l, w_up, breaks, xk, ck, nodes, weights, rtol, tie, pts,
-                    grade, vb, v_up, v_after, x_shift, lau_t, lau_x, v_lock, lau_ok,
-                    level, v_level)
     va = np.empty(ng)
     vbw = np.empty(ng)
     d_a = np.empty(ng)
@@ -390,7 +454,22 @@ def prelude_run_2d(n, ws, kf, m_lock, m_slip, m_coast, mm, r, a0, rc, fa, w_idle
     t_start = np.empty(ng + 1)
     x_start = np.empty(ng + 1)
     ends = np.empty((4, ng))
-    run_designs(nd, n, ws, kf, m_lock, vb, v_after, x_shift, a0, rc, fa, mm, r, w_idle,
-                w_max, ts, lau_t, lau_x, v_lock, lau_ok, level, v_level, v_t, x_t, v1, v2,
-                breaks, xk, ck, nodes, weights, pts, grade, va, vbw, d_a, t_seg, x_seg,
-                t_start, x_start, vk_g, ends, out, done)
+    for a in range(0, nd, _BLOCK):
+        b = min(nd, a + _BLOCK)
+        m = b - a
+        vb_ = _part(vb, w_vb, a, b, keep)
+        after = _part(v_after, w_after, a, b, keep)
+        shift = _part(x_shift, w_shift, a, b, keep)
+        prelude_designs(m, n[a:b], ws[a:b], kf[a:b], m_lock[a:b], m_slip[a:b],
+                        m_coast[a:b], mm[a:b], r[a:b], a0[a:b], rc[a:b], fa[a:b],
+                        w_idle[a:b], w_max[a:b], ts[a:b], w_l[a:b], w_up[a:b], breaks, xk,
+                        ck, nodes, weights, rtol, tie, pts, grade, vb_, v_up[a:b], after,
+                        shift, lau_t[a:b], lau_x[a:b], v_lock[a:b], lau_ok[a:b],
+                        level[a:b], v_level[a:b])
+        run_designs(m, n[a:b], ws[a:b], kf[a:b], m_lock[a:b], vb_, after, shift, a0[a:b],
+                    rc[a:b], fa[a:b], mm[a:b], r[a:b], w_idle[a:b], w_max[a:b], ts[a:b],
+                    lau_t[a:b], lau_x[a:b], v_lock[a:b], lau_ok[a:b], level[a:b],
+                    v_level[a:b], v_t[a:b], x_t[a:b], v1[a:b], v2[a:b], breaks, xk, ck,
+                    nodes, weights, pts, grade, va, vbw, d_a, t_seg, x_seg, t_start,
+                    x_start, vk_g, ends, out[a:b], done[a:b])
+        finish_in_shift(m, out[a:b], m_coast[a:b], a0[a:b], rc[a:b])

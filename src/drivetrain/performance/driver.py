@@ -658,7 +658,7 @@ def _run_compiled(car, shift_speed, shift_time, launch_speed, target_speed,
     v1, v2 = _passing_speeds(car, passing_speeds)
     pre = _KernelPrelude(ts, w_l, w_up, _gear_factors(car, car.n, car.eta, car.m_lock))
     out, done = _fast.run(car, pre, v_t, x_t, v1, v2, nodes, weights, _RTOL, _TIE)
-    _finish_compiled(car, pre, out, v_t, nodes, weights)
+    _finish_compiled(car, pre, out, v_t, nodes, weights, shifts_done=True)
     res = _kernel_measures(out, pre)
     if not done.all():
         idx = np.flatnonzero(~done)
@@ -671,11 +671,12 @@ def _run_compiled(car, shift_speed, shift_time, launch_speed, target_speed,
     return res
 
 
-def _finish_compiled(car, pre, out, v_t, nodes, weights):
+def _finish_compiled(car, pre, out, v_t, nodes, weights, shifts_done=False):
     """The targets the compiled driver leaves to the solutions of
     :func:`_run_general`, in place in its measures `out`: the target speed
     or distance in a gear approaching its balance speed (``_graded``,
-    ``_stall_distance``) and a distance covered during a shift
+    ``_stall_distance``) and, unless `shifts_done` (the fused drivers finish
+    them in their kernel), a distance covered during a shift
     (``_coast_time_to_distance``)."""
     pending = out[:, 10:12]
     if not pending.any():
@@ -683,6 +684,8 @@ def _finish_compiled(car, pre, out, v_t, nodes, weights):
     speed = np.flatnonzero(pending[:, 0] != 0)
     in_stall = np.flatnonzero(pending[:, 1] == 1)
     in_shift = np.flatnonzero(pending[:, 1] == 2)
+    if shifts_done:
+        in_shift = in_shift[:0]
     for ri, done in ((speed, "speed"), (in_stall, "stall"), (in_shift, "shift")):
         if not ri.size:
             continue
@@ -793,7 +796,8 @@ def _run_cf_compiled(car, ts, w_l, w_up, v_t, x_t, v1, v2, nodes, weights):
     else:
         pre = _cf_prelude(car, ts, w_l, w_up, nodes, weights)
     out, done = _fast.run_cf(car, pre, v_t, x_t, v1, v2, _TAIL, _TIE)
-    _finish_compiled(car, pre, out, v_t, nodes, weights)
+    _finish_compiled(car, pre, out, v_t, nodes, weights,
+                     shifts_done=isinstance(pre, _KernelPrelude))
     res = _kernel_measures(out, pre)
     return res, ~done
 
