@@ -65,7 +65,13 @@ def cf_integrals(a, b, c, va, vb):
     e = h * (a * s1 + b) / qa
     # ln(Qb/Qa) as log1p of the relative change, as a log of the ratio where
     # Qb falls towards a balance speed
-    lq = math.log(qb / qa) if e <= -0.5 else math.log1p(e)
+    if e <= -0.5:
+        lq = math.log(qb / qa)
+    else:
+        # log1p(e) as log(u) e / (u - 1), u = 1 + e (Goldberg's form: to a few
+        # ulps, at a third of the cost of libm's log1p)
+        u = 1.0 + e
+        lq = e if u == 1.0 else math.log(u) * (e / (u - 1.0))
     i1 = (lq - b * i0) / (2.0 * a)
     if a == 0:
         i1 = h * s1 / (2.0 * c)
