@@ -39,6 +39,7 @@ call that can use them -- never on ``import drivetrain``.
 from __future__ import annotations
 
 import sys
+import threading
 
 import numpy as np
 
@@ -281,14 +282,37 @@ def _c2(a):
         a, dtype=float)
 
 
+#: the measures block of the fused drivers, kept per thread for calls of up
+#: to this many designs (one chunk of the batch API): a fresh block of a few
+#: MB costs more in page faults than the kernel's prelude
+_KEEP_BLOCK = 16384
+_BLOCKS = threading.local()
+
+
+def _measures_block(nd, zero):
+    """The (nd, 20) measures block of a fused driver's call: this thread's
+    kept block (valid until its next call) for up to :data:`_KEEP_BLOCK`
+    designs, else a fresh one; at 0 with `zero`."""
+    if nd > _KEEP_BLOCK:
+        return np.zeros((nd, 20)) if zero else np.empty((nd, 20))
+    buf = getattr(_BLOCKS, "out", None)
+    if buf is None or buf.shape[0] < nd:
+        buf = _BLOCKS.out = np.empty((max(nd, 64), 20))
+    out = buf[:nd]
+    if zero:
+        out.fill(0.0)
+    return out
+
+
 def _prelude_outputs(pre, nd, ng, keep, extra=0, zero=True):
     """The prelude arrays the kernels fill, set on `pre`: the upshift speeds
     ``v_up``, the launch ``lau``, ``level`` and ``v_level`` and, with `keep`,
     the gears' end speeds ``vb`` and the coasts ``v_after``, ``x_shift``
     (else None: the kernel keeps them in work arrays). Returned as ``(vb,
     v_up, v_after, x_shift, lau_t, lau_x, v_lock, lau_ok, level, v_level,
-    out, done, more)`` with the measures block `out` (at 0 with `zero`, for
-    a driver that leaves the rows of the designs it hands back), the done
+    out, done, more)`` with the measures block `out` (:func:`_measures_block`:
+    valid until the next call in this thread; at 0 with `zero`, for a
+    driver that leaves the rows of the designs it hands back), the done
     mask and `extra` further (N, G) float arrays `more` (zero rows unless
     `keep`)."""
     rows = nd if keep else 0
@@ -297,7 +321,7 @@ def _prelude_outputs(pre, nd, ng, keep, extra=0, zero=True):
     v_up = np.empty((nd, ng - 1))
     lau_t, lau_x, v_lock, v_level = np.empty((4, nd))
     lau_ok, level, done = np.empty((3, nd), dtype=bool)
-    out = np.zeros((nd, 20)) if zero else np.empty((nd, 20))
+    out = _measures_block(nd, zero)
     pre.v_up, pre.lau = v_up, LaunchResult(lau_t, lau_x, v_lock, lau_ok)
     pre.level, pre.v_level = level, v_level
     pre.vb, pre.v_after, pre.x_shift = (vb, v_after, x_shift) if keep else (None,) * 3

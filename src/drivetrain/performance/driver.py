@@ -683,9 +683,9 @@ def _finish_compiled(car, pre, out, v_t, nodes, weights, shifts_done=False):
         return
     speed = np.flatnonzero(pending[:, 0] != 0)
     in_stall = np.flatnonzero(pending[:, 1] == 1)
-    in_shift = np.flatnonzero(pending[:, 1] == 2)
-    if shifts_done:
-        in_shift = in_shift[:0]
+    in_shift = in_stall[:0] if shifts_done else np.flatnonzero(pending[:, 1] == 2)
+    if not (speed.size or in_stall.size or in_shift.size):
+        return
     for ri, done in ((speed, "speed"), (in_stall, "stall"), (in_shift, "shift")):
         if not ri.size:
             continue
@@ -712,7 +712,8 @@ def _finish_compiled(car, pre, out, v_t, nodes, weights, shifts_done=False):
         reached = np.isfinite(out[speed, 0])
         out[speed, 1] = reached
         out[speed, 0] = np.where(reached, out[speed, 0], np.inf)
-    dist = np.flatnonzero(out[:, 11] != 0)
+    # (the distances the kernel finished have their flag and exit speed)
+    dist = np.concatenate([in_stall, in_shift])
     if dist.size:
         reached = np.isfinite(out[dist, 2])
         out[dist, 4] = reached
