@@ -16,22 +16,27 @@ Beyond the Gauss sums, the kernels fuse the hot stages of the quadrature
 driver: a gear's whole integral (kink, pieces at the curve's knots, graded
 mesh near a balance speed: :func:`integrals`), the balance speeds and the
 crossings of two gears' forces (:func:`balance_speed`, :func:`crossing`),
-and -- after the shared numpy prelude (launch, upshift rule, early upshifts,
-coasts) -- the segments, targets and kick-down of every design in one
-compiled loop (:func:`run`, used by
-:func:`drivetrain.performance.driver._run_compiled`). Each is the numpy
-definition's arithmetic in the same order; tests hold them together to 1e-9.
+and the whole run of every design in one compiled call per chunk
+(:func:`run`, used by :func:`drivetrain.performance.driver._run_compiled`):
+the prelude -- launch, level-off, early upshifts, coasts of the shifts
+(:mod:`drivetrain.performance._kernels_prelude`; the upshift rule's engine
+speeds come from numpy, the one definition of the rules) -- then the
+segments, targets and kick-down. Each is the numpy definition's arithmetic
+(``_prelude``, ``_segments``, ``_run_general``); tests hold them together to
+1e-9.
 
 The kernels apply where the torque curve is a
 :class:`~drivetrain.engine.PiecewiseCubic` and the adhesion limit does not
 depend on speed (no aerodynamic lift term); elsewhere the numpy path runs.
 A quadratic torque curve has its own compiled driver (:func:`run_cf`, used
-by :func:`drivetrain.performance.driver._run_cf_compiled`): the closed-form
-integrals of :mod:`drivetrain.performance.closed_form` entry by entry (the
-discriminant cases, the split where the engine force meets the adhesion
-limit, the balance speeds and the distance solution), after the numpy
-prelude it shares with :func:`~drivetrain.performance.driver._run_cf_numpy`
-(``_cf_prelude``), tested against it to 1e-9.
+by :func:`drivetrain.performance.driver._run_cf_compiled`): its prelude
+(net-force quadratics, the launch in closed form, early upshifts as roots
+of quadratics, coasts) and the closed-form integrals of
+:mod:`drivetrain.performance.closed_form` entry by entry (the discriminant
+cases, the split where the engine force meets the adhesion limit, the
+balance speeds and the distance solution) in one call, held to the numpy
+``_cf_prelude`` and ``_run_cf_numpy`` to 1e-9 (with a speed-dependent
+adhesion limit the numpy ``_cf_prelude`` runs before the compiled driver).
 numba is imported, and the kernels compiled (cached on disk), at the first
 call that can use them -- never on ``import drivetrain``.
 """
