@@ -212,26 +212,49 @@ def _interval(w, x):
     return lo
 
 
+#: what :func:`_pieces` does with the pieces of a gear besides summing them
+_PLAIN, _KEEP, _REUSE = 0, 1, 2
+
+
 @numba.njit(cache=True, inline="always", error_model="numpy")
-def _pieces(pts, n_pts, ws, kf, mass, wf, locked, a0, rc, fa, m, x, c, nodes, weights):
+def _pieces(pts, n_pts, ws, kf, mass, wf, locked, a0, rc, fa, m, x, c, nodes, weights,
+            mem, base, mode):
     """Gauss sums over the consecutive pieces of the sorted points pts[:n_pts]
     (:func:`~drivetrain.performance.quadrature._gauss`, summed in order).
 
     The arithmetic of :func:`net_force` node by node; the cubic piece of the
     torque curve is looked up once per piece (the pieces split at the
     curve's knots, so all nodes share it unless the piece runs past an end
-    of the table, where the end value is held)."""
+    of the table, where the end value is held).
+
+    The pieces of a gear can be kept and reused (`mem` from `base`: their
+    number, then start, end, t and x of each). `mode` :data:`_KEEP` keeps
+    every piece; :data:`_REUSE` takes the sums of a piece with the same two
+    end speeds as a kept one (the same gear: the same integrand, the same
+    numbers) instead of evaluating the net force again; :data:`_PLAIN`
+    leaves `mem` alone. Summed in the same order in every mode, so the
+    totals are the same to the last bit."""
     st_all = 0.0
     sx_all = 0.0
     x_first, x_end = x[0], x[x.size - 1]
     k_last = x.size - 2
     share = mass / m
     idx = -1
+    j = 0
+    n_kept = int(mem[base]) if mode == _REUSE else 0
     for p in range(n_pts - 1):
         a, b = pts[p], pts[p + 1]
         half = 0.5 * (b - a)
         if half <= 0.0:
             continue
+        if mode == _REUSE:
+            while j < n_kept and mem[base + 1 + 4 * j] < a:
+                j += 1
+            if (j < n_kept and mem[base + 1 + 4 * j] == a
+                    and mem[base + 2 + 4 * j] == b):
+                st_all += mem[base + 3 + 4 * j]
+                sx_all += mem[base + 4 + 4 * j]
+                continue
         mid = 0.5 * (b + a)
         st = 0.0
         sx = 0.0
@@ -270,12 +293,22 @@ def _pieces(pts, n_pts, ws, kf, mass, wf, locked, a0, rc, fa, m, x, c, nodes, we
             st += weights[q] * inv
             sx += weights[q] * (inv * v)
         if blocked:
-            st_all += np.inf
-            sx_all += np.inf
+            st = np.inf
+            sx = np.inf
         else:
             scale = half * mass
-            st_all += st * scale
-            sx_all += sx * scale
+            st = st * scale
+            sx = sx * scale
+        if mode == _KEEP:
+            mem[base + 1 + 4 * n_kept] = a
+            mem[base + 2 + 4 * n_kept] = b
+            mem[base + 3 + 4 * n_kept] = st
+            mem[base + 4 + 4 * n_kept] = sx
+            n_kept += 1
+        st_all += st
+        sx_all += sx
+    if mode == _KEEP:
+        mem[base] = n_kept
     return st_all, sx_all
 
 
@@ -296,19 +329,16 @@ def _merge(a, n, b, m):
 
 
 @numba.njit(cache=True, error_model="numpy")
-def integral(lo, hi, vk, given_vk, skip, ratio, g_ws, g_kf, g_m, wf, locked, r0, rc, fa,
-             mm, breaks, x, c, nodes, weights, pts, grade, given_ends=False, d_lo=0.0,
-             d_hi=0.0, h_lo=0.0, h_hi=0.0):
-    """One entry of :func:`~drivetrain.performance.quadrature._integrals` (the
-    quadrature path with a tabulated curve and a speed-independent adhesion
-    limit): the kink (given as `vk`, or found by Illinois), the pieces
-    between the kink and the curve's knots (`breaks`, locked gears only), and
-    the mesh graded towards a balance speed of ``_near_balance`` unless
-    `skip` (`ratio` its threshold). `pts` is work space (twice the knots
-    + 40), `grade` holds
-    0.4**j. With `given_ends`, the net forces `d_lo`, `d_hi` and the kink
-    gaps `h_lo`, `h_hi` at the ends are those given (as computed by
-    :func:`net_and_gap`). Returns t, x and the kink speed."""
+def integral_kept(lo, hi, vk, given_vk, skip, ratio, g_ws, g_kf, g_m, wf, locked, r0, rc,
+                  fa, mm, breaks, x, c, nodes, weights, pts, grade, given_ends, d_lo, d_hi,
+                  h_lo, h_hi, mem, base, mode):
+    """:func:`integral` with the pieces of the ungraded mesh kept in `mem` from
+    `base` (`mode` :data:`_KEEP`: a gear's segment) or reused from there
+    (:data:`_REUSE`: a target or the kick-down in the same gear), see
+    :func:`_pieces`; :data:`_PLAIN` is :func:`integral`. A graded mesh (by
+    ``_near_balance``'s rule on the interval's own end forces, as the
+    definition decides) is integrated afresh. The same numbers in every
+    mode."""
     nb = breaks.size
     # --- the kink: engine force meets the adhesion limit
     if given_vk:
@@ -350,7 +380,7 @@ def integral(lo, hi, vk, given_vk, skip, ratio, g_ws, g_kf, g_m, wf, locked, r0,
     pts[n] = hi
     n += 1
     st, sx = _pieces(pts, n, g_ws, g_kf, g_m, wf, locked, r0, rc, fa, mm, x, c, nodes,
-                     weights)
+                     weights, mem, base, mode)
     # --- graded meshes near a balance speed
     if not skip and hi > lo:
         if given_ends:
@@ -385,8 +415,27 @@ def integral(lo, hi, vk, given_vk, skip, ratio, g_ws, g_kf, g_m, wf, locked, r0,
             run[1] = hi
             n = _merge(pts, n, run, 2)
             st, sx = _pieces(pts, n, g_ws, g_kf, g_m, wf, locked, r0, rc, fa, mm, x, c,
-                             nodes, weights)
+                             nodes, weights, pts, 0, _PLAIN)
     return st, sx, vk
+
+
+@numba.njit(cache=True, error_model="numpy")
+def integral(lo, hi, vk, given_vk, skip, ratio, g_ws, g_kf, g_m, wf, locked, r0, rc, fa,
+             mm, breaks, x, c, nodes, weights, pts, grade, given_ends=False, d_lo=0.0,
+             d_hi=0.0, h_lo=0.0, h_hi=0.0):
+    """One entry of :func:`~drivetrain.performance.quadrature._integrals` (the
+    quadrature path with a tabulated curve and a speed-independent adhesion
+    limit): the kink (given as `vk`, or found by Illinois), the pieces
+    between the kink and the curve's knots (`breaks`, locked gears only), and
+    the mesh graded towards a balance speed of ``_near_balance`` unless
+    `skip` (`ratio` its threshold). `pts` is work space (twice the knots
+    + 40), `grade` holds
+    0.4**j. With `given_ends`, the net forces `d_lo`, `d_hi` and the kink
+    gaps `h_lo`, `h_hi` at the ends are those given (as computed by
+    :func:`net_and_gap`). Returns t, x and the kink speed."""
+    return integral_kept(lo, hi, vk, given_vk, skip, ratio, g_ws, g_kf, g_m, wf, locked, r0,
+                         rc, fa, mm, breaks, x, c, nodes, weights, pts, grade, given_ends,
+                         d_lo, d_hi, h_lo, h_hi, pts, 0, _PLAIN)
 
 
 @numba.njit(cache=True)
@@ -535,7 +584,7 @@ def distance_after_the_run(i, ng, ns, x_start, x_seg, t_start, t_seg, x_t, vb,
 def run_designs(nd, n, ws, kf, m_lock, vb0, v_after, x_shift, a0, rc, fa, mm, r, w_idle,
                w_max, ts, lau_t, lau_x, v_lock, lau_ok, level, v_level, v_t, x_t, v1,
                v2, breaks, x, c, nodes, weights, pts, grade, va, vb, d_a, t_seg, x_seg,
-               t_start, x_start, vk_g, ends, out, done):
+               t_start, x_start, vk_g, ends, mem, out, done):
     """The segments and events of designs 0 .. nd - 1, one after the other
     (``_segments`` and ``_run_general`` of
     :mod:`drivetrain.performance.driver`, same rules in the same order; one
@@ -545,6 +594,7 @@ def run_designs(nd, n, ws, kf, m_lock, vb0, v_after, x_shift, a0, rc, fa, mm, r,
     driver's solutions need to finish it (see
     :func:`drivetrain.performance._fast.run`); ``done[i]`` is False where a
     target falls inside the launch (the numpy driver takes the design)."""
+    m_g = 1 + 4 * (breaks.size + 2)     # the kept pieces of a gear in `mem`
     for i in range(nd):
         ng = n.shape[1]
         ns = ng + 1
@@ -603,10 +653,18 @@ def run_designs(nd, n, ws, kf, m_lock, vb0, v_after, x_shift, a0, rc, fa, mm, r,
                 vb[g] = va[g]
             # (the end values found above hold where the end speed is unchanged)
             known = driven and g != stall_g and ends[3, g] != 0.0
-            t, xx, vk = integral(va[g], vb[g], 0.0, False, g == stall_g or not driven, 0.25,
-                                 ws[i, g], kf[i, g], m_lock[i, g], nan, True, a0[i], rc[i],
-                                 fa[i], mm[i], breaks, x, c, nodes, weights, pts, grade,
-                                 known, d_a[g], ends[1, g], ends[0, g], ends[2, g])
+            if not known:
+                ends[1, g], ends[2, g] = 0.0, 0.0
+                if vb[g] > va[g]:
+                    ends[1, g], ends[2, g] = net_and_gap(vb[g], ws[i, g], kf[i, g],
+                                                         m_lock[i, g], mm[i], a0[i], rc[i],
+                                                         fa[i], x, c)
+            # the gear's pieces are kept for the targets and the kick-down in it
+            t, xx, vk = integral_kept(va[g], vb[g], 0.0, False, g == stall_g or not driven,
+                                      0.25, ws[i, g], kf[i, g], m_lock[i, g], nan, True,
+                                      a0[i], rc[i], fa[i], mm[i], breaks, x, c, nodes,
+                                      weights, pts, grade, True, d_a[g], ends[1, g],
+                                      ends[0, g], ends[2, g], mem, g * m_g, _KEEP)
             vk_g[g] = vk
             t_seg[g + 1] = t
             x_seg[g + 1] = xx
@@ -668,10 +726,14 @@ def run_designs(nd, n, ws, kf, m_lock, vb0, v_after, x_shift, a0, rc, fa, mm, r,
         elif reached_v:
             g = k - 1
             lo = va[g]
-            t_p, _x, _k = integral(lo, max(v_t[i], lo), vk_g[g], True, False, 0.25,
-                                   ws[i, g], kf[i, g], m_lock[i, g], nan, True, a0[i],
-                                   rc[i], fa[i], mm[i], breaks, x, c, nodes, weights, pts,
-                                   grade)
+            hi = max(v_t[i], lo)
+            d_hi = net_force(hi, ws[i, g], kf[i, g], m_lock[i, g], nan, True, a0[i],
+                             rc[i], fa[i], mm[i], x, c) if hi > lo else 0.0
+            t_p, _x, _k = integral_kept(lo, hi, vk_g[g], True, False, 0.25, ws[i, g],
+                                        kf[i, g], m_lock[i, g], nan, True, a0[i], rc[i],
+                                        fa[i], mm[i], breaks, x, c, nodes, weights, pts,
+                                        grade, True, d_a[g], d_hi, 0.0, 0.0, mem,
+                                        g * m_g, _REUSE)
             t_speed = t_start[k] + t_p
             if not math.isfinite(t_speed):
                 reached_v = False
@@ -701,26 +763,39 @@ def run_designs(nd, n, ws, kf, m_lock, vb0, v_after, x_shift, a0, rc, fa, mm, r,
             lo, hi = va[g], vb[g]
             g_ws, g_kf, g_m = ws[i, g], kf[i, g], m_lock[i, g]
             rem = x_t[i] - x_start[kd]
-            p0 = _nan_to_num(g_m * lo / d_a[g])
-            p1 = _nan_to_num(g_m * hi / net_force(hi, g_ws, g_kf, g_m, nan, True, a0[i],
-                                                  rc[i], fa[i], mm[i], x, c))
-            u = hermite_inverse(x_seg[kd], p0, p1, hi - lo, rem)
-            v = lo + u * (hi - lo)
-            t_new = 0.0
-            for it in range(10):
-                t_p, x_p, _k = integral(lo, v, vk_g[g], True, False, 0.25, g_ws, g_kf, g_m,
-                                        nan, True, a0[i], rc[i], fa[i], mm[i], breaks, x, c,
-                                        nodes, weights, pts, grade)
-                d = net_force(v, g_ws, g_kf, g_m, nan, True, a0[i], rc[i], fa[i], mm[i], x,
-                              c)
-                miss = rem - x_p
-                dv = miss * d / (g_m * v) if v > 0 else 0.0
-                t_new = t_p + (miss / v if v > 0 else 0.0)
-                resid = abs(miss) / max(rem, 1.0)
-                v = v + _nan_to_num(dv)
-                v = lo if v < lo else (hi if v > hi else v)
-                if it >= 1 and not resid > 1e-5:
-                    break
+            # Newton inside the piece of the gear's segment that holds the distance
+            found, t_new, v = distance_in_pieces(rem, lo, hi, d_a[g], g_ws, g_kf, g_m,
+                                                 a0[i], rc[i], fa[i], mm[i], x, c, nodes,
+                                                 weights, mem, g * m_g, pts, 1e-10)
+            if not found:
+                # the definition's Newton on whole-gear integrals: where the mesh
+                # up to the distance is graded, or the kept pieces do not hold it
+                p0 = _nan_to_num(g_m * lo / d_a[g])
+                p1 = _nan_to_num(g_m * hi / net_force(hi, g_ws, g_kf, g_m, nan, True,
+                                                      a0[i], rc[i], fa[i], mm[i], x, c))
+                u = hermite_inverse(x_seg[kd], p0, p1, hi - lo, rem)
+                v = lo + u * (hi - lo)
+                t_new = 0.0
+                resid = np.inf
+                for it in range(10):
+                    t_p, x_p, _k = integral(lo, v, vk_g[g], True, False, 0.25, g_ws, g_kf,
+                                            g_m, nan, True, a0[i], rc[i], fa[i], mm[i],
+                                            breaks, x, c, nodes, weights, pts, grade)
+                    d = net_force(v, g_ws, g_kf, g_m, nan, True, a0[i], rc[i], fa[i],
+                                  mm[i], x, c)
+                    miss = rem - x_p
+                    dv = miss * d / (g_m * v) if v > 0 else 0.0
+                    t_new = t_p + (miss / v if v > 0 else 0.0)
+                    resid = abs(miss) / max(rem, 1.0)
+                    v = v + _nan_to_num(dv)
+                    v = lo if v < lo else (hi if v > hi else v)
+                    if it >= 1 and not resid > 1e-5:
+                        break
+                if not resid <= 1e-5:
+                    # not converged in 10 steps: never reported; the numpy
+                    # driver takes the design
+                    done[i] = False
+                    continue
             t_dist = t_start[kd] + t_new
             v_exit = v
         else:
@@ -733,23 +808,31 @@ def run_designs(nd, n, ws, kf, m_lock, vb0, v_after, x_shift, a0, rc, fa, mm, r,
         # --- kick-down passing (Example 4.3.9): the first gear within the speed
         # range if it pulls at both speeds, else the first such gear that does
         pg = -1
+        d1 = d2 = h1 = h2 = 0.0
         for g in range(ng):
             w1 = n[i, g] * v1[i] / r[i]
             w2 = n[i, g] * v2[i] / r[i]
             if w2 <= w_max[i] * (1 + 1e-12) and w1 >= w_idle[i] * (1 - 1e-12):
-                if (net_force(v1[i], ws[i, g], kf[i, g], m_lock[i, g], nan, True, a0[i],
-                              rc[i], fa[i], mm[i], x, c) > 0
-                        and net_force(v2[i], ws[i, g], kf[i, g], m_lock[i, g], nan, True,
-                                      a0[i], rc[i], fa[i], mm[i], x, c) > 0):
-                    pg = g
-                    break
+                # (the net forces and kink gaps at both speeds, kept for the
+                # integral: one torque evaluation each)
+                d1, h1 = net_and_gap(v1[i], ws[i, g], kf[i, g], m_lock[i, g], mm[i], a0[i],
+                                     rc[i], fa[i], x, c)
+                if d1 > 0:
+                    d2, h2 = net_and_gap(v2[i], ws[i, g], kf[i, g], m_lock[i, g], mm[i],
+                                         a0[i], rc[i], fa[i], x, c)
+                    if d2 > 0:
+                        pg = g
+                        break
         possible = pg >= 0
         t_pass = np.inf
         if possible:
             g = pg
-            t_pass, _x, _k = integral(v1[i], v2[i], 0.0, False, False, 0.25, ws[i, g],
-                                      kf[i, g], m_lock[i, g], nan, True, a0[i], rc[i],
-                                      fa[i], mm[i], breaks, x, c, nodes, weights, pts, grade)
+            # the pieces of the gear's segment inside 80-120 are taken from it
+            t_pass, _x, _k = integral_kept(v1[i], v2[i], 0.0, False, False, 0.25, ws[i, g],
+                                           kf[i, g], m_lock[i, g], nan, True, a0[i], rc[i],
+                                           fa[i], mm[i], breaks, x, c, nodes, weights, pts,
+                                           grade, True, d1, d2, h1, h2, mem, g * m_g,
+                                           _REUSE)
             possible = math.isfinite(t_pass) and t_pass > 0
         out[i, 0] = t_speed
         out[i, 1] = 1.0 if reached_v else 0.0
@@ -762,6 +845,84 @@ def run_designs(nd, n, ws, kf, m_lock, vb0, v_after, x_shift, a0, rc, fa, mm, r,
         out[i, 8] = v_run_max
         out[i, 9] = reason
         done[i] = True
+
+
+@numba.njit(cache=True, error_model="numpy")
+def distance_in_pieces(rem, lo, hi, d_lo, g_ws, g_kf, g_m, r0, rc, fa, mm, x, c, nodes,
+                       weights, mem, base, pts, tol):
+    """The time and the speed at which the distance `rem` [m] is covered from
+    the start `lo` of gear `g`, from its kept pieces (:func:`_pieces_memo`).
+
+    The distance from `lo` to v is that of :func:`integral` (the ungraded
+    mesh, given kink): the kept pieces below v, summed in order, and the
+    part of the piece that holds v. The piece is found by the cumulative
+    distances of the kept pieces (its ends bracket the root), and the speed
+    by Newton steps (dx/dv = m v / D) inside it, bisecting whenever a step
+    leaves the bracket, until the distance is within `tol` * max(rem, 1 m)
+    or the bracket is a few ulps wide. The time carries the first-order
+    correction (dt/dx = 1/v) and the speed one more Newton step, as the
+    numpy driver's. Returns (found, t, v); not found where no finite kept
+    piece brackets `rem` or where the mesh from `lo` to v is graded
+    (``_near_balance``'s rule; the caller then runs the definition's
+    Newton on whole integrals)."""
+    cum_t = 0.0
+    cum_x = 0.0
+    j = -1
+    for p in range(int(mem[base])):
+        px = mem[base + 4 + 4 * p]
+        if cum_x <= rem and cum_x + px >= rem:
+            j = p
+            break
+        cum_t += mem[base + 3 + 4 * p]
+        cum_x += px
+    if j < 0:
+        return False, 0.0, 0.0
+    a, b = mem[base + 1 + 4 * j], mem[base + 2 + 4 * j]
+    px = mem[base + 4 + 4 * j]
+    if not (math.isfinite(cum_x + px) and math.isfinite(cum_t + mem[base + 3 + 4 * j])):
+        return False, 0.0, 0.0
+    br_lo, br_hi = a, b
+    v = a + (b - a) * ((rem - cum_x) / px) if px > 0 else a
+    v = a if not v >= a else (b if v > b else v)
+    ok = False
+    t_v = 0.0
+    miss = 0.0
+    d = 0.0
+    for _ in range(100):
+        t_p, x_p = 0.0, 0.0
+        if v > a:
+            pts[0] = a
+            pts[1] = v
+            t_p, x_p = _pieces(pts, 2, g_ws, g_kf, g_m, np.nan, True, r0, rc, fa, mm, x,
+                               c, nodes, weights, pts, 0, _PLAIN)
+        t_v = cum_t + t_p
+        miss = rem - (cum_x + x_p)
+        d = net_force(v, g_ws, g_kf, g_m, np.nan, True, r0, rc, fa, mm, x, c)
+        if not math.isfinite(miss):
+            return False, 0.0, 0.0
+        if abs(miss) <= tol * max(rem, 1.0):
+            ok = True
+            break
+        if miss > 0:
+            br_lo = v
+        else:
+            br_hi = v
+        if br_hi - br_lo <= 4e-16 * br_hi:
+            ok = True                         # as close as floating point gets
+            break
+        step = miss * d / (g_m * v) if v > 0 and d > 0 else np.nan
+        v_new = v + step
+        if not (v_new > br_lo and v_new < br_hi):
+            v_new = 0.5 * (br_lo + br_hi)
+        v = v_new
+    if not ok:
+        return False, 0.0, 0.0
+    if v > lo and d_lo > 0 and d > 0 and (d < 0.25 * d_lo or d_lo < 0.25 * d):
+        return False, 0.0, 0.0      # ``_near_balance`` grades the mesh up to v
+    t = t_v + (miss / v if v > 0 else 0.0)
+    v_exit = v + _nan_to_num(miss * d / (g_m * v) if v > 0 else 0.0)
+    v_exit = lo if v_exit < lo else (hi if v_exit > hi else v_exit)
+    return True, t, v_exit
 
 
 @numba.njit(cache=True, inline="always")
@@ -808,7 +969,10 @@ def run_2d(n, ws, kf, m_lock, vb0, v_after, x_shift, a0, rc, fa, mm, r, w_idle, 
     t_start = np.empty(ng + 1)
     x_start = np.empty(ng + 1)
     ends = np.empty((4, ng))
+    # each gear's pieces (their number, then start, end, t, x of each; start,
+    # kink, knots and end make at most breaks.size + 2 of them)
+    mem = np.zeros(ng * (1 + 4 * (breaks.size + 2)))
     run_designs(nd, n, ws, kf, m_lock, vb0, v_after, x_shift, a0, rc, fa, mm, r, w_idle,
                 w_max, ts, lau_t, lau_x, v_lock, lau_ok, level, v_level, v_t, x_t, v1, v2,
                 breaks, x, c, nodes, weights, pts, grade, va, vb, d_a, t_seg, x_seg,
-                t_start, x_start, vk_g, ends, out, done)
+                t_start, x_start, vk_g, ends, mem, out, done)
