@@ -9,8 +9,9 @@ definition: :class:`drivetrain.engine.PiecewiseCubic` for the torque and
 signatures are explicit, so the kernels compile once (cached on disk) and
 load in milliseconds afterwards. :func:`run_designs` is the per-design
 driver of the quadrature path (``_segments`` and ``_run_general`` of
-:mod:`drivetrain.performance.driver`, rule by rule); that of the closed form is
-in :mod:`drivetrain.performance._kernels_cf`.
+:mod:`drivetrain.performance.driver`, rule by rule; the targets and the
+kick-down reuse the Gauss sums of each gear's segment pieces); that of the
+closed form is in :mod:`drivetrain.performance._kernels_cf`.
 """
 
 from __future__ import annotations
@@ -329,7 +330,7 @@ def _merge(a, n, b, m):
 
 
 @numba.njit(cache=True, error_model="numpy")
-def integral_kept(lo, hi, vk, given_vk, skip, ratio, g_ws, g_kf, g_m, wf, locked, r0, rc,
+def _integral_kept(lo, hi, vk, given_vk, skip, ratio, g_ws, g_kf, g_m, wf, locked, r0, rc,
                   fa, mm, breaks, x, c, nodes, weights, pts, grade, given_ends, d_lo, d_hi,
                   h_lo, h_hi, mem, base, mode):
     """:func:`integral` with the pieces of the ungraded mesh kept in `mem` from
@@ -433,7 +434,7 @@ def integral(lo, hi, vk, given_vk, skip, ratio, g_ws, g_kf, g_m, wf, locked, r0,
     0.4**j. With `given_ends`, the net forces `d_lo`, `d_hi` and the kink
     gaps `h_lo`, `h_hi` at the ends are those given (as computed by
     :func:`net_and_gap`). Returns t, x and the kink speed."""
-    return integral_kept(lo, hi, vk, given_vk, skip, ratio, g_ws, g_kf, g_m, wf, locked, r0,
+    return _integral_kept(lo, hi, vk, given_vk, skip, ratio, g_ws, g_kf, g_m, wf, locked, r0,
                          rc, fa, mm, breaks, x, c, nodes, weights, pts, grade, given_ends,
                          d_lo, d_hi, h_lo, h_hi, pts, 0, _PLAIN)
 
@@ -593,7 +594,16 @@ def run_designs(nd, n, ws, kf, m_lock, vb0, v_after, x_shift, a0, rc, fa, mm, r,
     gear approaching its balance speed or in a shift, what the numpy
     driver's solutions need to finish it (see
     :func:`drivetrain.performance._fast.run`); ``done[i]`` is False where a
-    target falls inside the launch (the numpy driver takes the design)."""
+    target falls inside the launch, or where the definition's 400 m Newton
+    has not converged in its 10 steps (the numpy driver takes the design).
+
+    Each gear's segment keeps the Gauss sums of its pieces (`mem`, see
+    :func:`_pieces`): the 0-100 target and the kick-down take the pieces
+    they share with it (the same points: start, kink, the table's knots)
+    instead of integrating from the gear's start again, and the 400 m
+    target is solved inside the one kept piece that holds it
+    (:func:`_distance_in_pieces`). Where a target's own mesh is graded
+    (``_near_balance``), it is integrated afresh, as the definition does."""
     m_g = 1 + 4 * (breaks.size + 2)     # the kept pieces of a gear in `mem`
     for i in range(nd):
         ng = n.shape[1]
@@ -660,7 +670,7 @@ def run_designs(nd, n, ws, kf, m_lock, vb0, v_after, x_shift, a0, rc, fa, mm, r,
                                                          m_lock[i, g], mm[i], a0[i], rc[i],
                                                          fa[i], x, c)
             # the gear's pieces are kept for the targets and the kick-down in it
-            t, xx, vk = integral_kept(va[g], vb[g], 0.0, False, g == stall_g or not driven,
+            t, xx, vk = _integral_kept(va[g], vb[g], 0.0, False, g == stall_g or not driven,
                                       0.25, ws[i, g], kf[i, g], m_lock[i, g], nan, True,
                                       a0[i], rc[i], fa[i], mm[i], breaks, x, c, nodes,
                                       weights, pts, grade, True, d_a[g], ends[1, g],
@@ -729,7 +739,7 @@ def run_designs(nd, n, ws, kf, m_lock, vb0, v_after, x_shift, a0, rc, fa, mm, r,
             hi = max(v_t[i], lo)
             d_hi = net_force(hi, ws[i, g], kf[i, g], m_lock[i, g], nan, True, a0[i],
                              rc[i], fa[i], mm[i], x, c) if hi > lo else 0.0
-            t_p, _x, _k = integral_kept(lo, hi, vk_g[g], True, False, 0.25, ws[i, g],
+            t_p, _x, _k = _integral_kept(lo, hi, vk_g[g], True, False, 0.25, ws[i, g],
                                         kf[i, g], m_lock[i, g], nan, True, a0[i], rc[i],
                                         fa[i], mm[i], breaks, x, c, nodes, weights, pts,
                                         grade, True, d_a[g], d_hi, 0.0, 0.0, mem,
@@ -764,7 +774,7 @@ def run_designs(nd, n, ws, kf, m_lock, vb0, v_after, x_shift, a0, rc, fa, mm, r,
             g_ws, g_kf, g_m = ws[i, g], kf[i, g], m_lock[i, g]
             rem = x_t[i] - x_start[kd]
             # Newton inside the piece of the gear's segment that holds the distance
-            found, t_new, v = distance_in_pieces(rem, lo, hi, d_a[g], g_ws, g_kf, g_m,
+            found, t_new, v = _distance_in_pieces(rem, lo, hi, d_a[g], g_ws, g_kf, g_m,
                                                  a0[i], rc[i], fa[i], mm[i], x, c, nodes,
                                                  weights, mem, g * m_g, pts, 1e-10)
             if not found:
@@ -828,7 +838,7 @@ def run_designs(nd, n, ws, kf, m_lock, vb0, v_after, x_shift, a0, rc, fa, mm, r,
         if possible:
             g = pg
             # the pieces of the gear's segment inside 80-120 are taken from it
-            t_pass, _x, _k = integral_kept(v1[i], v2[i], 0.0, False, False, 0.25, ws[i, g],
+            t_pass, _x, _k = _integral_kept(v1[i], v2[i], 0.0, False, False, 0.25, ws[i, g],
                                            kf[i, g], m_lock[i, g], nan, True, a0[i], rc[i],
                                            fa[i], mm[i], breaks, x, c, nodes, weights, pts,
                                            grade, True, d1, d2, h1, h2, mem, g * m_g,
@@ -848,7 +858,7 @@ def run_designs(nd, n, ws, kf, m_lock, vb0, v_after, x_shift, a0, rc, fa, mm, r,
 
 
 @numba.njit(cache=True, error_model="numpy")
-def distance_in_pieces(rem, lo, hi, d_lo, g_ws, g_kf, g_m, r0, rc, fa, mm, x, c, nodes,
+def _distance_in_pieces(rem, lo, hi, d_lo, g_ws, g_kf, g_m, r0, rc, fa, mm, x, c, nodes,
                        weights, mem, base, pts, tol):
     """The time and the speed at which the distance `rem` [m] is covered from
     the start `lo` of gear `g`, from its kept pieces (:func:`_pieces_memo`).
