@@ -454,6 +454,7 @@ def prelude_run_2d(n, ws, kf, m_lock, m_slip, m_coast, mm, r, a0, rc, fa, w_idle
     t_start = np.empty(ng + 1)
     x_start = np.empty(ng + 1)
     ends = np.empty((4, ng))
+    mem = np.zeros(ng * (1 + 4 * (breaks.size + 2)))    # run_designs' kept pieces
     for a in range(0, nd, _BLOCK):
         b = min(nd, a + _BLOCK)
         m = b - a
@@ -471,5 +472,5 @@ def prelude_run_2d(n, ws, kf, m_lock, m_slip, m_coast, mm, r, a0, rc, fa, w_idle
                     lau_t[a:b], lau_x[a:b], v_lock[a:b], lau_ok[a:b], level[a:b],
                     v_level[a:b], v_t[a:b], x_t[a:b], v1[a:b], v2[a:b], breaks, xk, ck,
                     nodes, weights, pts, grade, va, vbw, d_a, t_seg, x_seg, t_start,
-                    x_start, vk_g, ends, out[a:b], done[a:b])
+                    x_start, vk_g, ends, mem, out[a:b], done[a:b])
         finish_in_shift(m, out[a:b], m_coast[a:b], a0[a:b], rc[a:b])
