@@ -150,3 +150,49 @@ def test_with_numba_the_kernel_runs_the_matching(monkeypatch):
     ok = ref.feasible
     assert ok.sum() > 50
     np.testing.assert_allclose(got.pump_speed[ok], ref.pump_speed[ok], rtol=0, atol=1e-9)
+
+
+def test_refresh_cache_drops_a_group_whose_sources_changed(tmp_path, monkeypatch):
+    """numba checks a cached function against its own file only: when a module
+    the group's kernels call changes, the cache files of the whole group go
+    (the next load compiles again); unchanged sources keep them."""
+    from drivetrain._numba import refresh_cache
+
+    pkg = tmp_path / "kpkg"
+    (pkg / "__pycache__").mkdir(parents=True)
+    (pkg / "__init__.py").write_text("")
+    (pkg / "callee.py").write_text("def f(x):\n    return x + 1\n")
+    (pkg / "caller.py").write_text("from kpkg.callee import f\n")
+    monkeypatch.syspath_prepend(str(tmp_path))
+    group = ("kpkg.caller", "kpkg.callee")
+
+    def cached():
+        return sorted(p.name for p in (pkg / "__pycache__").glob("*.nb?"))
+
+    def fake_cache():
+        for name in ("caller.run-1.py311.nbi", "caller.run-1.py311.1.nbc",
+                     "callee.f-1.py311.nbi", "other.g-1.py311.nbi"):
+            (pkg / "__pycache__" / name).write_text("x")
+
+    fake_cache()
+    assert refresh_cache(group)                 # no stamp yet: dropped
+    assert cached() == ["other.g-1.py311.nbi"]  # only the group's files go
+    fake_cache()
+    assert not refresh_cache(group)             # sources unchanged: kept
+    assert len(cached()) == 4
+    (pkg / "callee.py").write_text("def f(x):\n    return x + 2\n")
+    assert refresh_cache(group)                 # the callee changed: all dropped
+    assert cached() == ["other.g-1.py311.nbi"]
+    assert not refresh_cache(group)
+    assert not refresh_cache(("kpkg.missing",))  # nothing to hash: nothing done
+
+
+def test_package_kernel_groups_name_the_modules_they_compile_from():
+    from drivetrain.dynamics import two_clutch
+    from drivetrain.performance import _fast
+
+    for loader in (_fast._kernels, two_clutch._kernel):
+        for name in loader.depends:
+            assert importlib.util.find_spec(name) is not None, name
+    assert "drivetrain.performance._kernels" in _fast._kernels.depends
+    assert "drivetrain.dynamics.two_clutch_mechanics" in two_clutch._kernel.depends

@@ -21,11 +21,14 @@ KernelLoader('drivetrain._converter_kernels': not loaded)
 
 from __future__ import annotations
 
+import glob
+import hashlib
 import importlib
+import importlib.util
 import os
 import threading
 
-__all__ = ["DISABLED", "KernelLoader", "available", "enabled", "njit"]
+__all__ = ["DISABLED", "KernelLoader", "available", "enabled", "njit", "refresh_cache"]
 
 #: values of DRIVETRAIN_NUMBA that switch the compiled kernels off
 DISABLED = ("0", "no", "false", "off")
@@ -78,14 +81,21 @@ class KernelLoader:
         The kernel module's dotted name, or a callable without arguments that
         imports it, compiles what it needs and returns it (so that a failure
         to compile shows at the first call, not in the middle of a run).
+    depends : tuple of str
+        The modules whose functions the kernels compile or call (dotted
+        names; with `module` as a name, it counts too): numba's disk cache
+        knows only a function's own source file, so a cached kernel would
+        keep the old code of a function it calls from another file that has
+        changed; :func:`refresh_cache` drops the group's cache first.
 
     Calling the loader returns the module, or None where the numpy path must
     run: numba switched off (:func:`enabled`, checked at every call), absent,
     or the import or warm-up failed (:attr:`error` says why; tried once).
     """
 
-    def __init__(self, module):
+    def __init__(self, module, depends=()):
         self._source = module
+        self.depends = tuple(depends)
         self._module = None
         self._tried = False
         self._lock = threading.Lock()
@@ -107,6 +117,7 @@ class KernelLoader:
             return
         try:
             source = self._source
+            refresh_cache(((source,) if isinstance(source, str) else ()) + self.depends)
             self._module = (importlib.import_module(source) if isinstance(source, str)
                             else source())
         except Exception as exc:  # numba broken for these kernels: numpy path
@@ -118,3 +129,70 @@ class KernelLoader:
         state = ("not loaded" if not self._tried else
                  "loaded" if self._module is not None else f"unavailable ({self.error})")
         return f"KernelLoader({name!r}: {state})"
+
+
+def _origin(name):
+    try:
+        spec = importlib.util.find_spec(name)
+    except (ImportError, ValueError):
+        return None
+    return spec.origin if spec is not None and spec.origin else None
+
+
+def refresh_cache(modules) -> bool:
+    """Drop the on-disk numba cache of a group of modules if any of their
+    sources changed since it was written.
+
+    numba checks a cached function against its own source file only, not
+    against the functions it calls or inlines from other files: after an
+    edit (or a ``git checkout``) of one module of the group, the cached
+    kernels of the others would run the old code. The group's sources are
+    hashed (contents, not times) and the hash kept beside the cache
+    (``__pycache__/numba-<hash of the names>.stamp`` next to the first
+    module); where it differs, the cache files (``*.nbi``, ``*.nbc``) of every
+    module of the group in its ``__pycache__`` are removed, so that they
+    compile again. Best effort: an unwritable folder (numba then caches
+    elsewhere) is left alone.
+
+    Parameters
+    ----------
+    modules : sequence of str
+        Dotted module names.
+
+    Returns
+    -------
+    bool
+        True when a stale cache was dropped.
+    """
+    modules = tuple(modules)
+    files = [f for f in (_origin(m) for m in modules) if f and os.path.isfile(f)]
+    if not files:
+        return False
+    digest = hashlib.sha256()
+    for f in files:
+        with open(f, "rb") as fh:
+            digest.update(fh.read())
+    stamp = digest.hexdigest()
+    group = hashlib.sha256("|".join(modules).encode()).hexdigest()[:12]
+    cache = os.path.join(os.path.dirname(files[0]), "__pycache__")
+    path = os.path.join(cache, f"numba-{group}.stamp")
+    try:
+        with open(path) as fh:
+            if fh.read().strip() == stamp:
+                return False
+    except OSError:
+        pass
+    dropped = False
+    try:
+        for f in files:
+            stem = os.path.splitext(os.path.basename(f))[0]
+            folder = os.path.join(os.path.dirname(f), "__pycache__")
+            for old in glob.glob(os.path.join(folder, f"{stem}.*.nb[ic]")):
+                os.remove(old)
+                dropped = True
+        os.makedirs(cache, exist_ok=True)
+        with open(path, "w") as fh:
+            fh.write(stamp + "\n")
+    except OSError:
+        return False
+    return dropped

@@ -959,7 +959,9 @@ def simulate_shift(
 
 
 #: the compiled kernel module, or None (numba absent, or DRIVETRAIN_NUMBA=0)
-_kernel = KernelLoader("drivetrain.dynamics.two_clutch_kernel")
+_kernel = KernelLoader("drivetrain.dynamics.two_clutch_kernel", depends=(
+    "drivetrain.dynamics.two_clutch_mechanics", "drivetrain.dynamics.shift_profiles",
+    "drivetrain.friction", "drivetrain.performance._kernels"))
 
 
 def _compiled_run(p, engine_torque, knots, y0, t_end, opts, sample_step, wheel_radius,

@@ -90,7 +90,9 @@ def _compile():
 
 
 #: the compiled kernels (compiled or loaded at the first call), or None
-_kernels = KernelLoader(_compile)
+_kernels = KernelLoader(_compile, depends=(
+    "drivetrain.performance._kernels", "drivetrain.performance._kernels_cf",
+    "drivetrain.performance._kernels_prelude"))
 
 
 def available() -> bool:
