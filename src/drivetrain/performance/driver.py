@@ -55,10 +55,12 @@ from drivetrain.performance.quadrature import (
 )
 from drivetrain.performance.results import _COMPLETE, LaunchResult, PerformanceMeasures
 from drivetrain.performance.roots import (
+    _DISTANCE_RTOL,
     _RTOL,
     _TAIL,
     _TIE,
     _balance_speed,
+    _bisect_increasing,
     _hermite_inverse,
     _quadratic_balance_speed,
 )
@@ -218,6 +220,34 @@ def _after_the_run(t_start, x_start, t_seg, x_seg, v_end, x_t, limited, t_dist,
 # --------------------------------------------------------------------------
 # the drivers
 # --------------------------------------------------------------------------
+#: Newton steps of the distance target in a gear before the bisection fallback
+_DISTANCE_STEPS = 10
+
+
+def _gear_distance_by_bisection(sub, coef, g_a, lo, hi, vk, rem, nodes, weights):
+    """Time and end speed (N, 1) at which the distance `rem` from `lo` is
+    covered in a gear (bracket [lo, hi]), by bisection on the end speed
+    (:func:`~drivetrain.performance.roots._bisect_increasing`): the fallback
+    of the gear's Newton iteration where it did not converge in
+    :data:`_DISTANCE_STEPS` steps. `coef`, the net-force coefficients of the
+    closed form (else None: quadrature on the car rows `sub`), and the gear
+    `g_a` of these rows."""
+    cf = coef is not None
+
+    def integral(v):
+        if cf:
+            i0, i1, _ = _cf_piecewise(*coef, lo, v)
+            return i0 * g_a.mass, i1 * g_a.mass
+        t_p, x_p, _ = _integrals(sub, lo, v, g_a, nodes, weights, vk=vk)
+        return t_p, x_p
+
+    v = _bisect_increasing(lambda u: integral(u)[1], lo, hi, rem)
+    t_p, x_p = integral(v)
+    with np.errstate(all="ignore"):
+        t = t_p + np.where(v > 0, (rem - x_p) / v, 0.0)
+    return t, v
+
+
 def _run(car, shift_speed, shift_time, launch_speed, launch, target_speed,
          target_distance, passing_speeds, nodes, weights, return_segments=False):
     """The batch engine: closed form where it applies (:func:`_run_cf`),
@@ -573,7 +603,7 @@ def _run_general(car, shift_speed, shift_time, launch_speed, launch, target_spee
             sub = _rows(car, act)
             g_a = g_k.rows(act)
         lo_a, hi_a, v_a, vk_a, rem_a = lo[act], hi[act], v[act], vk[act], rem[act]
-        for it in range(10):
+        for it in range(_DISTANCE_STEPS):
             if cf:
                 i0, i1, _ = _cf_piecewise(*coef, lo_a, v_a)
                 t_p, x_p = i0 * g_a.mass, i1 * g_a.mass
@@ -592,8 +622,9 @@ def _run_general(car, shift_speed, shift_time, launch_speed, launch, target_spee
             # the time carries a first-order correction, so its error is of
             # the order of the square of the distance residual
             if it >= 1:
-                keep = resid > 1e-5
+                keep = resid > _DISTANCE_RTOL
                 if not np.any(keep):
+                    act = act[:0]
                     break
                 act = act[keep]
                 if cf:
@@ -604,6 +635,12 @@ def _run_general(car, shift_speed, shift_time, launch_speed, launch, target_spee
                     g_a = g_a.rows(keep)
                 lo_a, hi_a, v_a, vk_a, rem_a = (a[keep] for a in
                                                 (lo_a, hi_a, v_a, vk_a, rem_a))
+        if act.size:
+            # Newton did not converge: bisection on the gear's bracket [lo, hi]
+            # (the distance from lo grows with the end speed)
+            t_new[act], v[act] = _gear_distance_by_bisection(
+                sub, coef if cf else None, g_a, lo[act], hi[act], vk[act], rem[act],
+                nodes, weights)
         t_dist = np.where(dv_ok, t_start[rows, kd] + t_new[:, 0], t_dist)
         v_exit = np.where(dv_ok, v[:, 0], v_exit)
     near = np.flatnonzero(kd_stall)

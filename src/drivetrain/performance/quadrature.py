@@ -18,7 +18,7 @@ from drivetrain.exceptions import ParameterError
 from drivetrain.performance import _fast
 from drivetrain.performance.car import _engine_force, _Gear, _grip, _net_force, _rows
 from drivetrain.performance.closed_form import _cf_integrals
-from drivetrain.performance.roots import _TAIL, _illinois
+from drivetrain.performance.roots import _TAIL, _bisect_increasing, _illinois
 
 
 def _nodes(order):
@@ -247,6 +247,23 @@ def _stall_distance(car, va, v_bal, gear, vk, rem, nodes, weights, steps=12):
         if np.all(done):
             break
     t, x, v, _ = _graded_log(car, va, s, v_bal, gear, vk, nodes, weights)
+    with np.errstate(invalid="ignore"):
+        bad = np.flatnonzero(~(np.abs(x - rem) <= 1e-9 * np.maximum(rem, 1.0))[:, 0])
+    if bad.size:
+        # Newton did not converge: bisection on s in [0, 700] (the distance
+        # grows with s), then the same evaluation
+        sub, g_b = _rows(car, bad), gear.rows(bad)
+        args = (va[bad], v_bal[bad], vk[bad])
+
+        def x_of(u):
+            return _graded_log(sub, args[0], u, args[1], g_b, args[2], nodes, weights)[1]
+
+        s_b = _bisect_increasing(x_of, np.zeros((bad.size, 1)),
+                                 np.full((bad.size, 1), 700.0), rem[bad])
+        t_b, x_b, v_b, _ = _graded_log(sub, args[0], s_b, args[1], g_b, args[2], nodes,
+                                       weights)
+        t, x, v = t.copy(), x.copy(), v.copy()
+        t[bad], x[bad], v[bad] = t_b, x_b, v_b
     with np.errstate(all="ignore"):
         t = t + np.where(v > 0, (rem - x) / v, 0.0)
     return v, t

@@ -131,3 +131,30 @@ def _hermite_inverse(x_end, p0, p1, span, rem, steps=4):
                 + (3 * u**2 - 2 * u) * d1
             u = np.clip(u - np.where(df > 0, f / df, 0.0), 0.0, 1.0)
     return np.nan_to_num(u, nan=0.5)
+
+
+#: relative distance miss at which the distance solvers stop (of 1 m below 1 m)
+_DISTANCE_RTOL = 1e-5
+
+
+def _bisect_increasing(fx, lo, hi, target, rtol=1e-12, steps=100):
+    """Where the increasing function `fx` reaches `target` in [lo, hi]:
+    bisection, the fallback of the distance solvers' Newton iterations.
+
+    `fx(u)` gives the quantity (N, 1) at the points u (N, 1), increasing in u
+    (a distance over a speed, a time or the log of a gap); `target` lies
+    between fx(lo) and fx(hi) (the caller's bracket: the segment holds the
+    target). Halves until the bracket is `rtol` of its start value wide (or
+    `steps` halvings). Returns the midpoint of the last bracket (N, 1)."""
+    lo = np.array(lo, dtype=float)
+    hi = np.array(hi, dtype=float)
+    width = np.abs(hi - lo)
+    for _ in range(steps):
+        mid = 0.5 * (lo + hi)
+        with np.errstate(invalid="ignore"):
+            short = fx(mid) < target
+        lo = np.where(short, mid, lo)
+        hi = np.where(short, hi, mid)
+        if np.all(np.abs(hi - lo) <= rtol * width):
+            break
+    return 0.5 * (lo + hi)

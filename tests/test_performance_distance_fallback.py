@@ -1,0 +1,106 @@
+"""The distance solvers' fallback (issue 10: every iterative solve converges to
+a stated tolerance or checks its bracket): where the Newton iteration on the
+end speed of a gear, or in the log of the gap to a balance speed, has not
+converged in its steps, bisection on the bracket finishes it. Forced here by
+allowing no Newton step at all: the answers are those of the converged
+Newton iteration."""
+
+from __future__ import annotations
+
+import functools
+
+import numpy as np
+import pytest
+
+from drivetrain import performance
+from drivetrain.io.vehicle import default_inputs
+from drivetrain.performance import driver, quadrature, roots
+from drivetrain.units import RPM
+
+
+def _kw():
+    inp = default_inputs()
+    v, e, road = inp.vehicle, inp.engine, inp.road
+    kw = dict(torque_curve=e.torque, idle_speed=e.idle_speed, max_speed=e.max_speed,
+              vehicle_mass=v.mass, wheel_radius=v.wheel_radius,
+              rolling_resistance_coefficient=v.rolling_resistance_coefficient,
+              aerodynamic_coefficient=v.c_aero,
+              adhesion_coefficient=road.adhesion_coefficient,
+              front_weight_fraction=v.front_weight_fraction,
+              cg_height_ratio=v.cg_height_ratio, drive=v.drive,
+              driveline_efficiency=v.driveline_efficiency, engine_inertia=e.inertia,
+              wheel_inertia=v.wheel_inertia)
+    return inp, kw
+
+
+def _ratios(n=60, seed=3):
+    rng = np.random.default_rng(seed)
+    lo, hi = rng.uniform(11.0, 16.0, n), rng.uniform(2.8, 3.6, n)
+    return np.geomspace(lo, hi, 5).T
+
+
+def _spy(monkeypatch, module, name):
+    calls = []
+    real = getattr(module, name)
+
+    def spy(*a, **k):
+        calls.append(1)
+        return real(*a, **k)
+
+    monkeypatch.setattr(module, name, spy)
+    return calls
+
+
+@pytest.mark.parametrize("x_t", [60.0, 400.0, 1000.0])
+def test_gear_distance_by_bisection_equals_the_converged_newton(monkeypatch, x_t):
+    """The general (quadrature) driver: a torque curve with a breakpoint."""
+    breaks = (3500 * RPM,)
+    monkeypatch.setenv("DRIVETRAIN_NUMBA", "0")
+    _, kw = _kw()
+    n = _ratios()
+    args = dict(**kw, torque_breakpoints=breaks, shift_time=0.4, target_distance=x_t)
+    ref = performance.acceleration_performance(n, **args)
+    calls = _spy(monkeypatch, driver, "_gear_distance_by_bisection")
+    monkeypatch.setattr(driver, "_DISTANCE_STEPS", 1)
+    got = performance.acceleration_performance(n, **args)
+    assert calls, "the bisection fallback did not run"
+    assert ref.distance_reached.all()
+    np.testing.assert_allclose(got.time_to_distance, ref.time_to_distance, rtol=1e-8)
+    np.testing.assert_allclose(got.distance_exit_speed, ref.distance_exit_speed,
+                               rtol=1e-6)
+    np.testing.assert_array_equal(got.reason, ref.reason)
+    # the targets that the fallback does not touch are the same to the bit
+    np.testing.assert_array_equal(got.time_to_speed, ref.time_to_speed)
+
+
+@pytest.mark.parametrize("breaks", [(), (3500 * RPM,)], ids=["closed-form", "quadrature"])
+def test_stall_distance_by_bisection_equals_the_converged_newton(monkeypatch, breaks):
+    """A long distance covered while approaching a balance speed (default car
+    on a 15 % grade: the run ends in 2nd gear at its balance speed)."""
+    monkeypatch.setenv("DRIVETRAIN_NUMBA", "0")
+    inp, kw = _kw()
+    n = np.asarray(inp.gearbox.overall_ratios if inp.gearbox is not None else
+                   [14.0, 8.4, 5.6, 4.2, 3.3], dtype=float)[None, :]
+    args = dict(**kw, torque_breakpoints=breaks, shift_time=0.5,
+                launch_speed=2500 * RPM, slope=np.arctan(0.15), target_distance=3000.0)
+    ref = performance.acceleration_performance(n, **args)
+    assert int(ref.reason[0]) == 4 and ref.distance_reached[0]
+    calls = _spy(monkeypatch, quadrature, "_bisect_increasing")
+    lazy = functools.partial(quadrature._stall_distance, steps=0)
+    monkeypatch.setattr(driver, "_stall_distance", lazy)
+    got = performance.acceleration_performance(n, **args)
+    assert calls, "the bisection fallback did not run"
+    np.testing.assert_allclose(got.time_to_distance, ref.time_to_distance, rtol=1e-8)
+    np.testing.assert_allclose(got.distance_exit_speed, ref.distance_exit_speed,
+                               rtol=1e-8)
+
+
+def test_bisect_increasing_brackets_and_converges():
+    target = np.array([[0.5], [2.0], [8.0]])
+    u = roots._bisect_increasing(lambda x: x ** 3, np.zeros((3, 1)),
+                                 np.full((3, 1), 3.0), target)
+    np.testing.assert_allclose(u ** 3, target, rtol=1e-10)
+    # a target beyond the bracket ends at its edge (the callers' brackets hold it)
+    edge = roots._bisect_increasing(lambda x: x, np.zeros((1, 1)), np.ones((1, 1)),
+                                    np.array([[5.0]]))
+    assert edge[0, 0] == pytest.approx(1.0, abs=1e-11)
