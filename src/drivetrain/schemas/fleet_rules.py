@@ -513,8 +513,11 @@ class FleetRules:
         Examples
         --------
         >>> v = np.array([210.0, 213.0, 210.0]) * KPH
-        >>> FleetRules().unmarked_limits(v, v * [1.12, 1.12, 1.05]).tolist()
+        >>> on = FleetRules(unmarked_limit_margin=0.10)
+        >>> on.unmarked_limits(v, v * [1.12, 1.12, 1.05]).tolist()
         [True, False, False]
+        >>> FleetRules().unmarked_limits(v, v * [1.12, 1.12, 1.05]).tolist()  # off
+        [False, False, False]
         """
         pub = np.atleast_1d(np.asarray(published, dtype=float))
         pred = np.atleast_1d(np.asarray(predicted, dtype=float))
