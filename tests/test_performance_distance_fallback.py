@@ -104,3 +104,23 @@ def test_bisect_increasing_brackets_and_converges():
     edge = roots._bisect_increasing(lambda x: x, np.zeros((1, 1)), np.ones((1, 1)),
                                     np.array([[5.0]]))
     assert edge[0, 0] == pytest.approx(1.0, abs=1e-11)
+
+
+@pytest.mark.parametrize("grade", [0.0, 0.05, -0.03])
+def test_coast_time_by_bisection_equals_the_converged_newton(grade):
+    """A distance covered during a shift (coasting, uphill, downhill): the
+    bisection fallback, forced by allowing no Newton step, gives the time of
+    the converged Newton iteration."""
+    from drivetrain.performance.equations import _coast, _coast_time_to_distance
+
+    v0 = np.array([[8.0], [20.0], [35.0]])
+    m_c, c = 1250.0, 0.4
+    a0 = 1200.0 * 9.81 * (0.012 + grade)
+    x_end = _coast(v0, 0.6, m_c, a0, c)[1]
+    want = 0.7 * x_end
+    t_ref, v_ref = _coast_time_to_distance(v0, want, m_c, a0, c)
+    t_b, v_b = _coast_time_to_distance(v0, want, m_c, a0, c, steps=0)
+    np.testing.assert_allclose(_coast(v0, t_ref, m_c, a0, c)[1], want, rtol=1e-9)
+    np.testing.assert_allclose(t_b, t_ref, rtol=1e-9)
+    np.testing.assert_allclose(v_b, v_ref, rtol=1e-9)
+    assert t_b.shape == v0.shape

@@ -175,7 +175,9 @@ def _coast_time_to_distance(v0, distance, m_c, a0, c, tol=1e-9, steps=6):
     Newton iteration in time on the distance of :func:`_coast` (dx/dt = v),
     from t = distance / v0, at most `steps` steps; stops once every miss is
     below `tol` of the distance (of 1 m below 1 m). Used for a distance
-    target that falls inside a shift."""
+    target that falls inside a shift. Where the miss is still larger after
+    the steps, bisection in time finishes (the distance grows with time; the
+    bracket doubles from the Newton iterate until it holds the target)."""
     with np.errstate(all="ignore"):
         t = np.where(v0 > 0, np.nan_to_num(distance / v0), 0.0)
     for _ in range(steps):
@@ -185,8 +187,41 @@ def _coast_time_to_distance(v0, distance, m_c, a0, c, tol=1e-9, steps=6):
             t = t + np.nan_to_num(np.where(v > 0, miss / v, 0.0))
         if np.all(np.abs(miss) <= tol * np.maximum(distance, 1.0)):
             break
-    v, _ = _coast(v0, t, m_c, a0, c)
+    v, x = _coast(v0, t, m_c, a0, c)
+    with np.errstate(invalid="ignore"):
+        bad = ~(np.abs(distance - x) <= tol * np.maximum(distance, 1.0))
+    if np.any(bad):
+        t = _coast_time_by_bisection(v0, distance, m_c, a0, c, t, bad)
+        v, _ = _coast(v0, t, m_c, a0, c)
     return t, v
+
+
+def _coast_time_by_bisection(v0, distance, m_c, a0, c, t, bad):
+    """:func:`_coast_time_to_distance` by bisection in time where `bad` (its
+    Newton iteration did not converge): the bracket [0, T], T doubled from
+    the iterate until the coast covers the distance (at most 60 times: a
+    coast that stops short keeps the last T)."""
+    shape = np.broadcast(v0, distance, m_c, a0, c, t).shape
+    out = np.broadcast_to(np.asarray(t, dtype=float), shape).copy()
+    bad = np.broadcast_to(bad, shape)
+    v0, d, m_c, a0, c, t_b = (np.broadcast_to(np.asarray(a, dtype=float), shape)[bad]
+                              for a in (v0, distance, m_c, a0, c, t))
+    hi = np.maximum(np.nan_to_num(t_b, nan=0.0, posinf=0.0), 1e-3)
+    for _ in range(60):
+        short = _coast(v0, hi, m_c, a0, c)[1] < d
+        if not short.any():
+            break
+        hi = np.where(short, 2.0 * hi, hi)
+    lo = np.zeros_like(hi)
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        with np.errstate(invalid="ignore"):
+            short = _coast(v0, mid, m_c, a0, c)[1] < d
+        lo, hi = np.where(short, mid, lo), np.where(short, hi, mid)
+        if np.all(hi - lo <= 1e-13 * np.maximum(hi, 1e-300)):
+            break
+    out[bad] = 0.5 * (lo + hi)
+    return out
 
 
 def _coast_state(initial_speed, time, coasting_mass, vehicle_mass,
