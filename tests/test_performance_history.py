@@ -20,6 +20,7 @@ from drivetrain.components import ElectricMotor, Engine, Gearbox, Road
 from drivetrain.components.powertrain import Powertrain, ShiftLogic
 from drivetrain.exceptions import ParameterError
 from drivetrain.library import default_engine, default_road, default_vehicle
+from drivetrain.performance import _fast
 from drivetrain.performance import history as hist_mod
 from drivetrain.performance.car import build_car
 from drivetrain.performance.driver import _segments
@@ -245,6 +246,9 @@ def test_the_driver_segments_reused_give_the_same_history_bitwise(name, numba,
     kw, opts = _inputs(study)
     car = build_car(pt.overall_ratios, **kw, torque_breakpoints=opts["torque_breakpoints"],
                     closed_form_rows=True)
+    if _fast.applies_cf(car):
+        pytest.skip("the compiled closed-form driver writes its own segments: held to "
+                    "_segments at 1e-12 in tests/test_performance_compiled_segments.py")
     nodes, weights = _nodes(6)
     args = (car, opts["shift_speed"], opts["shift_time"], pt.launch_speed, None,
             opts["target_speed"], opts["target_distance"], study.passing_speeds, nodes,

@@ -394,7 +394,18 @@ def _view(a, shape, dtype=float):
     return _readonly(a, dtype)
 
 
-def run_cf(car, pre, v_t, x_t, v1, v2, tail, tie, keep=False):
+#: the segment rows of a fused closed-form call that does not ask for them
+_NO_SEGMENTS = np.empty((0, 0))
+
+
+def segment_columns(ng):
+    """Columns of a design's segment row of :func:`run_cf` (``segments=True``)
+    with `ng` gears: see
+    :func:`drivetrain.performance._kernels_cf.segment_row`."""
+    return 8 + 8 * ng
+
+
+def run_cf(car, pre, v_t, x_t, v1, v2, tail, tie, keep=False, segments=False):
     """The whole run of the closed-form driver per design, compiled.
 
     Where `pre` is the numpy :func:`~drivetrain.performance.driver._cf_prelude`
@@ -415,17 +426,25 @@ def run_cf(car, pre, v_t, x_t, v1, v2, tail, tie, keep=False):
     the numpy driver only the distance covered during a shift) and the mask
     of the designs done (the others go to the general driver as in
     :func:`~drivetrain.performance.driver._run_cf_numpy`). None where the
-    kernels do not apply."""
+    kernels do not apply.
+
+    With `segments` (and the prelude in the kernel), a third output: the
+    segments of every design done, one row each (:func:`segment_columns`;
+    :func:`drivetrain.performance._kernels_cf.segment_row` gives the
+    layout), written by the same call; None after a numpy prelude. Without
+    it the kernel writes none (the batch path does not pay for them)."""
     if not applies_cf(car):
         return None
     nd, ng = car.n.shape
     if getattr(pre, "coef", None) is not None:
-        return _run_cf_given(car, pre, v_t, x_t, v1, v2, tail)
+        res = _run_cf_given(car, pre, v_t, x_t, v1, v2, tail)
+        return (*res, None) if segments else res
     from drivetrain.performance import _kernels_prelude as kp  # loaded in _compile
     (vb, v_up, v_after, x_shift, lau_t, lau_x, v_lock, lau_ok, level, _, out, done,
      coef) = _prelude_outputs(pre, nd, ng, keep, extra=5, zero=False)
     eng = np.empty((nd, ng), dtype=bool)
     pre.eng = eng
+    sg = np.empty((nd, segment_columns(ng))) if segments else _NO_SEGMENTS
     p2, p1, p0 = car.poly
     kp.prelude_run_cf_2d(
         _c2(car.n), _c2(car.eta), _c2(car.m_lock),
@@ -434,10 +453,10 @@ def run_cf(car, pre, v_t, x_t, v1, v2, tail, tie, keep=False):
                              pre.w_l)),
         _c2(pre.w_up), float(p2), float(p1), float(p0), float(tie),
         *(_flat(a) for a in (v_t, x_t, v1, v2)), float(tail), *coef, eng, vb, v_up,
-        v_after, x_shift, lau_t, lau_x, v_lock, lau_ok, level, out, done)
+        v_after, x_shift, lau_t, lau_x, v_lock, lau_ok, level, out, done, sg)
     if keep:
         pre.coef = tuple(coef)
-    return out, done
+    return (out, done, sg) if segments else (out, done)
 
 
 def _run_cf_given(car, pre, v_t, x_t, v1, v2, tail):

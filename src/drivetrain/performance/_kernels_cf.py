@@ -212,10 +212,52 @@ def cf_distance(ae, be, ce, aa, ca, m, lo, hi, rem, stall, x_full, eng, tail, st
     return v_out, t_out, near
 
 
+#: the largest float, what ``np.nan_to_num`` makes of inf (``driver._BIG``)
+_BIG = np.finfo(np.float64).max
+
+
+@numba.njit(cache=True, inline="always", error_model="numpy")
+def _finite_start(y):
+    """A start time or distance as ``driver._segments`` keeps it: NaN -> inf,
+    +-inf -> +-the largest float."""
+    if y != y:
+        return np.inf
+    return _BIG if y > _BIG else (-_BIG if y < -_BIG else y)
+
+
+@numba.njit(cache=True, error_model="numpy")
+def segment_row(row, ng, ns, last, stalls, reason, v_run_max, va, vb, t_seg, x_seg,
+                t_start, x_start, stall_g, ae, be, ce, aa, ca):
+    """One design's segments in `row` (8 + 8 G values): ``last``,
+    ``stalls``, ``reason``, ``v_run_max``, then ``va``, ``vb`` (after the
+    balance speed and the undriven gears' vb = va), the kink speeds ``vk_g``
+    (written by the caller), ``d_a`` (net force at va) (G each) and
+    ``t_seg``, ``x_seg``, ``t_start``, ``x_start`` (G + 1 each) -- the
+    fields of ``driver._Segments`` with the meaning ``driver._segments``
+    gives them (the start values kept finite as it keeps them)."""
+    row[0] = last
+    row[1] = 1.0 if stalls else 0.0
+    row[2] = reason
+    row[3] = v_run_max
+    o = 4
+    for g in range(ng):
+        row[o + g] = va[g]
+        row[o + ng + g] = vb[g]
+        if g + 1 > last or g == stall_g:
+            row[o + 2 * ng + g] = vb[g]
+        row[o + 3 * ng + g] = cf_net(va[g], ae[g], be[g], ce[g], aa[g], ca[g])
+    o += 4 * ng
+    for s in range(ns):
+        row[o + s] = t_seg[s]
+        row[o + ns + s] = x_seg[s]
+        row[o + 2 * ns + s] = _finite_start(t_start[s])
+        row[o + 3 * ns + s] = _finite_start(x_start[s])
+
+
 @numba.njit(cache=True, error_model="numpy")
 def run_cf_designs(nd, n, ae, be, ce, aa, ca, eng, m_lock, vb0, v_after, x_shift, r,
                    w_idle, w_max, ts, lau_t, lau_x, v_lock, lau_ok, level, v_t, x_t, v1,
-                   v2, tail, va, vb, t_seg, x_seg, t_start, x_start, out, done):
+                   v2, tail, va, vb, t_seg, x_seg, t_start, x_start, out, done, sg):
     """The segments and events of designs 0 .. nd - 1 in closed form, one after
     the other: :func:`drivetrain.performance.driver._run_cf_numpy` (its net-force
     quadratics ae v² + be v + ce and aa v² + ca per gear, `eng` where the
@@ -228,7 +270,12 @@ def run_cf_designs(nd, n, ae, be, ce, aa, ca, eng, m_lock, vb0, v_after, x_shift
     solution); ``done[i]`` is False where
     ``_run_cf_numpy`` hands the design to the general driver (a launch that
     levels off, a target inside the launch, a distance far into the approach
-    of a balance speed)."""
+    of a balance speed).
+
+    Where `sg` has a row per design (else zero rows), row i receives design
+    i's segments (:func:`segment_row`) as soon as they are known, before
+    its targets."""
+    keep_sg = sg.shape[0] > 0
     for i in range(nd):
         ng = n.shape[1]
         ns = ng + 1
@@ -281,6 +328,8 @@ def run_cf_designs(nd, n, ae, be, ce, aa, ca, eng, m_lock, vb0, v_after, x_shift
                                    va[g], vb[g], eng[i, g])
             t_seg[g + 1] = i0 * m_lock[i, g]
             x_seg[g + 1] = i1 * m_lock[i, g]
+            if keep_sg:
+                sg[i, 4 + 2 * ng + g] = _k
         for s in range(ns):
             if s > last or (stalls and s == last):
                 t_seg[s] = np.inf
@@ -310,6 +359,10 @@ def run_cf_designs(nd, n, ae, be, ce, aa, ca, eng, m_lock, vb0, v_after, x_shift
             if s <= shifted and vas > v_run_max:
                 v_run_max = vas
         engine_limited_end = (not stalls) and last == ns - 1 and reason == 0
+        if keep_sg:
+            segment_row(sg[i], ng, ns, last, stalls, reason, v_run_max, va, vb,
+                        t_seg, x_seg, t_start, x_start, stall_g, ae[i], be[i], ce[i],
+                        aa[i], ca[i])
 
         # --- 0 to target speed: first segment whose end speed reaches it
         k = -1
@@ -415,4 +468,5 @@ def run_cf_2d(n, ae, be, ce, aa, ca, m_lock, eng, vb0, v_after, x_shift, r, w_id
     x_start = np.empty(ng + 1)
     run_cf_designs(nd, n, ae, be, ce, aa, ca, eng, m_lock, vb0, v_after, x_shift, r,
                    w_idle, w_max, ts, lau_t, lau_x, v_lock, lau_ok, level, v_t, x_t, v1,
-                   v2, tail, va, vb, t_seg, x_seg, t_start, x_start, out, done)
+                   v2, tail, va, vb, t_seg, x_seg, t_start, x_start, out, done,
+                   np.empty((0, 0)))

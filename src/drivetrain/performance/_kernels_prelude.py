@@ -286,12 +286,12 @@ def _part(full, work, a, b, keep):
 
 @numba.njit(types.void(*([_A2] * 3), *([_R1] * 12), _A2, *([_F] * 4), *([_R1] * 4), _F,
                        *([_W2] * 5), _WB2, *([_W2] * 4), *([_W1] * 3), _WB1, _WB1, _W2,
-                       _WB1),
+                       _WB1, _W2),
             cache=True, error_model="numpy")
 def prelude_run_cf_2d(n, eta, m_lock, m_slip, m_coast, mm, r, a0, rc, fa, k_adh,
                       w_idle, w_max, ts, w_l, w_up, p2, p1, p0, tie, v_t, x_t, v1, v2,
                       tail, ae, be, ce, aa, ca, eng, vb, v_up, v_after, x_shift, lau_t,
-                      lau_x, v_lock, lau_ok, level, out, done):
+                      lau_x, v_lock, lau_ok, level, out, done, sg):
     """:func:`cf_prelude_designs` and then
     :func:`~drivetrain.performance._kernels_cf.run_cf_designs` on its
     outputs, block by block (:data:`_BLOCK` designs): the whole closed-form
@@ -301,9 +301,12 @@ def prelude_run_cf_2d(n, eta, m_lock, m_slip, m_coast, mm, r, a0, rc, fa, k_adh,
     design, else (zero rows) they stay in per-block work arrays (no fresh
     memory per call). `out` and `done` as in
     :func:`~drivetrain.performance._kernels_cf.run_cf_2d`, the distances
-    covered during a shift finished (:func:`finish_in_shift`)."""
+    covered during a shift finished (:func:`finish_in_shift`). Where `sg` has
+    a row per design (else zero rows: the batch path), row i receives design
+    i's segments (:func:`~drivetrain.performance._kernels_cf.segment_row`)."""
     nd, ng = n.shape
     keep = ae.shape[0] == nd
+    keep_sg = sg.shape[0] == nd
     blk = 1 if keep else _BLOCK
     w_ae, w_be, w_ce = np.empty((blk, ng)), np.empty((blk, ng)), np.empty((blk, ng))
     w_aa, w_ca, w_vb = np.empty((blk, ng)), np.empty((blk, ng)), np.empty((blk, ng))
@@ -323,6 +326,7 @@ def prelude_run_cf_2d(n, eta, m_lock, m_slip, m_coast, mm, r, a0, rc, fa, k_adh,
         ca_, vb_ = _part(ca, w_ca, a, b, keep), _part(vb, w_vb, a, b, keep)
         after = _part(v_after, w_after, a, b, keep)
         shift = _part(x_shift, w_shift, a, b, keep)
+        sg_ = sg[a:b] if keep_sg else sg[0:0]
         cf_prelude_designs(m, n[a:b], eta[a:b], m_lock[a:b], m_slip[a:b], m_coast[a:b],
                            mm[a:b], r[a:b], a0[a:b], rc[a:b], fa[a:b], k_adh[a:b],
                            w_idle[a:b], w_max[a:b], ts[a:b], w_l[a:b], w_up[a:b], p2, p1,
@@ -333,7 +337,7 @@ def prelude_run_cf_2d(n, eta, m_lock, m_slip, m_coast, mm, r, a0, rc, fa, k_adh,
                        after, shift, r[a:b], w_idle[a:b], w_max[a:b], ts[a:b],
                        lau_t[a:b], lau_x[a:b], v_lock[a:b], lau_ok[a:b], level[a:b],
                        v_t[a:b], x_t[a:b], v1[a:b], v2[a:b], tail, va, vbw, t_seg, x_seg,
-                       t_start, x_start, out[a:b], done[a:b])
+                       t_start, x_start, out[a:b], done[a:b], sg_)
         finish_in_shift(m, out[a:b], m_coast[a:b], a0[a:b], rc[a:b])
 
 

@@ -816,20 +816,28 @@ def _history_of(car, shift_speed, shift_time, launch_speed, target_speed,
     measures' driver pass on this same `car` with these same options
     (``_run(..., return_segments=True)``), are used as they are instead of
     computing them again: the same function of the same inputs, so the
-    history is the same to the bit."""
+    history is the same to the bit. Without them, the segments are those
+    the driver would hand over: the compiled closed-form driver's own where
+    it applies (quadratic curve, own launch, numba in use), else
+    :func:`~drivetrain.performance.driver._segments`."""
     if car.n.shape[0] != 1:
         raise ParameterError(
             f"time_history takes one design, got {car.n.shape[0]} rows of ratios")
     nodes, weights = _nodes(quadrature_order)
-    if segments is None:
+    sg = segments
+    if sg is None:
         if launch_speed is None and launch is None:
             launch_speed = _default_launch_speed(car)
         if car.cf_bad is not None and bool(car.cf_bad[0, 0]):
             car = car._replace(poly=None, cf_bad=None)
-        sg = _segments(car, shift_speed, shift_time, launch_speed, launch, nodes,
-                       weights)
-    else:
-        sg = segments
+        if launch is None and car.poly is not None and _fast.applies_cf(car):
+            # (None where the compiled driver leaves the design: below)
+            sg = _run(car, shift_speed, shift_time, launch_speed, None, target_speed,
+                      target_distance, (80 * KPH, 120 * KPH), nodes, weights,
+                      return_segments=True)[1]
+        if sg is None:
+            sg = _segments(car, shift_speed, shift_time, launch_speed, launch, nodes,
+                           weights)
     return _sampled_history(car, sg, float(target_speed), float(target_distance),
                             nodes, weights, samples,
                             launch_history if launch is not None else None)

@@ -227,9 +227,11 @@ def _run(car, shift_speed, shift_time, launch_speed, launch, target_speed,
     without it (the same driver, bit for bit) and the :class:`_Segments` of
     :func:`_segments` on `car` with these options (the time history's
     input): those the general driver's events came from where it ran on
-    `car` as it is, else computed here once (the compiled and the
-    closed-form drivers keep theirs per design); None where the designs are
-    split between the closed form and the quadrature (``car.cf_bad``)."""
+    `car` as it is, those the compiled closed-form driver wrote in its call
+    (:func:`_compiled_segments`) where it did every design, else computed
+    here once (the compiled quadrature driver and the numpy closed-form
+    driver keep theirs per design); None where the designs are split
+    between the closed form and the quadrature (``car.cf_bad``)."""
     sg = None
     if car.cf_bad is not None:
         res = _run_split(car, shift_speed, shift_time, launch_speed, launch,
@@ -253,8 +255,13 @@ def _run(car, shift_speed, shift_time, launch_speed, launch, target_speed,
         v_t = _per_design(target_speed, "target_speed", nd)
         x_t = _per_design(target_distance, "target_distance", nd)[:, 0]
         v1, v2 = _passing_speeds(car, passing_speeds)
-        res, redo = _run_cf(car, ts, w_l, w_up, v_t, x_t, v1, v2, nodes, weights)
+        got = _run_cf(car, ts, w_l, w_up, v_t, x_t, v1, v2, nodes, weights,
+                      segments=return_segments)
+        res, redo = got[0], got[1]
+        if return_segments:
+            sg = got[2]
         if np.any(redo):
+            sg = None           # (the segments of _segments, below)
             # the few designs the closed-form driver leaves: the general driver
             idx = np.flatnonzero(redo)
             # (the rule's engine speeds as given speeds; one gear has no upshift)
@@ -805,23 +812,75 @@ def _cf_prelude(car, ts, w_l, w_up, nodes, weights):
                       va)
 
 
-def _run_cf_compiled(car, ts, w_l, w_up, v_t, x_t, v1, v2, nodes, weights):
+def _run_cf_compiled(car, ts, w_l, w_up, v_t, x_t, v1, v2, nodes, weights,
+                     segments=False):
     """:func:`_run_cf_numpy` with its prelude, segments and events per design
     in one compiled call (:func:`drivetrain.performance._fast.run_cf`, numba;
     the numpy :func:`_cf_prelude` is its definition, and runs instead where
     the adhesion limit depends on speed); a distance covered during a shift
     is finished by the numpy driver's coast solution (:func:`_finish_compiled`).
     The designs of reasons 1-3 run in the kernel with the general driver's
-    reasons; the others :func:`_run_cf_numpy` leaves (``redo``) are left alike."""
+    reasons; the others :func:`_run_cf_numpy` leaves (``redo``) are left alike.
+
+    With `segments`, a third output: the :class:`_Segments` the kernel wrote
+    in the same call (:func:`_compiled_segments`), or None where it did not
+    (a numpy prelude) or did not do every design."""
     if car.adh_args is None:
         pre = _KernelPrelude(ts, w_l, w_up)
     else:
         pre = _cf_prelude(car, ts, w_l, w_up, nodes, weights)
-    out, done = _fast.run_cf(car, pre, v_t, x_t, v1, v2, _TAIL, _TIE)
+    got = _fast.run_cf(car, pre, v_t, x_t, v1, v2, _TAIL, _TIE, keep=segments,
+                       segments=segments)
+    out, done = got[0], got[1]
     _finish_compiled(car, pre, out, v_t, nodes, weights,
                      shifts_done=isinstance(pre, _KernelPrelude))
     res = _kernel_measures(out, pre)
-    return res, ~done
+    if not segments:
+        return res, ~done
+    rows = got[2]
+    sg = (_compiled_segments(car, pre, rows) if rows is not None and done.all()
+          else None)
+    return res, ~done, sg
+
+
+def _compiled_segments(car, pre, rows):
+    """The :class:`_Segments` of the compiled closed-form driver's call: its
+    prelude `pre` (the kernel's outputs, kept per design) and its segment
+    `rows` (:func:`drivetrain.performance._kernels_cf.segment_row`), with the
+    meaning :func:`_segments` gives every field (tests hold them together;
+    ``t_g``, ``x_g`` are inf in the gear that ends at its balance speed, 0
+    in the gears not driven). Every design done: no launch levels off
+    (``v_level`` is the lock-up speed)."""
+    nd, ng = car.n.shape
+    ns = ng + 1
+    seg = np.arange(ns)[None, :]
+    last = rows[:, 0].astype(np.int64)
+    stalls = rows[:, 1] != 0
+    reason = rows[:, 2].astype(np.int64)
+    v_run_max = rows[:, 3].copy()
+    o = 4
+    va, vb, vk_g, d_a = (rows[:, o + j * ng:o + (j + 1) * ng] for j in range(4))
+    o += 4 * ng
+    t_seg, x_seg, t_start, x_start = (rows[:, o + j * ns:o + (j + 1) * ns]
+                                      for j in range(4))
+    stall = seg == np.where(stalls, last, -1)[:, None]
+    driven = seg[:, 1:] <= last[:, None]
+    later = seg[:, 1:-1] >= last[:, None]
+    t_sh = np.where(later, np.inf, pre.ts)
+    x_sh = np.where(later, np.inf, pre.x_shift)
+    lau = pre.lau
+    v_lock = lau.speed[:, None]
+    v_level = v_lock.copy()
+    vb_s = np.concatenate([v_lock, vb], axis=1)
+    va_s = np.concatenate([np.zeros((nd, 1)), va], axis=1)
+    engine_limited_end = ~stalls & (last == ns - 1) & (reason == 0)
+    return _Segments(
+        nd, ng, ns, np.arange(nd), seg, pre.ts, lau, pre.w_l, _slip_gear(car, pre.w_l),
+        _gear_factors(car, car.n, car.eta, car.m_lock), v_lock, pre.level, v_level,
+        pre.v_up, va, vb, pre.x_shift, d_a, stall, last, stalls, reason, driven,
+        np.where(driven, t_seg[:, 1:], 0.0), np.where(driven, x_seg[:, 1:], 0.0), vk_g,
+        t_seg, x_seg, later, t_sh, x_sh, t_start,
+        x_start, vb_s, va_s, v_run_max, engine_limited_end)
 
 
 def _kernel_measures(out, pre):
@@ -844,13 +903,17 @@ def _kernel_measures(out, pre):
         feasible=feasible, reason=reason)
 
 
-def _run_cf(car, ts, w_l, w_up, v_t, x_t, v1, v2, nodes, weights):
+def _run_cf(car, ts, w_l, w_up, v_t, x_t, v1, v2, nodes, weights, segments=False):
     """The batch engine in closed form (quadratic torque curve, own launch):
     compiled (:func:`_run_cf_compiled`) with numba, else :func:`_run_cf_numpy`.
     Returns the measures and the mask of the designs left to the general
-    driver."""
-    run = _run_cf_compiled if _fast.applies_cf(car) else _run_cf_numpy
-    return run(car, ts, w_l, w_up, v_t, x_t, v1, v2, nodes, weights)
+    driver and, with `segments`, the compiled driver's :class:`_Segments`
+    or None (numpy: :func:`_run` computes them)."""
+    if _fast.applies_cf(car):
+        return _run_cf_compiled(car, ts, w_l, w_up, v_t, x_t, v1, v2, nodes, weights,
+                                segments=segments)
+    res = _run_cf_numpy(car, ts, w_l, w_up, v_t, x_t, v1, v2, nodes, weights)
+    return (*res, None) if segments else res
 
 
 def _run_cf_numpy(car, ts, w_l, w_up, v_t, x_t, v1, v2, nodes, weights):

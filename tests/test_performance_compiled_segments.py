@@ -1,0 +1,191 @@
+"""The compiled closed-form driver hands its segments to the time history (issue 10).
+
+``driver._run(..., return_segments=True)`` on a quadratic torque curve with
+numba builds the :class:`~drivetrain.performance.driver._Segments` from the
+rows the fused kernel writes in the same call (``prelude_run_cf_2d`` with a
+segment array) instead of computing them again in numpy. The numpy
+``_segments`` stays the definition: these tests hold the compiled segments
+to it (1e-12: the closed-form arithmetic may differ by ulps) and the history
+sampled from them to the history sampled from ``_segments``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from drivetrain.components import Gearbox, Road
+from drivetrain.components.powertrain import Powertrain, ShiftLogic
+from drivetrain.library import default_engine, default_road, default_vehicle
+from drivetrain.performance import _fast, api
+from drivetrain.performance.car import build_car
+from drivetrain.performance.driver import _run, _segments
+from drivetrain.performance.quadrature import _nodes
+from drivetrain.workflows.performance import PerformanceStudy
+
+numba = pytest.importorskip("numba")
+
+GEARBOX = Gearbox((3.58, 2.02, 1.35, 0.98, 0.81), final_drive_ratio=4.06)
+
+
+def _studies():
+    veh, road, eng = default_vehicle(), default_road(), default_engine()
+
+    def study(box, shift=None, rd=road, vehicle=veh):
+        shift = ShiftLogic("max_speed", 0.5) if shift is None else shift
+        return PerformanceStudy(vehicle, Powertrain(eng, box, shift=shift), rd)
+
+    return {
+        "normal": study(Gearbox((3.58, 2.02, 1.35, 0.98, 0.81), 3.2)),
+        "balance speed below the upshift": study(GEARBOX),
+        "optimal shifts, heavy": study(GEARBOX, ShiftLogic("optimal", 0.3),
+                                       vehicle=replace(veh, mass=1560.0)),
+        "no pull in gear 3": study(GEARBOX, ShiftLogic("max_speed", 0.0),
+                                   Road(slope=0.12)),
+        "tall, cannot launch": study(Gearbox((1.2, 0.9, 0.7), 2.0),
+                                     rd=Road(slope=float(np.arctan(0.25)))),
+        "below idle after a shift": study(Gearbox((20.0, 2.0, 1.35, 0.98), 4.06),
+                                          ShiftLogic("max_speed", 1.0)),
+        "one gear": study(Gearbox((1.0,), 4.0)),
+        "crawler first gear": study(Gearbox((9.0, 2.02, 1.35, 0.98, 0.81), 4.06)),
+    }
+
+
+STUDIES = _studies()
+
+
+def _case(name):
+    study = STUDIES[name]
+    pt = study.powertrain
+    kw = study.model_parameters()
+    opts = study.run_options()
+    opts.pop("passing_speeds")
+    car = build_car(pt.overall_ratios, **kw, torque_breakpoints=opts["torque_breakpoints"],
+                    closed_form_rows=True)
+    nodes, weights = _nodes(6)
+    args = (car, opts["shift_speed"], opts["shift_time"], pt.launch_speed, None,
+            opts["target_speed"], opts["target_distance"], study.passing_speeds, nodes,
+            weights)
+    return study, car, opts, nodes, weights, args
+
+
+def _close(a, b, name):
+    """`a` equals `b`: arrays of bool/int exactly, floats to rtol 1e-12 (inf
+    and NaN where the other has them), tuples field by field."""
+    if isinstance(a, tuple) or isinstance(b, tuple):
+        assert isinstance(a, tuple) and isinstance(b, tuple) and len(a) == len(b), name
+        for i, (x, y) in enumerate(zip(a, b, strict=True)):
+            _close(x, y, f"{name}[{i}]")
+    elif a is None or b is None:
+        assert a is None and b is None, name
+    elif isinstance(a, np.ndarray) or isinstance(b, np.ndarray):
+        a, b = np.asarray(a), np.asarray(b)
+        assert a.shape == b.shape, name
+        assert a.dtype.kind == b.dtype.kind, name
+        if a.dtype.kind in "biu":
+            np.testing.assert_array_equal(a, b, err_msg=name)
+        else:
+            np.testing.assert_allclose(a, b, rtol=1e-12, atol=0, err_msg=name)
+    else:
+        assert a == b, name
+
+
+@pytest.mark.parametrize("name", list(STUDIES))
+def test_the_compiled_segments_equal_those_of_segments(name, monkeypatch):
+    """Every field of the compiled driver's segments equals numpy ``_segments``'
+    to 1e-12, and the measures are those of the call without segments."""
+    monkeypatch.setenv("DRIVETRAIN_NUMBA", "1")
+    study, car, opts, nodes, weights, args = _case(name)
+    assert _fast.applies_cf(car)
+    m, sg = _run(*args, return_segments=True)
+    m_plain = _run(*args)
+    for field in m_plain._fields:
+        np.testing.assert_array_equal(getattr(m, field), getattr(m_plain, field))
+    fresh = _segments(car, opts["shift_speed"], opts["shift_time"],
+                      study.powertrain.launch_speed, None, nodes, weights)
+    for field, a, b in zip(sg._fields, sg, fresh, strict=True):
+        _close(a, b, field)
+
+
+def test_the_compiled_segments_are_the_kernels_rows():
+    """The segments come from the kernel's rows (not from ``_segments``): a
+    design whose rows are altered gives altered segments."""
+    case = _case("normal")
+    car, args = case[1], case[5]
+    from drivetrain.performance import driver
+
+    _m, sg = _run(*args, return_segments=True)
+    seen = {}
+    real = driver._compiled_segments
+
+    def spy(car_, pre, rows):
+        seen["rows"] = rows.copy()
+        rows[:, 4] += 1.0                          # va of gear 1
+        return real(car_, pre, rows)
+
+    mp = pytest.MonkeyPatch()
+    mp.setattr(driver, "_compiled_segments", spy)
+    try:
+        _m2, sg2 = _run(*args, return_segments=True)
+    finally:
+        mp.undo()
+    assert "rows" in seen
+    assert sg2.va[0, 0] == sg.va[0, 0] + 1.0
+    ng = car.n.shape[1]
+    assert seen["rows"].shape == (1, _fast.segment_columns(ng))
+
+
+def test_the_batch_call_writes_no_segments():
+    """Without `segments` the fused call returns the measures and the mask
+    only (the kernel gets a zero-row segment array)."""
+    case = _case("normal")
+    car, args = case[1], case[5]
+    from drivetrain.performance import driver
+
+    pre = driver._KernelPrelude(driver._shift_times(car, args[2]),
+                                driver._launch_speeds(car, args[3]),
+                                driver._upshift_engine_speeds(car, args[1]))
+    v = np.array([[27.8]])
+    got = _fast.run_cf(car, pre, v, np.array([400.0]), v * 0.8, v * 1.2, 1e-6, 1e-9)
+    assert len(got) == 2
+    got = _fast.run_cf(car, pre, v, np.array([400.0]), v * 0.8, v * 1.2, 1e-6, 1e-9,
+                       keep=True, segments=True)
+    assert len(got) == 3 and got[2].shape == (1, _fast.segment_columns(car.n.shape[1]))
+
+
+@pytest.mark.parametrize("name", list(STUDIES))
+def test_the_history_from_the_compiled_segments_equals_that_of_segments(name,
+                                                                         monkeypatch):
+    """The history sampled from the compiled segments equals, to 1e-12, the
+    history sampled from numpy ``_segments`` (same events)."""
+    monkeypatch.setenv("DRIVETRAIN_NUMBA", "1")
+    study, car, opts, nodes, weights, args = _case(name)
+    assert _fast.applies_cf(car)
+    pt = study.powertrain
+    _m, sg = _run(*args, return_segments=True)
+    fresh = _segments(car, opts["shift_speed"], opts["shift_time"], pt.launch_speed, None,
+                      nodes, weights)
+    hist = [api._history_of(car, opts["shift_speed"], opts["shift_time"],
+                            pt.launch_speed, opts["target_speed"], opts["target_distance"],
+                            11, 6, None, None, segments=s) for s in (sg, fresh)]
+    # (time_history, without segments, samples the compiled driver's: the
+    # history of full_throttle_run)
+    plain = api._history_of(car, opts["shift_speed"], opts["shift_time"],
+                            pt.launch_speed, opts["target_speed"], opts["target_distance"],
+                            11, 6, None, None)
+    for field in plain.TABLE_FIELDS:
+        np.testing.assert_array_equal(getattr(plain, field), getattr(hist[0], field))
+    for field in hist[1].TABLE_FIELDS:
+        a, b = getattr(hist[0], field), getattr(hist[1], field)
+        assert a.shape == b.shape, field
+        if a.dtype.kind in "biu":
+            np.testing.assert_array_equal(a, b, err_msg=field)
+        else:
+            scale = max(float(np.nanmax(np.abs(b), initial=0.0)), 1.0)
+            np.testing.assert_allclose(a, b, rtol=1e-12, atol=1e-12 * scale,
+                                       err_msg=field)
+    assert [e[1] for e in hist[0].events] == [e[1] for e in hist[1].events]
+    np.testing.assert_allclose([e[0] for e in hist[0].events],
+                               [e[0] for e in hist[1].events], rtol=1e-12)
