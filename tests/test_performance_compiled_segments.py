@@ -6,23 +6,28 @@ rows the fused kernel writes in the same call (``prelude_run_cf_2d`` with a
 segment array) instead of computing them again in numpy. The numpy
 ``_segments`` stays the definition: these tests hold the compiled segments
 to it (1e-12: the closed-form arithmetic may differ by ulps) and the history
-sampled from them to the history sampled from ``_segments``.
+sampled from them to the history sampled from ``_segments``. On a tabulated
+curve the compiled quadrature driver hands back its prelude (launch,
+level-off, upshift speeds, coasts) and ``_segments(..., prelude=)`` starts
+from it: held to the numpy ``_prelude`` to 1e-9.
 """
 
 from __future__ import annotations
 
+import copy
 from dataclasses import replace
 
 import numpy as np
 import pytest
 
-from drivetrain.components import Gearbox, Road
+from drivetrain.components import Engine, Gearbox, Road
 from drivetrain.components.powertrain import Powertrain, ShiftLogic
 from drivetrain.library import default_engine, default_road, default_vehicle
 from drivetrain.performance import _fast, api
 from drivetrain.performance.car import build_car
-from drivetrain.performance.driver import _run, _segments
+from drivetrain.performance.driver import _prelude, _run, _segments
 from drivetrain.performance.quadrature import _nodes
+from drivetrain.units import RPM
 from drivetrain.workflows.performance import PerformanceStudy
 
 numba = pytest.importorskip("numba")
@@ -56,8 +61,40 @@ def _studies():
 STUDIES = _studies()
 
 
+def _table_engine():
+    rpm = np.array([800, 1000, 1250, 1600, 2000, 2400, 2800, 3200, 3600, 4000,
+                    4200, 4500, 4800.0])
+    tq = np.array([260, 330, 420, 500, 500, 500, 480, 440, 390, 355, 341, 300, 240.0])
+    return Engine.from_table(rpm * RPM, tq, idle_speed=800 * RPM, max_speed=4800 * RPM,
+                             inertia=0.25)
+
+
+def _table_studies():
+    veh, road, eng = default_vehicle(), default_road(), _table_engine()
+
+    def study(box, shift, rd=road, vehicle=veh):
+        return PerformanceStudy(vehicle, Powertrain(eng, box, shift=shift), rd)
+
+    return {
+        "table, max speed": study(GEARBOX, ShiftLogic("max_speed", 0.5)),
+        "table, optimal shifts, heavy": study(GEARBOX, ShiftLogic("optimal", 0.3),
+                                              vehicle=replace(veh, mass=1560.0,
+                                                              drive="rwd")),
+        "table, balance speed in gear 3": study(Gearbox((3.58, 1.5, 0.7), 3.0),
+                                                ShiftLogic("max_speed", 0.5),
+                                                Road(slope=0.15)),
+        "table, cannot launch": study(Gearbox((1.2, 0.9, 0.7), 2.0),
+                                      ShiftLogic("max_speed", 0.5),
+                                      Road(slope=float(np.arctan(0.25)))),
+        "table, one gear": study(Gearbox((1.0,), 4.0), ShiftLogic("max_speed", 0.5)),
+    }
+
+
+TABLE_STUDIES = _table_studies()
+
+
 def _case(name):
-    study = STUDIES[name]
+    study = STUDIES[name] if name in STUDIES else TABLE_STUDIES[name]
     pt = study.powertrain
     kw = study.model_parameters()
     opts = study.run_options()
@@ -189,3 +226,66 @@ def test_the_history_from_the_compiled_segments_equals_that_of_segments(name,
     assert [e[1] for e in hist[0].events] == [e[1] for e in hist[1].events]
     np.testing.assert_allclose([e[0] for e in hist[0].events],
                                [e[0] for e in hist[1].events], rtol=1e-12)
+
+
+def _allclose(a, b, name, rtol):
+    if isinstance(a, tuple) or isinstance(b, tuple):
+        for i, (x, y) in enumerate(zip(a, b, strict=True)):
+            _allclose(x, y, f"{name}[{i}]", rtol)
+    elif a is None or b is None:
+        assert a is None and b is None, name
+    else:
+        a, b = np.asarray(a), np.asarray(b)
+        assert a.shape == b.shape and a.dtype.kind == b.dtype.kind, name
+        if a.dtype.kind in "biu":
+            np.testing.assert_array_equal(a, b, err_msg=name)
+        else:
+            np.testing.assert_allclose(a, b, rtol=rtol, atol=0, err_msg=name)
+
+
+@pytest.mark.parametrize("name", list(TABLE_STUDIES))
+def test_the_compiled_quadrature_prelude_starts_segments(name, monkeypatch):
+    """On a tabulated curve the compiled driver's prelude equals the numpy
+    ``_prelude`` to 1e-9, and so do the segments and the history that
+    ``_run(..., return_segments=True)`` builds from it and those of
+    ``_segments`` from scratch; the measures are those without segments."""
+    from drivetrain.performance import driver
+
+    monkeypatch.setenv("DRIVETRAIN_NUMBA", "1")
+    study, car, opts, nodes, weights, args = _case(name)
+    assert _fast.applies(car)
+    handed = []
+    real = driver._kernel_prelude
+
+    def spy(car_, pre):
+        got = real(car_, pre)
+        handed.append(copy.deepcopy(got))      # (_segments sets vb in place)
+        return got
+
+    monkeypatch.setattr(driver, "_kernel_prelude", spy)
+    m, sg = _run(*args, return_segments=True)
+    assert len(handed) == 1
+    monkeypatch.setattr(driver, "_kernel_prelude", real)
+    m_plain = _run(*args)
+    for field in m_plain._fields:
+        np.testing.assert_array_equal(getattr(m, field), getattr(m_plain, field))
+    pt = study.powertrain
+    ref = _prelude(car, opts["shift_speed"], opts["shift_time"], pt.launch_speed, None,
+                   nodes, weights)
+    for field, a, b in zip(ref._fields, handed[0], ref, strict=True):
+        _allclose(a, b, field, 1e-9)
+    fresh = _segments(car, opts["shift_speed"], opts["shift_time"], pt.launch_speed,
+                      None, nodes, weights)
+    for field, a, b in zip(sg._fields, sg, fresh, strict=True):
+        _allclose(a, b, field, 1e-9)
+    hist = [api._history_of(car, opts["shift_speed"], opts["shift_time"],
+                            pt.launch_speed, opts["target_speed"], opts["target_distance"],
+                            11, 6, None, None, segments=s) for s in (sg, fresh)]
+    for field in hist[1].TABLE_FIELDS:
+        a, b = getattr(hist[0], field), getattr(hist[1], field)
+        if a.dtype.kind in "biu":
+            np.testing.assert_array_equal(a, b, err_msg=field)
+        else:
+            scale = max(float(np.nanmax(np.abs(b), initial=0.0)), 1.0)
+            np.testing.assert_allclose(a, b, rtol=1e-9, atol=1e-9 * scale, err_msg=field)
+    assert [e[1] for e in hist[0].events] == [e[1] for e in hist[1].events]

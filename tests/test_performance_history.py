@@ -246,9 +246,9 @@ def test_the_driver_segments_reused_give_the_same_history_bitwise(name, numba,
     kw, opts = _inputs(study)
     car = build_car(pt.overall_ratios, **kw, torque_breakpoints=opts["torque_breakpoints"],
                     closed_form_rows=True)
-    if _fast.applies_cf(car):
-        pytest.skip("the compiled closed-form driver writes its own segments: held to "
-                    "_segments at 1e-12 in tests/test_performance_compiled_segments.py")
+    if _fast.applies_cf(car) or _fast.applies(car):
+        pytest.skip("the compiled drivers hand over their own segments or prelude: "
+                    "held to _segments in tests/test_performance_compiled_segments.py")
     nodes, weights = _nodes(6)
     args = (car, opts["shift_speed"], opts["shift_time"], pt.launch_speed, None,
             opts["target_speed"], opts["target_distance"], study.passing_speeds, nodes,

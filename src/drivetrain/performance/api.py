@@ -817,8 +817,9 @@ def _history_of(car, shift_speed, shift_time, launch_speed, target_speed,
     (``_run(..., return_segments=True)``), are used as they are instead of
     computing them again: the same function of the same inputs, so the
     history is the same to the bit. Without them, the segments are those
-    the driver would hand over: the compiled closed-form driver's own where
-    it applies (quadratic curve, own launch, numba in use), else
+    the driver would hand over where a compiled driver applies (own launch,
+    numba in use: the closed-form driver's own, :func:`_segments` from the
+    quadrature driver's prelude), else
     :func:`~drivetrain.performance.driver._segments`."""
     if car.n.shape[0] != 1:
         raise ParameterError(
@@ -830,7 +831,7 @@ def _history_of(car, shift_speed, shift_time, launch_speed, target_speed,
             launch_speed = _default_launch_speed(car)
         if car.cf_bad is not None and bool(car.cf_bad[0, 0]):
             car = car._replace(poly=None, cf_bad=None)
-        if launch is None and car.poly is not None and _fast.applies_cf(car):
+        if launch is None and (_fast.applies_cf(car) or _fast.applies(car)):
             # (None where the compiled driver leaves the design: below)
             sg = _run(car, shift_speed, shift_time, launch_speed, None, target_speed,
                       target_distance, (80 * KPH, 120 * KPH), nodes, weights,

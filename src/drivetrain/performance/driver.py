@@ -230,9 +230,11 @@ def _run(car, shift_speed, shift_time, launch_speed, launch, target_speed,
     `car` as it is, those the compiled closed-form driver wrote in its call
     (:func:`_compiled_segments`) where it did every design, else computed
     here once (the compiled quadrature driver and the numpy closed-form
-    driver keep theirs per design); None where the designs are split
-    between the closed form and the quadrature (``car.cf_bad``)."""
-    sg = None
+    driver keep theirs per design; :func:`_segments` starts from the
+    compiled quadrature driver's prelude, :func:`_kernel_prelude`); None
+    where the designs are split between the closed form and the quadrature
+    (``car.cf_bad``)."""
+    sg = pre = None
     if car.cf_bad is not None:
         res = _run_split(car, shift_speed, shift_time, launch_speed, launch,
                          target_speed, target_distance, passing_speeds, nodes, weights)
@@ -240,7 +242,9 @@ def _run(car, shift_speed, shift_time, launch_speed, launch, target_speed,
         if launch is None and _fast.applies(car):
             res = _run_compiled(car, shift_speed, shift_time, launch_speed,
                                 target_speed, target_distance, passing_speeds, nodes,
-                                weights)
+                                weights, prelude=return_segments)
+            if return_segments:
+                res, pre = res
         else:
             res = _run_general(car, shift_speed, shift_time, launch_speed, launch,
                                target_speed, target_distance, passing_speeds, nodes,
@@ -277,7 +281,7 @@ def _run(car, shift_speed, shift_time, launch_speed, launch, target_speed,
         # the drivers that keep their segments per design (compiled, closed
         # form): the segments of the general driver's rules, once
         sg = _segments(car, shift_speed, shift_time, launch_speed, launch, nodes,
-                       weights)
+                       weights, prelude=pre)
     return res, sg
 
 
@@ -421,13 +425,19 @@ def _prelude(car, shift_speed, shift_time, launch_speed, launch, nodes, weights)
 _BIG = np.finfo(float).max
 
 
-def _segments(car, shift_speed, shift_time, launch_speed, launch, nodes, weights):
-    """Segment speeds, feasibility and integrals of the run (quadrature path)."""
+def _segments(car, shift_speed, shift_time, launch_speed, launch, nodes, weights,
+              prelude=None):
+    """Segment speeds, feasibility and integrals of the run (quadrature path).
+
+    `prelude`, a :class:`_Prelude` of these same inputs computed elsewhere
+    (the compiled driver's, :func:`_kernel_prelude`; :func:`_prelude` is its
+    definition), is used instead of computing it here."""
     nd, ng = car.n.shape
     ns = ng + 1                     # segments: slip, gear 1 .. gear G
     rows = np.arange(nd)
     seg = np.arange(ns)[None, :]
-    pre = _prelude(car, shift_speed, shift_time, launch_speed, launch, nodes, weights)
+    pre = (_prelude(car, shift_speed, shift_time, launch_speed, launch, nodes, weights)
+           if prelude is None else prelude)
     ts, lau, w_l, slip, gears, v_lock, level, v_level = pre[:8]
     v_up, vb, v_after, x_shift, va = pre[9:]
     # --- feasibility and stalls (segment s = gear index + 1)
@@ -669,14 +679,28 @@ class _KernelPrelude:
         self.coef = self.eng = None
 
 
+def _kernel_prelude(car, pre):
+    """The :class:`_Prelude` of the compiled quadrature driver's call (its
+    prelude `pre` kept per design: launch, level-off, upshift speeds, end
+    speeds, coasts), with the meaning :func:`_prelude` gives every field
+    (tests hold them together to 1e-9)."""
+    v_lock = pre.lau.speed[:, None]
+    return _Prelude(pre.ts, pre.lau, pre.w_l, _slip_gear(car, pre.w_l), pre.gears,
+                    v_lock, pre.level, pre.v_level[:, None], pre.w_up, pre.v_up, pre.vb,
+                    pre.v_after, pre.x_shift,
+                    np.concatenate([v_lock, pre.v_after], axis=1))
+
+
 def _run_compiled(car, shift_speed, shift_time, launch_speed, target_speed,
-                  target_distance, passing_speeds, nodes, weights):
+                  target_distance, passing_speeds, nodes, weights, prelude=False):
     """:func:`_run_general` (own launch) with its prelude, segments and events
     per design in one compiled call (:func:`drivetrain.performance._fast.run`,
     numba; the numpy :func:`_prelude` is its definition); the targets in a
     gear that approaches its balance speed or in a shift are finished by the
     numpy driver's own solutions (:func:`_finish_compiled`), and the designs
-    with a target inside the launch go to :func:`_run_general` as they are."""
+    with a target inside the launch go to :func:`_run_general` as they are.
+    With `prelude`, returns ``(measures, the kernel's prelude as a
+    _Prelude)`` (:func:`_kernel_prelude`)."""
     nd = car.n.shape[0]
     ts = _shift_times(car, shift_time)
     w_l = _launch_speeds(car, launch_speed)
@@ -685,7 +709,8 @@ def _run_compiled(car, shift_speed, shift_time, launch_speed, target_speed,
     x_t = _per_design(target_distance, "target_distance", nd)[:, 0]
     v1, v2 = _passing_speeds(car, passing_speeds)
     pre = _KernelPrelude(ts, w_l, w_up, _gear_factors(car, car.n, car.eta, car.m_lock))
-    out, done = _fast.run(car, pre, v_t, x_t, v1, v2, nodes, weights, _RTOL, _TIE)
+    out, done = _fast.run(car, pre, v_t, x_t, v1, v2, nodes, weights, _RTOL, _TIE,
+                          keep=prelude)
     _finish_compiled(car, pre, out, v_t, nodes, weights, shifts_done=True)
     res = _kernel_measures(out, pre)
     if not done.all():
@@ -696,7 +721,7 @@ def _run_compiled(car, shift_speed, shift_time, launch_speed, target_speed,
                            None, v_t[idx], x_t[idx], (v1[idx], v2[idx]), nodes, weights)
         for name, arr in zip(res._fields, res, strict=True):
             arr[idx] = getattr(sub, name)
-    return res
+    return (res, _kernel_prelude(car, pre)) if prelude else res
 
 
 def _finish_compiled(car, pre, out, v_t, nodes, weights, shifts_done=False):
