@@ -171,7 +171,16 @@ def test_the_compiled_segments_are_the_kernels_rows():
     assert "rows" in seen
     assert sg2.va[0, 0] == sg.va[0, 0] + 1.0
     ng = car.n.shape[1]
-    assert seen["rows"].shape == (1, _fast.segment_columns(ng))
+    ns = ng + 1
+    rows = seen["rows"]
+    assert rows.shape == (1, _fast.segment_columns(ng))
+    # the kernel's own integrals and start values (the numpy ones are used)
+    o = 4 + 4 * ng
+    for j, name in enumerate(("t_seg", "x_seg", "t_start", "x_start")):
+        np.testing.assert_allclose(rows[:, o + j * ns:o + (j + 1) * ns],
+                                   getattr(sg, name), rtol=1e-12, err_msg=name)
+    vk = rows[:, 4 + 2 * ng:4 + 3 * ng]
+    np.testing.assert_allclose(vk, sg.vk_g, rtol=1e-12, err_msg="vk_g")
 
 
 def test_the_batch_call_writes_no_segments():
@@ -214,6 +223,9 @@ def test_the_history_from_the_compiled_segments_equals_that_of_segments(name,
                             11, 6, None, None)
     for field in plain.TABLE_FIELDS:
         np.testing.assert_array_equal(getattr(plain, field), getattr(hist[0], field))
+    # a gear's last sample, the coast after it and the next gear follow on
+    assert np.all(np.diff(hist[0].time) >= 0)
+    assert np.all(np.diff(hist[0].distance) >= -1e-9)
     for field in hist[1].TABLE_FIELDS:
         a, b = getattr(hist[0], field), getattr(hist[1], field)
         assert a.shape == b.shape, field

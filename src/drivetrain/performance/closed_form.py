@@ -90,7 +90,10 @@ def net_force_integrals(a, b, c, start_speed, end_speed):
         disc = b * b - 4.0 * a * c
         z = disc * h * h / (m2 * m2)
         big = z >= 1e-3
-        if big.all():
+        empty = h <= 0
+        # (the empty intervals are 0 whatever the form: they do not keep the
+        # others from the logarithm, e.g. a grid's first sample at va)
+        if (big | empty).all():
             sq = np.sqrt(disc)
             i0 = 2.0 / sq * np.log((m2 + sq * h) / (2.0 * np.sqrt(qa * qb)))
         else:
@@ -121,7 +124,6 @@ def net_force_integrals(a, b, c, start_speed, end_speed):
         if bad.any():
             i0 = np.where(bad, np.inf, i0)
             i1 = np.where(bad, np.inf, i1)
-        empty = h <= 0
         if empty.any():
             i0 = np.where(empty, 0.0, i0)
             i1 = np.where(empty, 0.0, i1)
@@ -171,15 +173,35 @@ def _entries(x, ri, k):
     return x[ri, k if x.shape[1] > 1 else 0][:, None]
 
 
+def _common_shape(*arrays):
+    """``np.broadcast(*arrays).shape``, without its set-up where the arrays
+    that are not scalars all have one shape (the one-row calls of the time
+    history)."""
+    shape = None
+    for a in arrays:
+        sh = np.shape(a)
+        if sh == ():
+            continue
+        if shape is None:
+            shape = sh
+        elif sh != shape:
+            return np.broadcast(*arrays).shape
+    return () if shape is None else shape
+
+
 def _cf_piecewise(ae, be, ce, aa, ca, va, vb):
     """:func:`net_force_integrals` of the net force min(engine, adhesion) -
     road load, engine branch ae v² + be v + ce, adhesion branch aa v² + ca,
     split where the branches cross (at most twice). Returns I0, I1 (per unit mass) and the
     first crossing speed (vb where none). Arrays are 2-D (design, column)."""
     d2, d1, d0 = ae - aa, be, ce - ca          # engine force minus adhesion limit
-    shape = np.broadcast(va, vb, d2, d1, d0).shape
-    va = np.broadcast_to(va, shape)
-    vb = np.broadcast_to(vb, shape)
+    shape = _common_shape(va, vb, d2, d1, d0)
+    # (no broadcast view where the speeds already have the shape: its set-up
+    # is most of the cost of a one-row call)
+    if np.shape(va) != shape:
+        va = np.broadcast_to(va, shape)
+    if np.shape(vb) != shape:
+        vb = np.broadcast_to(vb, shape)
     if np.ndim(d1) == 0 and d1 == 0 and not np.any(d2):
         # both branches have the same v² term (a slipping clutch without
         # aerodynamic load transfer): the smaller force holds throughout

@@ -425,6 +425,28 @@ def _prelude(car, shift_speed, shift_time, launch_speed, launch, nodes, weights)
 _BIG = np.finfo(float).max
 
 
+def _segment_starts(lau, t_g, x_g, stall, last, seg, ts, x_shift):
+    """The segment integrals (launch, gears; inf where not driven through or
+    ending at a balance speed), the shifts after the last segment driven
+    (``later``) and the coasts' times and distances (inf there), and the
+    start time and distance of every segment (kept finite: NaN -> inf, inf
+    -> the largest float), from the gears' integrals `t_g`, `x_g`."""
+    t_seg = np.concatenate([lau.time[:, None], t_g], axis=1)
+    x_seg = np.concatenate([lau.distance[:, None], x_g], axis=1)
+    gone = stall | (seg > last[:, None])
+    t_seg = np.where(gone, np.inf, t_seg)
+    x_seg = np.where(gone, np.inf, x_seg)
+    later = seg[:, 1:-1] >= last[:, None]
+    t_sh = np.where(later, np.inf, ts)               # (N, G - 1): ts broadcast
+    x_sh = np.where(later, np.inf, x_shift)
+    with np.errstate(invalid="ignore"):
+        # np.nan_to_num(., nan=np.inf): NaN -> inf, +-inf -> +-the largest float
+        t_start, x_start = (np.where(np.isnan(y), np.inf,
+                                     np.minimum(np.maximum(y, -_BIG), _BIG))
+                            for y in (_cumulative(t_seg, t_sh), _cumulative(x_seg, x_sh)))
+    return t_seg, x_seg, later, t_sh, x_sh, t_start, x_start
+
+
 def _segments(car, shift_speed, shift_time, launch_speed, launch, nodes, weights,
               prelude=None):
     """Segment speeds, feasibility and integrals of the run (quadrature path).
@@ -476,23 +498,10 @@ def _segments(car, shift_speed, shift_time, launch_speed, launch, nodes, weights
     driven = seg[:, 1:] <= last[:, None]
     vb = np.where(driven, vb, va)
     # --- full segment integrals
-    t0 = lau.time[:, None]
-    x0 = lau.distance[:, None]
     t_g, x_g, vk_g = _integrals(car, va, vb, gears, nodes, weights,
                                 skip=stall[:, 1:] | ~driven)
-    t_seg = np.concatenate([t0, t_g], axis=1)
-    x_seg = np.concatenate([x0, x_g], axis=1)
-    gone = stall | (seg > last[:, None])
-    t_seg = np.where(gone, np.inf, t_seg)
-    x_seg = np.where(gone, np.inf, x_seg)
-    later = seg[:, 1:-1] >= last[:, None]
-    t_sh = np.where(later, np.inf, ts)               # (N, G - 1): ts broadcast
-    x_sh = np.where(later, np.inf, x_shift)
-    with np.errstate(invalid="ignore"):
-        # np.nan_to_num(., nan=np.inf): NaN -> inf, +-inf -> +-the largest float
-        t_start, x_start = (np.where(np.isnan(y), np.inf,
-                                     np.minimum(np.maximum(y, -_BIG), _BIG))
-                            for y in (_cumulative(t_seg, t_sh), _cumulative(x_seg, x_sh)))
+    t_seg, x_seg, later, t_sh, x_sh, t_start, x_start = _segment_starts(
+        lau, t_g, x_g, stall, last, seg, ts, x_shift)
     vb_s = np.concatenate([v_lock, vb], axis=1)
     va_s = np.concatenate([np.zeros((nd, 1)), va], axis=1)
     # (a coast downhill can end faster than it started). The start speed of
@@ -709,8 +718,9 @@ def _run_compiled(car, shift_speed, shift_time, launch_speed, target_speed,
     x_t = _per_design(target_distance, "target_distance", nd)[:, 0]
     v1, v2 = _passing_speeds(car, passing_speeds)
     pre = _KernelPrelude(ts, w_l, w_up, _gear_factors(car, car.n, car.eta, car.m_lock))
+    # (keep: the prelude's arrays per design, with `prelude`)
     out, done = _fast.run(car, pre, v_t, x_t, v1, v2, nodes, weights, _RTOL, _TIE,
-                          keep=prelude)
+                          prelude)
     _finish_compiled(car, pre, out, v_t, nodes, weights, shifts_done=True)
     res = _kernel_measures(out, pre)
     if not done.all():
@@ -854,8 +864,8 @@ def _run_cf_compiled(car, ts, w_l, w_up, v_t, x_t, v1, v2, nodes, weights,
         pre = _KernelPrelude(ts, w_l, w_up)
     else:
         pre = _cf_prelude(car, ts, w_l, w_up, nodes, weights)
-    got = _fast.run_cf(car, pre, v_t, x_t, v1, v2, _TAIL, _TIE, keep=segments,
-                       segments=segments)
+    # (keep, segments: the prelude's arrays and the segments per design)
+    got = _fast.run_cf(car, pre, v_t, x_t, v1, v2, _TAIL, _TIE, segments, segments)
     out, done = got[0], got[1]
     _finish_compiled(car, pre, out, v_t, nodes, weights,
                      shifts_done=isinstance(pre, _KernelPrelude))
@@ -872,9 +882,13 @@ def _compiled_segments(car, pre, rows):
     """The :class:`_Segments` of the compiled closed-form driver's call: its
     prelude `pre` (the kernel's outputs, kept per design) and its segment
     `rows` (:func:`drivetrain.performance._kernels_cf.segment_row`), with the
-    meaning :func:`_segments` gives every field (tests hold them together;
-    ``t_g``, ``x_g`` are inf in the gear that ends at its balance speed, 0
-    in the gears not driven). Every design done: no launch levels off
+    meaning :func:`_segments` gives every field (tests hold them together).
+    The gears' integrals and the segments' start times and distances are
+    those of :func:`_segments` on the kernel's speeds (``_integrals``, one
+    closed-form call for all gears): the arithmetic the history samples
+    each gear with, so that a gear's last sample, the coast after it and
+    the next gear's start follow one another (the kernel's own integrals
+    differ from numpy's by ulps). Every design done: no launch levels off
     (``v_level`` is the lock-up speed)."""
     nd, ng = car.n.shape
     ns = ng + 1
@@ -884,16 +898,16 @@ def _compiled_segments(car, pre, rows):
     reason = rows[:, 2].astype(np.int64)
     v_run_max = rows[:, 3].copy()
     o = 4
-    va, vb, vk_g, d_a = (rows[:, o + j * ng:o + (j + 1) * ng] for j in range(4))
-    o += 4 * ng
-    t_seg, x_seg, t_start, x_start = (rows[:, o + j * ns:o + (j + 1) * ns]
-                                      for j in range(4))
+    va, vb, d_a = (rows[:, o + j * ng:o + (j + 1) * ng] for j in (0, 1, 3))
     stall = seg == np.where(stalls, last, -1)[:, None]
     driven = seg[:, 1:] <= last[:, None]
-    later = seg[:, 1:-1] >= last[:, None]
-    t_sh = np.where(later, np.inf, pre.ts)
-    x_sh = np.where(later, np.inf, pre.x_shift)
+    gears = _gear_factors(car, car.n, car.eta, car.m_lock)
     lau = pre.lau
+    # (closed form: no quadrature nodes)
+    t_g, x_g, vk_g = _integrals(car, va, vb, gears, None, None,
+                                skip=stall[:, 1:] | ~driven)
+    t_seg, x_seg, later, t_sh, x_sh, t_start, x_start = _segment_starts(
+        lau, t_g, x_g, stall, last, seg, pre.ts, pre.x_shift)
     v_lock = lau.speed[:, None]
     v_level = v_lock.copy()
     vb_s = np.concatenate([v_lock, vb], axis=1)
@@ -901,11 +915,9 @@ def _compiled_segments(car, pre, rows):
     engine_limited_end = ~stalls & (last == ns - 1) & (reason == 0)
     return _Segments(
         nd, ng, ns, np.arange(nd), seg, pre.ts, lau, pre.w_l, _slip_gear(car, pre.w_l),
-        _gear_factors(car, car.n, car.eta, car.m_lock), v_lock, pre.level, v_level,
-        pre.v_up, va, vb, pre.x_shift, d_a, stall, last, stalls, reason, driven,
-        np.where(driven, t_seg[:, 1:], 0.0), np.where(driven, x_seg[:, 1:], 0.0), vk_g,
-        t_seg, x_seg, later, t_sh, x_sh, t_start,
-        x_start, vb_s, va_s, v_run_max, engine_limited_end)
+        gears, v_lock, pre.level, v_level, pre.v_up, va, vb, pre.x_shift, d_a, stall,
+        last, stalls, reason, driven, t_g, x_g, vk_g, t_seg, x_seg, later, t_sh, x_sh,
+        t_start, x_start, vb_s, va_s, v_run_max, engine_limited_end)
 
 
 def _kernel_measures(out, pre):
