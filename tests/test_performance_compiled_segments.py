@@ -175,12 +175,10 @@ def test_the_compiled_segments_are_the_kernels_rows():
     rows = seen["rows"]
     assert rows.shape == (1, _fast.segment_columns(ng))
     # the kernel's own integrals and start values (the numpy ones are used)
-    o = 4 + 4 * ng
+    o = 4 + 3 * ng
     for j, name in enumerate(("t_seg", "x_seg", "t_start", "x_start")):
         np.testing.assert_allclose(rows[:, o + j * ns:o + (j + 1) * ns],
                                    getattr(sg, name), rtol=1e-12, err_msg=name)
-    vk = rows[:, 4 + 2 * ng:4 + 3 * ng]
-    np.testing.assert_allclose(vk, sg.vk_g, rtol=1e-12, err_msg="vk_g")
 
 
 def test_the_batch_call_writes_no_segments():

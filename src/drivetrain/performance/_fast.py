@@ -402,7 +402,7 @@ def segment_columns(ng):
     """Columns of a design's segment row of :func:`run_cf` (``segments=True``)
     with `ng` gears: see
     :func:`drivetrain.performance._kernels_cf.segment_row`."""
-    return 8 + 8 * ng
+    return 8 + 7 * ng
 
 
 def run_cf(car, pre, v_t, x_t, v1, v2, tail, tie, keep=False, segments=False):

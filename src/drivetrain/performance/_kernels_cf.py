@@ -227,14 +227,14 @@ def _finite_start(y):
 
 @numba.njit(cache=True, error_model="numpy")
 def segment_row(row, ng, ns, last, stalls, reason, v_run_max, va, vb, t_seg, x_seg,
-                t_start, x_start, stall_g, ae, be, ce, aa, ca):
-    """One design's segments in `row` (8 + 8 G values): ``last``,
+                t_start, x_start, ae, be, ce, aa, ca):
+    """One design's segments in `row` (8 + 7 G values): ``last``,
     ``stalls``, ``reason``, ``v_run_max``, then ``va``, ``vb`` (after the
-    balance speed and the undriven gears' vb = va), the kink speeds ``vk_g``
-    (written by the caller), ``d_a`` (net force at va) (G each) and
-    ``t_seg``, ``x_seg``, ``t_start``, ``x_start`` (G + 1 each) -- the
-    fields of ``driver._Segments`` with the meaning ``driver._segments``
-    gives them (the start values kept finite as it keeps them)."""
+    balance speed and the undriven gears' vb = va), ``d_a`` (net force at
+    va) (G each) and ``t_seg``, ``x_seg``, ``t_start``, ``x_start`` (G + 1
+    each) -- the fields of ``driver._Segments`` with the meaning
+    ``driver._segments`` gives them (the start values kept finite as it
+    keeps them)."""
     row[0] = last
     row[1] = 1.0 if stalls else 0.0
     row[2] = reason
@@ -243,10 +243,8 @@ def segment_row(row, ng, ns, last, stalls, reason, v_run_max, va, vb, t_seg, x_s
     for g in range(ng):
         row[o + g] = va[g]
         row[o + ng + g] = vb[g]
-        if g + 1 > last or g == stall_g:
-            row[o + 2 * ng + g] = vb[g]
-        row[o + 3 * ng + g] = cf_net(va[g], ae[g], be[g], ce[g], aa[g], ca[g])
-    o += 4 * ng
+        row[o + 2 * ng + g] = cf_net(va[g], ae[g], be[g], ce[g], aa[g], ca[g])
+    o += 3 * ng
     for s in range(ns):
         row[o + s] = t_seg[s]
         row[o + ns + s] = x_seg[s]
@@ -328,8 +326,6 @@ def run_cf_designs(nd, n, ae, be, ce, aa, ca, eng, m_lock, vb0, v_after, x_shift
                                    va[g], vb[g], eng[i, g])
             t_seg[g + 1] = i0 * m_lock[i, g]
             x_seg[g + 1] = i1 * m_lock[i, g]
-            if keep_sg:
-                sg[i, 4 + 2 * ng + g] = _k
         for s in range(ns):
             if s > last or (stalls and s == last):
                 t_seg[s] = np.inf
@@ -361,8 +357,8 @@ def run_cf_designs(nd, n, ae, be, ce, aa, ca, eng, m_lock, vb0, v_after, x_shift
         engine_limited_end = (not stalls) and last == ns - 1 and reason == 0
         if keep_sg:
             segment_row(sg[i], ng, ns, last, stalls, reason, v_run_max, va, vb,
-                        t_seg, x_seg, t_start, x_start, stall_g, ae[i], be[i], ce[i],
-                        aa[i], ca[i])
+                        t_seg, x_seg, t_start, x_start, ae[i], be[i], ce[i], aa[i],
+                        ca[i])
 
         # --- 0 to target speed: first segment whose end speed reaches it
         k = -1

@@ -897,8 +897,7 @@ def _compiled_segments(car, pre, rows):
     stalls = rows[:, 1] != 0
     reason = rows[:, 2].astype(np.int64)
     v_run_max = rows[:, 3].copy()
-    o = 4
-    va, vb, d_a = (rows[:, o + j * ng:o + (j + 1) * ng] for j in (0, 1, 3))
+    va, vb, d_a = (rows[:, 4 + j * ng:4 + (j + 1) * ng] for j in range(3))
     stall = seg == np.where(stalls, last, -1)[:, None]
     driven = seg[:, 1:] <= last[:, None]
     gears = _gear_factors(car, car.n, car.eta, car.m_lock)
