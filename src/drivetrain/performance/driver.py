@@ -257,10 +257,14 @@ def _run(car, shift_speed, shift_time, launch_speed, launch, target_speed,
     without it (the same driver, bit for bit) and the :class:`_Segments` of
     :func:`_segments` on `car` with these options (the time history's
     input): those the general driver's events came from where it ran on
-    `car` as it is, else computed here once (the compiled and the
-    closed-form drivers keep theirs per design); None where the designs are
-    split between the closed form and the quadrature (``car.cf_bad``)."""
-    sg = None
+    `car` as it is, those the compiled closed-form driver wrote in its call
+    (:func:`_compiled_segments`) where it did every design, else computed
+    here once (the compiled quadrature driver and the numpy closed-form
+    driver keep theirs per design; :func:`_segments` starts from the
+    compiled quadrature driver's prelude, :func:`_kernel_prelude`); None
+    where the designs are split between the closed form and the quadrature
+    (``car.cf_bad``)."""
+    sg = pre = None
     if car.cf_bad is not None:
         res = _run_split(car, shift_speed, shift_time, launch_speed, launch,
                          target_speed, target_distance, passing_speeds, nodes, weights)
@@ -268,7 +272,9 @@ def _run(car, shift_speed, shift_time, launch_speed, launch, target_speed,
         if launch is None and _fast.applies(car):
             res = _run_compiled(car, shift_speed, shift_time, launch_speed,
                                 target_speed, target_distance, passing_speeds, nodes,
-                                weights)
+                                weights, prelude=return_segments)
+            if return_segments:
+                res, pre = res
         else:
             res = _run_general(car, shift_speed, shift_time, launch_speed, launch,
                                target_speed, target_distance, passing_speeds, nodes,
@@ -283,8 +289,13 @@ def _run(car, shift_speed, shift_time, launch_speed, launch, target_speed,
         v_t = _per_design(target_speed, "target_speed", nd)
         x_t = _per_design(target_distance, "target_distance", nd)[:, 0]
         v1, v2 = _passing_speeds(car, passing_speeds)
-        res, redo = _run_cf(car, ts, w_l, w_up, v_t, x_t, v1, v2, nodes, weights)
+        got = _run_cf(car, ts, w_l, w_up, v_t, x_t, v1, v2, nodes, weights,
+                      segments=return_segments)
+        res, redo = got[0], got[1]
+        if return_segments:
+            sg = got[2]
         if np.any(redo):
+            sg = None           # (the segments of _segments, below)
             # the few designs the closed-form driver leaves: the general driver
             idx = np.flatnonzero(redo)
             # (the rule's engine speeds as given speeds; one gear has no upshift)
@@ -300,7 +311,7 @@ def _run(car, shift_speed, shift_time, launch_speed, launch, target_speed,
         # the drivers that keep their segments per design (compiled, closed
         # form): the segments of the general driver's rules, once
         sg = _segments(car, shift_speed, shift_time, launch_speed, launch, nodes,
-                       weights)
+                       weights, prelude=pre)
     return res, sg
 
 
@@ -444,13 +455,41 @@ def _prelude(car, shift_speed, shift_time, launch_speed, launch, nodes, weights)
 _BIG = np.finfo(float).max
 
 
-def _segments(car, shift_speed, shift_time, launch_speed, launch, nodes, weights):
-    """Segment speeds, feasibility and integrals of the run (quadrature path)."""
+def _segment_starts(lau, t_g, x_g, stall, last, seg, ts, x_shift):
+    """The segment integrals (launch, gears; inf where not driven through or
+    ending at a balance speed), the shifts after the last segment driven
+    (``later``) and the coasts' times and distances (inf there), and the
+    start time and distance of every segment (kept finite: NaN -> inf, inf
+    -> the largest float), from the gears' integrals `t_g`, `x_g`."""
+    t_seg = np.concatenate([lau.time[:, None], t_g], axis=1)
+    x_seg = np.concatenate([lau.distance[:, None], x_g], axis=1)
+    gone = stall | (seg > last[:, None])
+    t_seg = np.where(gone, np.inf, t_seg)
+    x_seg = np.where(gone, np.inf, x_seg)
+    later = seg[:, 1:-1] >= last[:, None]
+    t_sh = np.where(later, np.inf, ts)               # (N, G - 1): ts broadcast
+    x_sh = np.where(later, np.inf, x_shift)
+    with np.errstate(invalid="ignore"):
+        # np.nan_to_num(., nan=np.inf): NaN -> inf, +-inf -> +-the largest float
+        t_start, x_start = (np.where(np.isnan(y), np.inf,
+                                     np.minimum(np.maximum(y, -_BIG), _BIG))
+                            for y in (_cumulative(t_seg, t_sh), _cumulative(x_seg, x_sh)))
+    return t_seg, x_seg, later, t_sh, x_sh, t_start, x_start
+
+
+def _segments(car, shift_speed, shift_time, launch_speed, launch, nodes, weights,
+              prelude=None):
+    """Segment speeds, feasibility and integrals of the run (quadrature path).
+
+    `prelude`, a :class:`_Prelude` of these same inputs computed elsewhere
+    (the compiled driver's, :func:`_kernel_prelude`; :func:`_prelude` is its
+    definition), is used instead of computing it here."""
     nd, ng = car.n.shape
     ns = ng + 1                     # segments: slip, gear 1 .. gear G
     rows = np.arange(nd)
     seg = np.arange(ns)[None, :]
-    pre = _prelude(car, shift_speed, shift_time, launch_speed, launch, nodes, weights)
+    pre = (_prelude(car, shift_speed, shift_time, launch_speed, launch, nodes, weights)
+           if prelude is None else prelude)
     ts, lau, w_l, slip, gears, v_lock, level, v_level = pre[:8]
     v_up, vb, v_after, x_shift, va = pre[9:]
     # --- feasibility and stalls (segment s = gear index + 1)
@@ -489,23 +528,10 @@ def _segments(car, shift_speed, shift_time, launch_speed, launch, nodes, weights
     driven = seg[:, 1:] <= last[:, None]
     vb = np.where(driven, vb, va)
     # --- full segment integrals
-    t0 = lau.time[:, None]
-    x0 = lau.distance[:, None]
     t_g, x_g, vk_g = _integrals(car, va, vb, gears, nodes, weights,
                                 skip=stall[:, 1:] | ~driven)
-    t_seg = np.concatenate([t0, t_g], axis=1)
-    x_seg = np.concatenate([x0, x_g], axis=1)
-    gone = stall | (seg > last[:, None])
-    t_seg = np.where(gone, np.inf, t_seg)
-    x_seg = np.where(gone, np.inf, x_seg)
-    later = seg[:, 1:-1] >= last[:, None]
-    t_sh = np.where(later, np.inf, ts)               # (N, G - 1): ts broadcast
-    x_sh = np.where(later, np.inf, x_shift)
-    with np.errstate(invalid="ignore"):
-        # np.nan_to_num(., nan=np.inf): NaN -> inf, +-inf -> +-the largest float
-        t_start, x_start = (np.where(np.isnan(y), np.inf,
-                                     np.minimum(np.maximum(y, -_BIG), _BIG))
-                            for y in (_cumulative(t_seg, t_sh), _cumulative(x_seg, x_sh)))
+    t_seg, x_seg, later, t_sh, x_sh, t_start, x_start = _segment_starts(
+        lau, t_g, x_g, stall, last, seg, ts, x_shift)
     vb_s = np.concatenate([v_lock, vb], axis=1)
     va_s = np.concatenate([np.zeros((nd, 1)), va], axis=1)
     # (a coast downhill can end faster than it started). The start speed of
@@ -699,14 +725,28 @@ class _KernelPrelude:
         self.coef = self.eng = None
 
 
+def _kernel_prelude(car, pre):
+    """The :class:`_Prelude` of the compiled quadrature driver's call (its
+    prelude `pre` kept per design: launch, level-off, upshift speeds, end
+    speeds, coasts), with the meaning :func:`_prelude` gives every field
+    (tests hold them together to 1e-9)."""
+    v_lock = pre.lau.speed[:, None]
+    return _Prelude(pre.ts, pre.lau, pre.w_l, _slip_gear(car, pre.w_l), pre.gears,
+                    v_lock, pre.level, pre.v_level[:, None], pre.w_up, pre.v_up, pre.vb,
+                    pre.v_after, pre.x_shift,
+                    np.concatenate([v_lock, pre.v_after], axis=1))
+
+
 def _run_compiled(car, shift_speed, shift_time, launch_speed, target_speed,
-                  target_distance, passing_speeds, nodes, weights):
+                  target_distance, passing_speeds, nodes, weights, prelude=False):
     """:func:`_run_general` (own launch) with its prelude, segments and events
     per design in one compiled call (:func:`drivetrain.performance._fast.run`,
     numba; the numpy :func:`_prelude` is its definition); the targets in a
     gear that approaches its balance speed or in a shift are finished by the
     numpy driver's own solutions (:func:`_finish_compiled`), and the designs
-    with a target inside the launch go to :func:`_run_general` as they are."""
+    with a target inside the launch go to :func:`_run_general` as they are.
+    With `prelude`, returns ``(measures, the kernel's prelude as a
+    _Prelude)`` (:func:`_kernel_prelude`)."""
     nd = car.n.shape[0]
     ts = _shift_times(car, shift_time)
     w_l = _launch_speeds(car, launch_speed)
@@ -715,7 +755,9 @@ def _run_compiled(car, shift_speed, shift_time, launch_speed, target_speed,
     x_t = _per_design(target_distance, "target_distance", nd)[:, 0]
     v1, v2 = _passing_speeds(car, passing_speeds)
     pre = _KernelPrelude(ts, w_l, w_up, _gear_factors(car, car.n, car.eta, car.m_lock))
-    out, done = _fast.run(car, pre, v_t, x_t, v1, v2, nodes, weights, _RTOL, _TIE)
+    # (keep: the prelude's arrays per design, with `prelude`)
+    out, done = _fast.run(car, pre, v_t, x_t, v1, v2, nodes, weights, _RTOL, _TIE,
+                          prelude)
     _finish_compiled(car, pre, out, v_t, nodes, weights, shifts_done=True)
     res = _kernel_measures(out, pre)
     if not done.all():
@@ -726,7 +768,7 @@ def _run_compiled(car, shift_speed, shift_time, launch_speed, target_speed,
                            None, v_t[idx], x_t[idx], (v1[idx], v2[idx]), nodes, weights)
         for name, arr in zip(res._fields, res, strict=True):
             arr[idx] = getattr(sub, name)
-    return res
+    return (res, _kernel_prelude(car, pre)) if prelude else res
 
 
 def _finish_compiled(car, pre, out, v_t, nodes, weights, shifts_done=False):
@@ -842,23 +884,76 @@ def _cf_prelude(car, ts, w_l, w_up, nodes, weights):
                       va)
 
 
-def _run_cf_compiled(car, ts, w_l, w_up, v_t, x_t, v1, v2, nodes, weights):
+def _run_cf_compiled(car, ts, w_l, w_up, v_t, x_t, v1, v2, nodes, weights,
+                     segments=False):
     """:func:`_run_cf_numpy` with its prelude, segments and events per design
     in one compiled call (:func:`drivetrain.performance._fast.run_cf`, numba;
     the numpy :func:`_cf_prelude` is its definition, and runs instead where
     the adhesion limit depends on speed); a distance covered during a shift
     is finished by the numpy driver's coast solution (:func:`_finish_compiled`).
     The designs of reasons 1-3 run in the kernel with the general driver's
-    reasons; the others :func:`_run_cf_numpy` leaves (``redo``) are left alike."""
+    reasons; the others :func:`_run_cf_numpy` leaves (``redo``) are left alike.
+
+    With `segments`, a third output: the :class:`_Segments` the kernel wrote
+    in the same call (:func:`_compiled_segments`), or None where it did not
+    (a numpy prelude) or did not do every design."""
     if car.adh_args is None:
         pre = _KernelPrelude(ts, w_l, w_up)
     else:
         pre = _cf_prelude(car, ts, w_l, w_up, nodes, weights)
-    out, done = _fast.run_cf(car, pre, v_t, x_t, v1, v2, _TAIL, _TIE)
+    # (keep, segments: the prelude's arrays and the segments per design)
+    got = _fast.run_cf(car, pre, v_t, x_t, v1, v2, _TAIL, _TIE, segments, segments)
+    out, done = got[0], got[1]
     _finish_compiled(car, pre, out, v_t, nodes, weights,
                      shifts_done=isinstance(pre, _KernelPrelude))
     res = _kernel_measures(out, pre)
-    return res, ~done
+    if not segments:
+        return res, ~done
+    rows = got[2]
+    sg = (_compiled_segments(car, pre, rows) if rows is not None and done.all()
+          else None)
+    return res, ~done, sg
+
+
+def _compiled_segments(car, pre, rows):
+    """The :class:`_Segments` of the compiled closed-form driver's call: its
+    prelude `pre` (the kernel's outputs, kept per design) and its segment
+    `rows` (:func:`drivetrain.performance._kernels_cf.segment_row`), with the
+    meaning :func:`_segments` gives every field (tests hold them together).
+    The gears' integrals and the segments' start times and distances are
+    those of :func:`_segments` on the kernel's speeds (``_integrals``, one
+    closed-form call for all gears): the arithmetic the history samples
+    each gear with, so that a gear's last sample, the coast after it and
+    the next gear's start follow one another (the kernel's own integrals
+    differ from numpy's by ulps). Every design done: no launch levels off
+    (``v_level`` is the lock-up speed)."""
+    nd, ng = car.n.shape
+    ns = ng + 1
+    seg = np.arange(ns)[None, :]
+    last = rows[:, 0].astype(np.int64)
+    stalls = rows[:, 1] != 0
+    reason = rows[:, 2].astype(np.int64)
+    v_run_max = rows[:, 3].copy()
+    va, vb, d_a = (rows[:, 4 + j * ng:4 + (j + 1) * ng] for j in range(3))
+    stall = seg == np.where(stalls, last, -1)[:, None]
+    driven = seg[:, 1:] <= last[:, None]
+    gears = _gear_factors(car, car.n, car.eta, car.m_lock)
+    lau = pre.lau
+    # (closed form: no quadrature nodes)
+    t_g, x_g, vk_g = _integrals(car, va, vb, gears, None, None,
+                                skip=stall[:, 1:] | ~driven)
+    t_seg, x_seg, later, t_sh, x_sh, t_start, x_start = _segment_starts(
+        lau, t_g, x_g, stall, last, seg, pre.ts, pre.x_shift)
+    v_lock = lau.speed[:, None]
+    v_level = v_lock.copy()
+    vb_s = np.concatenate([v_lock, vb], axis=1)
+    va_s = np.concatenate([np.zeros((nd, 1)), va], axis=1)
+    engine_limited_end = ~stalls & (last == ns - 1) & (reason == 0)
+    return _Segments(
+        nd, ng, ns, np.arange(nd), seg, pre.ts, lau, pre.w_l, _slip_gear(car, pre.w_l),
+        gears, v_lock, pre.level, v_level, pre.v_up, va, vb, pre.x_shift, d_a, stall,
+        last, stalls, reason, driven, t_g, x_g, vk_g, t_seg, x_seg, later, t_sh, x_sh,
+        t_start, x_start, vb_s, va_s, v_run_max, engine_limited_end)
 
 
 def _kernel_measures(out, pre):
@@ -881,13 +976,17 @@ def _kernel_measures(out, pre):
         feasible=feasible, reason=reason)
 
 
-def _run_cf(car, ts, w_l, w_up, v_t, x_t, v1, v2, nodes, weights):
+def _run_cf(car, ts, w_l, w_up, v_t, x_t, v1, v2, nodes, weights, segments=False):
     """The batch engine in closed form (quadratic torque curve, own launch):
     compiled (:func:`_run_cf_compiled`) with numba, else :func:`_run_cf_numpy`.
     Returns the measures and the mask of the designs left to the general
-    driver."""
-    run = _run_cf_compiled if _fast.applies_cf(car) else _run_cf_numpy
-    return run(car, ts, w_l, w_up, v_t, x_t, v1, v2, nodes, weights)
+    driver and, with `segments`, the compiled driver's :class:`_Segments`
+    or None (numpy: :func:`_run` computes them)."""
+    if _fast.applies_cf(car):
+        return _run_cf_compiled(car, ts, w_l, w_up, v_t, x_t, v1, v2, nodes, weights,
+                                segments=segments)
+    res = _run_cf_numpy(car, ts, w_l, w_up, v_t, x_t, v1, v2, nodes, weights)
+    return (*res, None) if segments else res
 
 
 def _run_cf_numpy(car, ts, w_l, w_up, v_t, x_t, v1, v2, nodes, weights):
