@@ -124,3 +124,67 @@ def test_coast_time_by_bisection_equals_the_converged_newton(grade):
     np.testing.assert_allclose(t_b, t_ref, rtol=1e-9)
     np.testing.assert_allclose(v_b, v_ref, rtol=1e-9)
     assert t_b.shape == v0.shape
+
+
+def test_closed_form_distance_by_bisection_equals_the_converged_newton(monkeypatch):
+    """The numpy closed-form driver (quadratic curve): its distance Newton
+    allowed one step only, the bisection fallback finishes every entry."""
+    from drivetrain.performance import closed_form
+
+    monkeypatch.setenv("DRIVETRAIN_NUMBA", "0")
+    _, kw = _kw()
+    n = _ratios()
+    args = dict(**kw, shift_time=0.4, target_distance=400.0)
+    ref = performance.acceleration_performance(n, **args)
+    calls = _spy(monkeypatch, closed_form, "_cf_distance_by_bisection")
+    monkeypatch.setattr(driver, "_cf_distance",
+                        functools.partial(closed_form._cf_distance, steps=1))
+    got = performance.acceleration_performance(n, **args)
+    assert calls, "the bisection fallback did not run"
+    assert ref.distance_reached.all()
+    np.testing.assert_allclose(got.time_to_distance, ref.time_to_distance, rtol=1e-7)
+    np.testing.assert_allclose(got.distance_exit_speed, ref.distance_exit_speed,
+                               rtol=1e-6)
+
+
+@pytest.mark.parametrize("stall", [False, True])
+def test_compiled_closed_form_distance_by_bisection(stall):
+    """The compiled closed-form distance (``_kernels_cf.cf_distance``) with no
+    Newton step: its bisection gives the converged Newton answer, in v and, in
+    a gear approaching its balance speed (30 m/s here), in s."""
+    kcf = pytest.importorskip("drivetrain.performance._kernels_cf")
+    m, lo = 1300.0, 10.0
+    if stall:
+        coef, hi = (-1.0, 0.0, 900.0, -0.3, 9000.0), 30.0          # F(30) = 0
+    else:
+        coef, hi = (-0.5, 10.0, 3000.0, -0.3, 9000.0), 30.0
+    i1 = kcf.cf_select(*coef, lo, hi * (1 - 1e-3) if stall else hi, True)[1]
+    x_full = i1 * m
+    for frac in (0.05, 0.5, 0.95):
+        rem = frac * x_full
+        v_n, t_n, _ = kcf.cf_distance(*coef, m, lo, hi, rem, stall, x_full, True,
+                                      1e-6, 12)
+        v_b, t_b, _ = kcf.cf_distance(*coef, m, lo, hi, rem, stall, x_full, True,
+                                      1e-6, 0)
+        x_b = kcf.cf_select(*coef, lo, v_b, True)[1] * m
+        assert x_b == pytest.approx(rem, rel=1e-9)
+        assert v_b == pytest.approx(v_n, rel=1e-6)
+        assert t_b == pytest.approx(t_n, rel=1e-6)
+
+
+@pytest.mark.parametrize("grade", [0.0, 0.05, -0.03])
+def test_compiled_coast_time_by_bisection(grade):
+    """The compiled prelude's coast time to a distance: its bisection fallback
+    (``_kernels_prelude.coast_time_by_bisection``) from a poor iterate gives the
+    numpy definition's time."""
+    kp = pytest.importorskip("drivetrain.performance._kernels_prelude")
+    from drivetrain.performance.equations import _coast, _coast_time_to_distance
+
+    m_c, c = 1250.0, 0.4
+    a0 = 1200.0 * 9.81 * (0.012 + grade)
+    for v0 in (8.0, 20.0, 35.0):
+        want = 0.7 * float(_coast(v0, 0.6, m_c, a0, c)[1])
+        t_ref = float(_coast_time_to_distance(np.array([[v0]]), want, m_c, a0, c)[0][0, 0])
+        for start in (0.0, 1e-9, 50.0, np.nan):
+            t = kp.coast_time_by_bisection(v0, want, m_c, a0, c, start)
+            assert t == pytest.approx(t_ref, rel=1e-9)

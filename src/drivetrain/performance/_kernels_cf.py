@@ -209,6 +209,27 @@ def cf_distance(ae, be, ce, aa, ca, m, lo, hi, rem, stall, x_full, eng, tail, st
         resid = abs(miss) / max(rem, 1.0)
         if not resid > 1e-4:
             break
+    else:
+        # not converged in the steps: bisection on the bracket, as
+        # ``closed_form._cf_distance_by_bisection``
+        z_lo, z_hi = (0.0, 700.0) if stall else (lo, hi)
+        width = z_hi - z_lo
+        for _ in range(100):
+            z = 0.5 * (z_lo + z_hi)
+            v = hi - gap * math.exp(-z) if stall else z
+            x_p = cf_select(ae, be, ce, aa, ca, lo, v, eng)[1] * m
+            if x_p < rem:
+                z_lo = z
+            else:
+                z_hi = z
+            if abs(z_hi - z_lo) <= 1e-12 * width:
+                break
+        z = 0.5 * (z_lo + z_hi)
+        v = hi - gap * math.exp(-z) if stall else z
+        i0, i1, _k = cf_select(ae, be, ce, aa, ca, lo, v, eng)
+        t_out = i0 * m + ((rem - i1 * m) / v if v > 0 else 0.0)
+        v_out = v
+        near = stall and hi - v <= tail * hi
     return v_out, t_out, near
 
 

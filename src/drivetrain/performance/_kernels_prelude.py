@@ -174,11 +174,37 @@ def finish_in_shift(nd, out, m_coast, a0, rc):
             t = t + _nan_to_num(miss / v if v > 0 else 0.0)
             if abs(miss) <= _SHIFT_TOL * max(rem, 1.0):
                 break
-        v, _x = coast(v0, t, m_coast[i], a0[i], rc[i])
+        v, x = coast(v0, t, m_coast[i], a0[i], rc[i])
+        if not abs(rem - x) <= _SHIFT_TOL * max(rem, 1.0):
+            t = coast_time_by_bisection(v0, rem, m_coast[i], a0[i], rc[i], t)
+            v, x = coast(v0, t, m_coast[i], a0[i], rc[i])
         out[i, 2] = out[i, 14] + t
         reached = math.isfinite(out[i, 2])
         out[i, 3] = v if reached else out[i, 8]
         out[i, 4] = 1.0 if reached else 0.0
+
+
+@numba.njit(cache=True, error_model="numpy")
+def coast_time_by_bisection(v0, rem, m_c, a0, rc, t):
+    """One entry of :func:`~drivetrain.performance.equations._coast_time_by_bisection`
+    (the fallback where the coast's Newton iteration in time did not
+    converge): the bracket [0, T], T doubled from the iterate `t` until the
+    coast covers `rem`, then halved to 1e-13 of T."""
+    hi = t if (t == t and t > 1e-3 and t < np.inf) else 1e-3
+    for _ in range(60):
+        if coast(v0, hi, m_c, a0, rc)[1] >= rem:
+            break
+        hi = 2.0 * hi
+    lo = 0.0
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        if coast(v0, mid, m_c, a0, rc)[1] < rem:
+            lo = mid
+        else:
+            hi = mid
+        if hi - lo <= 1e-13 * hi:
+            break
+    return 0.5 * (lo + hi)
 
 
 @numba.njit(cache=True, error_model="numpy")

@@ -16,7 +16,7 @@ from drivetrain.performance.car import (
     _cf_grip_coefficients,
     _cf_net_force,
 )
-from drivetrain.performance.roots import _TAIL
+from drivetrain.performance.roots import _TAIL, _bisect_increasing
 
 
 def net_force_integrals(a, b, c, start_speed, end_speed):
@@ -360,4 +360,36 @@ def _cf_distance(coef, m, lo, hi, rem, stall, x_full, eng, steps=12):
             live = np.ones((act.size, 1), dtype=bool)
         else:
             live = keep[:, None]
+    else:
+        # the entries still live after the steps did not converge: bisection
+        # on the bracket (the distance grows with v, and with s where the gear
+        # approaches its balance speed)
+        bad = act[live[:, 0]]
+        if bad.size:
+            t_b, v_b, near_b = _cf_distance_by_bisection(
+                [x[bad] for x in fixed])
+            t_out[bad], v_out[bad] = t_b, v_b
+            near[bad] = near_b
     return v_out, t_out, near
+
+
+def _cf_distance_by_bisection(fixed):
+    """:func:`_cf_distance` by bisection (its fallback where Newton did not
+    converge): in v on [lo, hi], in s on [0, 700] for a stalling gear. Time
+    with the same first-order correction; `near` as there."""
+    ae, be, ce, aa, ca, m, lo, hi, rem, gap, stall, eng = fixed
+    stall = np.broadcast_to(stall, lo.shape)
+
+    def speed(z):
+        return np.where(stall, hi - gap * np.exp(-z), z)
+
+    def distance(z):
+        return _cf_select(ae, be, ce, aa, ca, lo, speed(z), eng)[1] * m
+
+    z = _bisect_increasing(distance, np.where(stall, 0.0, lo), np.where(stall, 700.0, hi),
+                           rem)
+    v = speed(z)
+    i0, i1, _ = _cf_select(ae, be, ce, aa, ca, lo, v, eng)
+    with np.errstate(all="ignore"):
+        t = i0 * m + np.where(v > 0, (rem - i1 * m) / v, 0.0)
+    return t, v, stall & (hi - v <= _TAIL * hi)
