@@ -46,7 +46,8 @@ share of normal, tall and crawler designs in the mix), and in the same P
 workers; speed-ups are per core (1 process against 1 process, P against P).
 Start-up (interpreter and imports, worker start, the first call) is
 reported separately and is in no rate. The peak memory of one unchunked
-call is measured in a fresh child process. Tests never run this script.
+call is measured in a fresh child process, after a warm-up call that loads
+numba and the kernels (about 90 MB of RSS, once per process). Tests never run this script.
 The one-design rows run in this process after the batches, i.e. with numba
 loaded: a call of fewer than ``performance._fast.MIN_DESIGNS`` designs in a
 process that has not loaded numba takes the numpy path (loading numba and the
@@ -252,8 +253,12 @@ def memory_case(engine, n):
         performance.acceleration_performance(ratios, **CAR, **kw, **RUN, slope=slope,
                                              quadrature_order=ORDER)
 
+    # the warm-up runs >= MIN_DESIGNS designs, so that it loads numba and the
+    # kernels (~90 MB of RSS, once per process) before the measured call, as a
+    # long-running process has (a call of fewer designs takes the numpy path)
+    warm = max(8, _fast.MIN_DESIGNS)
     call.warmup = lambda: performance.acceleration_performance(
-        ratios[:8], **CAR, **kw, **RUN, slope=slope[:8], quadrature_order=ORDER)
+        ratios[:warm], **CAR, **kw, **RUN, slope=slope[:warm], quadrature_order=ORDER)
     return call, ratios.nbytes + slope.nbytes
 
 
