@@ -80,9 +80,6 @@ def _compile():
     k.roots_3d(0, *([one] * 14), 1, 1e-9, True, xs, cs, out)
     one2, one1 = _readonly(np.ones((1, 1))), _readonly(np.ones(1))
     empty2 = _readonly(np.ones((1, 0)))
-    k.run_2d(*([one2] * 5), empty2, empty2, *([one1] * 16), _readonly([True], bool),
-             _readonly([False], bool), one1, xs, cs, one1, one1, np.zeros((1, 20)),
-             np.zeros(1, bool))
     kcf.run_cf_2d(*([one2] * 7), _readonly(np.ones((1, 1)), bool), one2, empty2, empty2,
                 *([one1] * 11), _readonly([True], bool), _readonly([False], bool), 1e-6,
                 np.zeros((1, 20)), np.zeros(1, bool))

@@ -28,6 +28,8 @@ _R1 = types.Array(types.float64, 1, "C", readonly=True)
 _R2 = types.Array(types.float64, 2, "C", readonly=True)
 _W3 = types.Array(types.float64, 3, "C")
 _W2 = types.Array(types.float64, 2, "C")
+_R2A = types.Array(types.float64, 2, "C", readonly=True)
+_B1 = types.Array(types.boolean, 1, "C", readonly=True)
 
 
 @numba.njit(types.float64(types.float64, _R1, _R2), cache=True, inline="always")
@@ -953,36 +955,3 @@ def hermite_inverse(x_end, p0, p1, span, rem):
         u = u - (f / df if df > 0 else 0.0)
         u = 0.0 if u < 0.0 else (1.0 if u > 1.0 else u)
     return 0.5 if u != u else u
-
-
-_R2A = types.Array(types.float64, 2, "C", readonly=True)
-_B1 = types.Array(types.boolean, 1, "C", readonly=True)
-
-
-@numba.njit(types.void(*([_R2A] * 7), *([_R1] * 16), _B1, _B1, _R1, _R1, _R2, _R1, _R1,
-                       _W2, types.Array(types.boolean, 1, "C")),
-            cache=True, error_model="numpy")
-def run_2d(n, ws, kf, m_lock, vb0, v_after, x_shift, a0, rc, fa, mm, r, w_idle, w_max,
-           ts, lau_t, lau_x, v_lock, v_level, v_t, x_t, v1, v2, lau_ok, level, breaks, x,
-           c, nodes, weights, out, done):
-    """:func:`run_designs` with its work arrays (rows of the (N, G) and (N, G - 1)
-    arrays, entries of the (N,) ones)."""
-    nd, ng = n.shape
-    pts = np.empty(2 * (breaks.size + 40))
-    grade = _grades()
-    va = np.empty(ng)
-    vb = np.empty(ng)
-    d_a = np.empty(ng)
-    vk_g = np.empty(ng)
-    t_seg = np.empty(ng + 1)
-    x_seg = np.empty(ng + 1)
-    t_start = np.empty(ng + 1)
-    x_start = np.empty(ng + 1)
-    ends = np.empty((4, ng))
-    # each gear's pieces (their number, then start, end, t, x of each; start,
-    # kink, knots and end make at most breaks.size + 2 of them)
-    mem = np.zeros(ng * (1 + 4 * (breaks.size + 2)))
-    run_designs(nd, n, ws, kf, m_lock, vb0, v_after, x_shift, a0, rc, fa, mm, r, w_idle,
-                w_max, ts, lau_t, lau_x, v_lock, lau_ok, level, v_level, v_t, x_t, v1, v2,
-                breaks, x, c, nodes, weights, pts, grade, va, vb, d_a, t_seg, x_seg,
-                t_start, x_start, vk_g, ends, mem, out, done)

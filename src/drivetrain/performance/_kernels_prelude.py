@@ -465,7 +465,7 @@ def prelude_run_2d(n, ws, kf, m_lock, m_slip, m_coast, mm, r, a0, rc, fa, w_idle
     are outputs; the end speeds `vb` and the coasts `v_after`, `x_shift` too
     where they have a row per design, else (zero rows) they stay in
     per-block work arrays. `out` and `done` as in
-    :func:`~drivetrain.performance._kernels.run_2d`, the distances covered
+    :func:`~drivetrain.performance._kernels.run_designs`, the distances covered
     during a shift finished (:func:`finish_in_shift`)."""
     nd, ng = n.shape
     keep = vb.shape[0] == nd

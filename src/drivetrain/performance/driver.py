@@ -248,6 +248,21 @@ def _gear_distance_by_bisection(sub, coef, g_a, lo, hi, vk, rem, nodes, weights)
     return t, v
 
 
+def _run_inputs(car, shift_speed, shift_time, launch_speed, target_speed,
+                target_distance, passing_speeds):
+    """The per-design inputs of a run with its own launch: shift times (N, 1),
+    launch speeds (N, 1), the rule's upshift engine speeds (N, G - 1), target
+    speed (N, 1) and distance (N,), passing speeds (N, 1) each."""
+    nd = car.n.shape[0]
+    ts = _shift_times(car, shift_time)
+    w_l = _launch_speeds(car, launch_speed)
+    w_up = _upshift_engine_speeds(car, shift_speed)
+    v_t = _per_design(target_speed, "target_speed", nd)
+    x_t = _per_design(target_distance, "target_distance", nd)[:, 0]
+    v1, v2 = _passing_speeds(car, passing_speeds)
+    return ts, w_l, w_up, v_t, x_t, v1, v2
+
+
 def _run(car, shift_speed, shift_time, launch_speed, launch, target_speed,
          target_distance, passing_speeds, nodes, weights, return_segments=False):
     """The batch engine: closed form where it applies (:func:`_run_cf`),
@@ -282,13 +297,9 @@ def _run(car, shift_speed, shift_time, launch_speed, launch, target_speed,
             if return_segments:
                 res, sg = res
     else:
-        nd = car.n.shape[0]
-        ts = _shift_times(car, shift_time)
-        w_l = _launch_speeds(car, launch_speed)
-        w_up = _upshift_engine_speeds(car, shift_speed)
-        v_t = _per_design(target_speed, "target_speed", nd)
-        x_t = _per_design(target_distance, "target_distance", nd)[:, 0]
-        v1, v2 = _passing_speeds(car, passing_speeds)
+        ts, w_l, w_up, v_t, x_t, v1, v2 = _run_inputs(
+            car, shift_speed, shift_time, launch_speed, target_speed, target_distance,
+            passing_speeds)
         got = _run_cf(car, ts, w_l, w_up, v_t, x_t, v1, v2, nodes, weights,
                       segments=return_segments)
         res, redo = got[0], got[1]
@@ -747,13 +758,9 @@ def _run_compiled(car, shift_speed, shift_time, launch_speed, target_speed,
     with a target inside the launch go to :func:`_run_general` as they are.
     With `prelude`, returns ``(measures, the kernel's prelude as a
     _Prelude)`` (:func:`_kernel_prelude`)."""
-    nd = car.n.shape[0]
-    ts = _shift_times(car, shift_time)
-    w_l = _launch_speeds(car, launch_speed)
-    w_up = _upshift_engine_speeds(car, shift_speed)
-    v_t = _per_design(target_speed, "target_speed", nd)
-    x_t = _per_design(target_distance, "target_distance", nd)[:, 0]
-    v1, v2 = _passing_speeds(car, passing_speeds)
+    ts, w_l, w_up, v_t, x_t, v1, v2 = _run_inputs(
+        car, shift_speed, shift_time, launch_speed, target_speed, target_distance,
+        passing_speeds)
     pre = _KernelPrelude(ts, w_l, w_up, _gear_factors(car, car.n, car.eta, car.m_lock))
     # (keep: the prelude's arrays per design, with `prelude`)
     out, done = _fast.run(car, pre, v_t, x_t, v1, v2, nodes, weights, _RTOL, _TIE,
