@@ -246,6 +246,14 @@ def _finite_start(y):
     return _BIG if y > _BIG else (-_BIG if y < -_BIG else y)
 
 
+@numba.njit(cache=True)
+def segment_work(ng):
+    """The per-design work arrays of a driver's segments: va, vb (G) and the
+    segment times, distances, start times and start distances (G + 1)."""
+    return (np.empty(ng), np.empty(ng), np.empty(ng + 1), np.empty(ng + 1),
+            np.empty(ng + 1), np.empty(ng + 1))
+
+
 @numba.njit(cache=True, error_model="numpy")
 def segment_row(row, ng, ns, last, stalls, reason, v_run_max, va, vb, t_seg, x_seg,
                 t_start, x_start, ae, be, ce, aa, ca):
@@ -477,12 +485,7 @@ def run_cf_2d(n, ae, be, ce, aa, ca, m_lock, eng, vb0, v_after, x_shift, r, w_id
               done):
     """:func:`run_cf_designs` with its work arrays."""
     nd, ng = n.shape
-    va = np.empty(ng)
-    vb = np.empty(ng)
-    t_seg = np.empty(ng + 1)
-    x_seg = np.empty(ng + 1)
-    t_start = np.empty(ng + 1)
-    x_start = np.empty(ng + 1)
+    va, vb, t_seg, x_seg, t_start, x_start = segment_work(ng)
     run_cf_designs(nd, n, ae, be, ce, aa, ca, eng, m_lock, vb0, v_after, x_shift, r,
                    w_idle, w_max, ts, lau_t, lau_x, v_lock, lau_ok, level, v_t, x_t, v1,
                    v2, tail, va, vb, t_seg, x_seg, t_start, x_start, out, done,

@@ -55,6 +55,7 @@ from drivetrain.performance._kernels_cf import (
     cf_net,
     cf_piecewise,
     run_cf_designs,
+    segment_work,
 )
 
 #: (N, G) inputs of any layout (a ratio array built column by column is
@@ -338,12 +339,7 @@ def prelude_run_cf_2d(n, eta, m_lock, m_slip, m_coast, mm, r, a0, rc, fa, k_adh,
     w_aa, w_ca, w_vb = np.empty((blk, ng)), np.empty((blk, ng)), np.empty((blk, ng))
     w_after = np.empty((blk, max(ng - 1, 0)))
     w_shift = np.empty((blk, max(ng - 1, 0)))
-    va = np.empty(ng)
-    vbw = np.empty(ng)
-    t_seg = np.empty(ng + 1)
-    x_seg = np.empty(ng + 1)
-    t_start = np.empty(ng + 1)
-    x_start = np.empty(ng + 1)
+    va, vbw, t_seg, x_seg, t_start, x_start = segment_work(ng)
     for a in range(0, nd, _BLOCK):
         b = min(nd, a + _BLOCK)
         m = b - a
@@ -475,14 +471,9 @@ def prelude_run_2d(n, ws, kf, m_lock, m_slip, m_coast, mm, r, a0, rc, fa, w_idle
     w_shift = np.empty((blk, max(ng - 1, 0)))
     pts = np.empty(2 * (breaks.size + 40))
     grade = _grades()
-    va = np.empty(ng)
-    vbw = np.empty(ng)
+    va, vbw, t_seg, x_seg, t_start, x_start = segment_work(ng)
     d_a = np.empty(ng)
     vk_g = np.empty(ng)
-    t_seg = np.empty(ng + 1)
-    x_seg = np.empty(ng + 1)
-    t_start = np.empty(ng + 1)
-    x_start = np.empty(ng + 1)
     ends = np.empty((4, ng))
     mem = np.zeros(ng * (1 + 4 * (breaks.size + 2)))    # run_designs' kept pieces
     for a in range(0, nd, _BLOCK):
