@@ -264,7 +264,15 @@ def main(argv=None):
     n = len(studies)
     print(f"{n} vehicles: {len(usable)} cars at running-order mass, then +200 kg, ...")
 
-    # warm-up, then alternate passes (FASTSim, drivetrain, FASTSim, ...)
+    # warm-up, then alternate passes (FASTSim, drivetrain, FASTSim, ...); the
+    # warm-up loads drivetrain's compiled kernels where numba is installed
+    # (a process that has not loaded numba runs one-design calls on the numpy
+    # path, performance._fast.MIN_DESIGNS), as a sweep over vehicles has them
+    from drivetrain.performance import _fast
+
+    kernels = _fast.available()
+    print("drivetrain: " + ("compiled kernels (numba) loaded" if kernels else
+                            "numpy path (numba not installed or switched off)"))
     fastsim_run(fs, fs_veh[0], cyc_cut, params)
     studies[0].run()
     measures_only(studies[0])
