@@ -49,6 +49,7 @@ from drivetrain.performance.launch import (
     _slip_gear,
 )
 from drivetrain.performance.quadrature import (
+    _gear_distance_by_bisection,
     _graded,
     _integrals,
     _stall_distance,
@@ -60,7 +61,6 @@ from drivetrain.performance.roots import (
     _TAIL,
     _TIE,
     _balance_speed,
-    _bisect_increasing,
     _hermite_inverse,
     _quadratic_balance_speed,
 )
@@ -222,30 +222,6 @@ def _after_the_run(t_start, x_start, t_seg, x_seg, v_end, x_t, limited, t_dist,
 # --------------------------------------------------------------------------
 #: Newton steps of the distance target in a gear before the bisection fallback
 _DISTANCE_STEPS = 10
-
-
-def _gear_distance_by_bisection(sub, coef, g_a, lo, hi, vk, rem, nodes, weights):
-    """Time and end speed (N, 1) at which the distance `rem` from `lo` is
-    covered in a gear (bracket [lo, hi]), by bisection on the end speed
-    (:func:`~drivetrain.performance.roots._bisect_increasing`): the fallback
-    of the gear's Newton iteration where it did not converge in
-    :data:`_DISTANCE_STEPS` steps. `coef`, the net-force coefficients of the
-    closed form (else None: quadrature on the car rows `sub`), and the gear
-    `g_a` of these rows."""
-    cf = coef is not None
-
-    def integral(v):
-        if cf:
-            i0, i1, _ = _cf_piecewise(*coef, lo, v)
-            return i0 * g_a.mass, i1 * g_a.mass
-        t_p, x_p, _ = _integrals(sub, lo, v, g_a, nodes, weights, vk=vk)
-        return t_p, x_p
-
-    v = _bisect_increasing(lambda u: integral(u)[1], lo, hi, rem)
-    t_p, x_p = integral(v)
-    with np.errstate(all="ignore"):
-        t = t_p + np.where(v > 0, (rem - x_p) / v, 0.0)
-    return t, v
 
 
 def _run_inputs(car, shift_speed, shift_time, launch_speed, target_speed,

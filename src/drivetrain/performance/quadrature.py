@@ -17,7 +17,7 @@ from numpy.polynomial.legendre import leggauss
 from drivetrain.exceptions import ParameterError
 from drivetrain.performance import _fast
 from drivetrain.performance.car import _engine_force, _Gear, _grip, _net_force, _rows
-from drivetrain.performance.closed_form import _cf_integrals
+from drivetrain.performance.closed_form import _cf_integrals, _cf_piecewise
 from drivetrain.performance.roots import _TAIL, _bisect_increasing, _illinois
 
 
@@ -267,3 +267,27 @@ def _stall_distance(car, va, v_bal, gear, vk, rem, nodes, weights, steps=12):
     with np.errstate(all="ignore"):
         t = t + np.where(v > 0, (rem - x) / v, 0.0)
     return v, t
+
+
+def _gear_distance_by_bisection(sub, coef, g_a, lo, hi, vk, rem, nodes, weights):
+    """Time and end speed (N, 1) at which the distance `rem` from `lo` is
+    covered in a gear (bracket [lo, hi]), by bisection on the end speed
+    (:func:`~drivetrain.performance.roots._bisect_increasing`): the fallback
+    of the gear's Newton iteration where it did not converge in
+    :data:`~drivetrain.performance.driver._DISTANCE_STEPS` steps. `coef`: the
+    net-force coefficients of the closed form (else None: quadrature on the
+    car rows `sub`); `g_a` the gear of these rows."""
+    cf = coef is not None
+
+    def integral(v):
+        if cf:
+            i0, i1, _ = _cf_piecewise(*coef, lo, v)
+            return i0 * g_a.mass, i1 * g_a.mass
+        t_p, x_p, _ = _integrals(sub, lo, v, g_a, nodes, weights, vk=vk)
+        return t_p, x_p
+
+    v = _bisect_increasing(lambda u: integral(u)[1], lo, hi, rem)
+    t_p, x_p = integral(v)
+    with np.errstate(all="ignore"):
+        t = t_p + np.where(v > 0, (rem - x_p) / v, 0.0)
+    return t, v
