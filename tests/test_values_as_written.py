@@ -54,9 +54,9 @@ def _design_error(tmp_path, old, new, name="car.toml"):
     ("inf", "finite"),
     ("-inf", "finite"),
     ("nan", "finite"),
-    ('"1200"', "valid number"),
-    ("'1200'", "valid number"),
-    ("true", "valid number"),
+    ('"1200"', "must be a number in [50, 100000] kg (written without quotes)"),
+    ("'1200'", "must be a number in [50, 100000] kg (written without quotes)"),
+    ("true", "must be a number in [50, 100000] kg"),
 ])
 def test_a_number_is_shown_as_written(tmp_path, token, rule):
     msg = _design_error(tmp_path, "mass_kg = 1200", f"mass_kg = {token}  # comment")

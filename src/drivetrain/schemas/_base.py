@@ -20,6 +20,10 @@ from drivetrain.schemas._source import as_written, remember_data
 
 #: pydantic error types of a number outside a Field bound.
 _RANGE_ERRORS = ("greater_than", "greater_than_equal", "less_than", "less_than_equal")
+#: pydantic's errors of a value that is not a number, and the kind of number
+_NUMBER_ERRORS = {"float_type": "a number", "float_parsing": "a number",
+                  "int_type": "a whole number", "int_parsing": "a whole number",
+                  "int_from_float": "a whole number"}
 
 
 class Schema(BaseModel):
@@ -61,6 +65,14 @@ def _named_keys(source, loc, table, msg: str) -> str:
     return " (" + ", ".join(s for _, s in sorted(found)[:_MOST_NAMED]) + ")"
 
 
+def _parses_as_number(text: str) -> bool:
+    try:
+        float(text)
+    except ValueError:
+        return False
+    return True
+
+
 def validate(schema: type[Schema], data: dict, source: str = "<input>"):
     """Validate `data` against `schema`; the first error becomes an InputFileError.
 
@@ -91,6 +103,13 @@ def validate(schema: type[Schema], data: dict, source: str = "<input>"):
         limit = LIMITS.get(".".join(p for p in err["loc"] if isinstance(p, str)))
         if limit is not None and err["type"] in _RANGE_ERRORS:
             msg = limit.rule()  # the documented range, in the key's units
+        elif err["type"] in _NUMBER_ERRORS:
+            # the rule in the key's terms: a number (unquoted), in its range
+            msg = f"must be {_NUMBER_ERRORS[err['type']]}"
+            if limit is not None:
+                msg += " " + limit.rule().removeprefix("must be ")
+            if isinstance(value, str) and _parses_as_number(value):
+                msg += " (written without quotes)"
         if isinstance(value, dict) or err["type"] == "value_error":
             # a rule across keys: name the table, not its whole content, and
             # the keys the rule names with their values as written
