@@ -40,14 +40,14 @@ def test_validate_text_states_targets_and_full_group_names(tmp_path, capsys):
     code, out, _ = run(["validate", "-o", str(report)], capsys)
     assert code == 0
     assert "transmission" in out and "converter" in out and "…" not in out
-    assert "Targets of issue 16" in out and "chosen on the table" in out
+    assert "Validation targets (issue 16)" in out and "chosen on the table" in out
     data = json.loads(run(["validate", "--json"], capsys)[1])
     for w in data["worst"]:
         line = next(ln for ln in out.splitlines() if f"{w['error_0_100_pct']:+6.1f} %"
                     in ln and w["id"] in ln)
         assert line.count(w["id"]) == 1           # the id once, then the car
     html = report.read_text()
-    assert "Targets of issue 16" in html and "chosen on the table" in html
+    assert "Validation targets (issue 16)" in html and "chosen on the table" in html
     assert html.count("<em>chosen on the table</em>") == len(data["chosen_on_table"])
 
 

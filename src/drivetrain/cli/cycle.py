@@ -88,11 +88,15 @@ def command(vehicle_file, cycle_name, shift, transmission, converter_name,
         raise ParameterError("--converter and --schedule need --transmission automatic")
     if cvt_name and transmission != "cvt":
         raise ParameterError("--cvt needs --transmission cvt")
-    if part_throttle and (transmission != "automatic" or schedule_name):
-        raise ParameterError("--part-throttle shapes the generated schedule of "
-                             "--transmission automatic (not with --schedule)",
-                             "part_throttle", part_throttle,
-                             "--transmission automatic without --schedule")
+    if part_throttle and transmission != "automatic":
+        raise ParameterError(f"--part-throttle shapes the shift schedule of "
+                             f"--transmission automatic, got --transmission "
+                             f"{transmission}", "part_throttle", part_throttle,
+                             "--transmission automatic")
+    if part_throttle and schedule_name:
+        raise ParameterError("--part-throttle shapes a generated shift schedule: "
+                             "leave it out with --schedule (the file's lines hold)",
+                             "part_throttle", part_throttle, "no --schedule")
     if shift is None:
         shift = {"automatic": "schedule", "cvt": "cvt"}.get(transmission, "rule")
     if transmission == "automatic" and shift != "schedule":

@@ -68,7 +68,7 @@ def command(table, as_json, output):
     for note in result.notes:
         click.echo(note)
     met = sum(bool(t["met"]) for t in result.targets)
-    _print_table(f"Targets of issue 16 ({met} of {len(result.targets)} met)",
+    _print_table(f"Validation targets (issue 16): {met} of {len(result.targets)} met",
                  TARGET_COLUMNS, target_rows(result), keep=3)
     click.echo("chosen on the table (picked by trying them on these rows): "
                + "; ".join(result.chosen_on_table))

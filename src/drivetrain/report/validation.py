@@ -87,7 +87,7 @@ def validation_sections(result) -> list[Section]:
         s1.text(note)
     met = sum(bool(t["met"]) for t in result.targets)
     s1.table(TARGET_COLUMNS, target_rows(result),
-             caption=f"Targets of issue 16: {met} of {len(result.targets)} met")
+             caption=f"Validation targets (issue 16): {met} of {len(result.targets)} met")
     if result.chosen_on_table:
         s1.text("Chosen on the table (picked by trying them on these rows, so "
                 "the scores are not out of sample for them): "

@@ -614,7 +614,8 @@ class FleetRules:
              " × ω(Pmax)" if self.converter_stall_speed_rpm is None else
              f"converter stall speed {self.converter_stall_speed_rpm:g} rpm (the "
              "middle of the typical 2000–2600 rpm; 2000–2600 rpm were tried on "
-             "the table, 2000 scored best)"),
+             "the table, 2000 scored best, the middle value was kept rather than "
+             "the best one)"),
             f"rolling-resistance speed term {self.rolling_resistance_speed_coefficient:g}"
             " × (v / 100 km/h)² (picked between the literature's 0.0004 and 0.0038)",
             f"performance tyres from {self.performance_tyre_power_to_mass:g} W/kg "
