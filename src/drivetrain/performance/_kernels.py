@@ -549,6 +549,76 @@ def run_reason(i, ng, ns, first_bad, first_stall, n, v_after, r, w_idle, leveled
 
 
 @numba.njit(cache=True, inline="always", error_model="numpy")
+def segment_starts(i, ns, last, stalls, ts, x_shift, t_seg, x_seg, t_start, x_start, va,
+                   vb, v_first, big):
+    """Design `i`'s segment integrals past the end of the run set to inf, the
+    start time and distance of every segment (the shifts' interruption and
+    coast between gears; inf after the last), NaN starts as inf and, with
+    `big`, +-inf as +-the largest float (``np.nan_to_num(nan=inf)``, the
+    quadrature driver's start values); returns the highest speed of the run
+    (`v_first`: the launch's end speed). Both compiled drivers."""
+    for s in range(ns):
+        if s > last or (stalls and s == last):
+            t_seg[s] = np.inf
+            x_seg[s] = np.inf
+    t_start[0] = 0.0
+    x_start[0] = 0.0
+    if ns > 1:
+        t_start[1] = t_seg[0]
+        x_start[1] = x_seg[0]
+    for s in range(2, ns):
+        later = s - 1 >= last
+        t_start[s] = t_start[s - 1] + t_seg[s - 1] + (np.inf if later else ts[i])
+        x_start[s] = x_start[s - 1] + x_seg[s - 1] + (np.inf if later else
+                                                      x_shift[i, s - 2])
+    for s in range(ns):
+        if big:
+            t_start[s] = _start_value(t_start[s])
+            x_start[s] = _start_value(x_start[s])
+        else:
+            if t_start[s] != t_start[s]:
+                t_start[s] = np.inf
+            if x_start[s] != x_start[s]:
+                x_start[s] = np.inf
+    shifted = last + (0 if stalls else 1)
+    v_run_max = 0.0
+    for s in range(ns):
+        vbs = v_first if s == 0 else vb[s - 1]
+        vas = 0.0 if s == 0 else va[s - 1]
+        if s <= last and vbs > v_run_max:
+            v_run_max = vbs
+        if s <= shifted and vas > v_run_max:
+            v_run_max = vas
+    return v_run_max
+
+
+@numba.njit(cache=True, inline="always", error_model="numpy")
+def passing_in_range(i, g, n, v1, v2, r, w_idle, w_max):
+    """Whether gear `g` of design `i` holds the kick-down's speeds v1 and v2
+    within the engine's speed range (Example 4.3.9); both compiled drivers."""
+    w1 = n[i, g] * v1[i] / r[i]
+    w2 = n[i, g] * v2[i] / r[i]
+    return w2 <= w_max[i] * (1 + 1e-12) and w1 >= w_idle[i] * (1 - 1e-12)
+
+
+@numba.njit(cache=True, inline="always", error_model="numpy")
+def write_measures(out, i, t_speed, reached_v, t_dist, v_exit, reached_x, t_pass, pg,
+                   possible, v_run_max, reason):
+    """Design `i`'s measures in columns 0-9 of `out` (the layout that
+    ``driver._kernel_measures`` reads); both compiled drivers."""
+    out[i, 0] = t_speed
+    out[i, 1] = 1.0 if reached_v else 0.0
+    out[i, 2] = t_dist
+    out[i, 3] = v_exit
+    out[i, 4] = 1.0 if reached_x else 0.0
+    out[i, 5] = t_pass if possible else np.inf
+    out[i, 6] = pg + 1 if possible else 0
+    out[i, 7] = 1.0 if possible else 0.0
+    out[i, 8] = v_run_max
+    out[i, 9] = reason
+
+
+@numba.njit(cache=True, inline="always", error_model="numpy")
 def distance_in_shift(i, ng, last, x_start, x_seg, t_start, t_seg, x_shift, x_t, vb, out,
                       t_dist):
     """The target distance covered during a shift (the numpy driver's coast
@@ -680,32 +750,8 @@ def run_designs(nd, n, ws, kf, m_lock, vb0, v_after, x_shift, a0, rc, fa, mm, r,
             vk_g[g] = vk
             t_seg[g + 1] = t
             x_seg[g + 1] = xx
-        for s in range(ns):
-            if s > last or (stalls and s == last):
-                t_seg[s] = np.inf
-                x_seg[s] = np.inf
-        t_start[0] = 0.0
-        x_start[0] = 0.0
-        if ns > 1:
-            t_start[1] = t_seg[0]
-            x_start[1] = x_seg[0]
-        for s in range(2, ns):
-            later = s - 1 >= last
-            t_start[s] = t_start[s - 1] + t_seg[s - 1] + (np.inf if later else ts[i])
-            x_start[s] = x_start[s - 1] + x_seg[s - 1] + (np.inf if later else
-                                                          x_shift[i, s - 2])
-        for s in range(ns):
-            t_start[s] = _start_value(t_start[s])
-            x_start[s] = _start_value(x_start[s])
-        shifted = last + (0 if stalls else 1)
-        v_run_max = 0.0
-        for s in range(ns):
-            vbs = v_level[i] if s == 0 else vb[s - 1]
-            vas = 0.0 if s == 0 else va[s - 1]
-            if s <= last and vbs > v_run_max:
-                v_run_max = vbs
-            if s <= shifted and vas > v_run_max:
-                v_run_max = vas
+        v_run_max = segment_starts(i, ns, last, stalls, ts, x_shift, t_seg, x_seg,
+                                   t_start, x_start, va, vb, v_level[i], True)
         if level[i]:
             v_run_max = v_level[i]
         engine_limited_end = (not stalls) and last == ns - 1 and reason == 0
@@ -822,9 +868,7 @@ def run_designs(nd, n, ws, kf, m_lock, vb0, v_after, x_shift, a0, rc, fa, mm, r,
         pg = -1
         d1 = d2 = h1 = h2 = 0.0
         for g in range(ng):
-            w1 = n[i, g] * v1[i] / r[i]
-            w2 = n[i, g] * v2[i] / r[i]
-            if w2 <= w_max[i] * (1 + 1e-12) and w1 >= w_idle[i] * (1 - 1e-12):
+            if passing_in_range(i, g, n, v1, v2, r, w_idle, w_max):
                 # (the net forces and kink gaps at both speeds, kept for the
                 # integral: one torque evaluation each)
                 d1, h1 = net_and_gap(v1[i], ws[i, g], kf[i, g], m_lock[i, g], mm[i], a0[i],
@@ -846,16 +890,8 @@ def run_designs(nd, n, ws, kf, m_lock, vb0, v_after, x_shift, a0, rc, fa, mm, r,
                                            grade, True, d1, d2, h1, h2, mem, g * m_g,
                                            _REUSE)
             possible = math.isfinite(t_pass) and t_pass > 0
-        out[i, 0] = t_speed
-        out[i, 1] = 1.0 if reached_v else 0.0
-        out[i, 2] = t_dist
-        out[i, 3] = v_exit
-        out[i, 4] = 1.0 if reached_x else 0.0
-        out[i, 5] = t_pass if possible else np.inf
-        out[i, 6] = pg + 1 if possible else 0
-        out[i, 7] = 1.0 if possible else 0.0
-        out[i, 8] = v_run_max
-        out[i, 9] = reason
+        write_measures(out, i, t_speed, reached_v, t_dist, v_exit, reached_x, t_pass,
+                       pg, possible, v_run_max, reason)
         done[i] = True
 
 

@@ -26,7 +26,10 @@ from drivetrain.performance._kernels import (
     _nan_to_num,
     distance_after_the_run,
     distance_in_shift,
+    passing_in_range,
     run_reason,
+    segment_starts,
+    write_measures,
 )
 
 
@@ -355,34 +358,8 @@ def run_cf_designs(nd, n, ae, be, ce, aa, ca, eng, m_lock, vb0, v_after, x_shift
                                    va[g], vb[g], eng[i, g])
             t_seg[g + 1] = i0 * m_lock[i, g]
             x_seg[g + 1] = i1 * m_lock[i, g]
-        for s in range(ns):
-            if s > last or (stalls and s == last):
-                t_seg[s] = np.inf
-                x_seg[s] = np.inf
-        t_start[0] = 0.0
-        x_start[0] = 0.0
-        if ns > 1:
-            t_start[1] = t_seg[0]
-            x_start[1] = x_seg[0]
-        for s in range(2, ns):
-            later = s - 1 >= last
-            t_start[s] = t_start[s - 1] + t_seg[s - 1] + (np.inf if later else ts[i])
-            x_start[s] = x_start[s - 1] + x_seg[s - 1] + (np.inf if later else
-                                                          x_shift[i, s - 2])
-        for s in range(ns):
-            if t_start[s] != t_start[s]:
-                t_start[s] = np.inf
-            if x_start[s] != x_start[s]:
-                x_start[s] = np.inf
-        shifted = last + (0 if stalls else 1)
-        v_run_max = 0.0
-        for s in range(ns):
-            vbs = v_lock[i] if s == 0 else vb[s - 1]
-            vas = 0.0 if s == 0 else va[s - 1]
-            if s <= last and vbs > v_run_max:
-                v_run_max = vbs
-            if s <= shifted and vas > v_run_max:
-                v_run_max = vas
+        v_run_max = segment_starts(i, ns, last, stalls, ts, x_shift, t_seg, x_seg,
+                                   t_start, x_start, va, vb, v_lock[i], False)
         engine_limited_end = (not stalls) and last == ns - 1 and reason == 0
         if keep_sg:
             segment_row(sg[i], ng, ns, last, stalls, reason, v_run_max, va, vb,
@@ -445,9 +422,7 @@ def run_cf_designs(nd, n, ae, be, ce, aa, ca, eng, m_lock, vb0, v_after, x_shift
         # range that pulls at both speeds
         pg = -1
         for g in range(ng):
-            w1 = n[i, g] * v1[i] / r[i]
-            w2 = n[i, g] * v2[i] / r[i]
-            if w2 <= w_max[i] * (1 + 1e-12) and w1 >= w_idle[i] * (1 - 1e-12):
+            if passing_in_range(i, g, n, v1, v2, r, w_idle, w_max):
                 if (cf_net(v1[i], ae[i, g], be[i, g], ce[i, g], aa[i, g], ca[i, g]) > 0
                         and cf_net(v2[i], ae[i, g], be[i, g], ce[i, g], aa[i, g],
                                    ca[i, g]) > 0):
@@ -461,16 +436,8 @@ def run_cf_designs(nd, n, ae, be, ce, aa, ca, eng, m_lock, vb0, v_after, x_shift
                                     v1[i], v2[i], eng[i, g])
             t_pass = j0 * m_lock[i, g]
             possible = math.isfinite(t_pass) and t_pass > 0
-        out[i, 0] = t_speed
-        out[i, 1] = 1.0 if reached_v else 0.0
-        out[i, 2] = t_dist
-        out[i, 3] = v_exit
-        out[i, 4] = 1.0 if reached_x else 0.0
-        out[i, 5] = t_pass if possible else np.inf
-        out[i, 6] = pg + 1 if possible else 0
-        out[i, 7] = 1.0 if possible else 0.0
-        out[i, 8] = v_run_max
-        out[i, 9] = reason
+        write_measures(out, i, t_speed, reached_v, t_dist, v_exit, reached_x, t_pass,
+                       pg, possible, v_run_max, reason)
         done[i] = True
 
 
