@@ -60,6 +60,17 @@ def _engine(w, theta, law, w_p, x, c):
 
 
 @njit(inline="always")
+def _secant_start(a, b, f_a, f_b):
+    """The secant point of the bracket [a, b] (f_a, f_b the function there),
+    its midpoint where that is not finite, held inside the bracket: the
+    first iterate of both roots here."""
+    x = (a * f_b - b * f_a) / (f_b - f_a)
+    if not math.isfinite(x):
+        x = 0.5 * (a + b)
+    return min(max(x, min(a, b)), max(a, b))
+
+
+@njit(inline="always")
 def _newton_step(x, f, df, a, b, pos, dx_old, tol):
     """One step of the safeguarded Newton of
     :func:`drivetrain._roots.newton_bracketed` at `x` with f(x), f'(x): the
@@ -113,10 +124,7 @@ def match_roots(w_t, theta, var, lo, hi, f_lo, f_hi, grid, c_knots, c_coef, nu_m
                 jl, b, fb = mid, w, f
         k = var[i] * (n - 1) + jl
         ca, cb, cs, cy, x0 = c_coef[0, k], c_coef[1, k], c_coef[2, k], c_coef[3, k], grid[jl]
-        x = (a * fb - b * fa) / (fb - fa)
-        if not math.isfinite(x):
-            x = 0.5 * (a + b)
-        x = min(max(x, min(a, b)), max(a, b))
+        x = _secant_start(a, b, fa, fb)
         pos = fa > 0
         dx_old = abs(b - a)
         root = x
@@ -148,10 +156,7 @@ def fixed_ratio_roots(c, theta, lo, hi, f_lo, tol, law, w_p, ex, ec, out):
         ci, th = c[i], theta[i]
         t_a = _engine(a, th, law, w_p, ex, ec)[0] - ci * a * a
         t_b = _engine(b, th, law, w_p, ex, ec)[0] - ci * b * b
-        x = (a * t_b - b * t_a) / (t_b - t_a)
-        if not math.isfinite(x):
-            x = 0.5 * (a + b)
-        x = min(max(x, min(a, b)), max(a, b))
+        x = _secant_start(a, b, t_a, t_b)
         pos = fa > 0
         dx_old = abs(b - a)
         root = x
