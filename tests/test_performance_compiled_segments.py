@@ -299,3 +299,119 @@ def test_the_compiled_quadrature_prelude_starts_segments(name, monkeypatch):
             scale = max(float(np.nanmax(np.abs(b), initial=0.0)), 1.0)
             np.testing.assert_allclose(a, b, rtol=1e-9, atol=1e-9 * scale, err_msg=field)
     assert [e[1] for e in hist[0].events] == [e[1] for e in hist[1].events]
+
+
+def _table_rows_case(name):
+    """`_case` with the compiled quadrature driver's prelude captured."""
+    from drivetrain.performance import driver
+
+    case = _case(name)
+    seen = {}
+    real = driver._kernel_prelude
+
+    def spy(car_, pre):
+        got = real(car_, pre)
+        seen["pre"] = copy.deepcopy(got)        # (_segments sets vb in place)
+        return got
+
+    mp = pytest.MonkeyPatch()
+    mp.setattr(driver, "_kernel_prelude", spy)
+    try:
+        m, sg = _run(*case[5], return_segments=True)
+    finally:
+        mp.undo()
+    return case, m, sg, seen["pre"]
+
+
+def _same(a, b, name):
+    """`a` equals `b` to the last bit (NaN where the other has NaN)."""
+    if isinstance(a, tuple) or isinstance(b, tuple):
+        for i, (x, y) in enumerate(zip(a, b, strict=True)):
+            _same(x, y, f"{name}[{i}]")
+    elif a is None or b is None:
+        assert a is None and b is None, name
+    else:
+        np.testing.assert_array_equal(np.asarray(a), np.asarray(b), err_msg=name)
+
+
+@pytest.mark.parametrize("name", list(TABLE_STUDIES))
+def test_the_compiled_quadrature_segments_are_the_kernels_rows(name, monkeypatch):
+    """On a tabulated curve the segments come from the rows the fused kernel
+    wrote (``segments._table_segments``), and every field equals, bit for bit,
+    that of ``_segments`` started from the same prelude: the kernel's gear
+    integrals are the compiled quadrature ``_integrals`` runs. Where the
+    kernel leaves a design to the numpy driver (the 400 m covered inside a
+    97 s launch that cannot reach the lock-up speed uphill) the segments are
+    those of ``_segments`` from the kernel's prelude."""
+    from drivetrain.performance import driver
+
+    monkeypatch.setenv("DRIVETRAIN_NUMBA", "1")
+    used = []
+    real = driver._table_segments
+
+    def spy(car_, pre, rows):
+        used.append(rows.shape)
+        return real(car_, pre, rows)
+
+    monkeypatch.setattr(driver, "_table_segments", spy)
+    (study, car, opts, nodes, weights, _args), _m, sg, pre = _table_rows_case(name)
+    left = name == "table, cannot launch"
+    assert used == ([] if left else [(1, 4 + 6 * car.n.shape[1])])
+    ref = _segments(car, opts["shift_speed"], opts["shift_time"],
+                    study.powertrain.launch_speed, None, nodes, weights, prelude=pre)
+    for field, a, b in zip(sg._fields, sg, ref, strict=True):
+        _same(a, b, field)
+
+
+def test_the_compiled_quadrature_segments_over_many_designs(monkeypatch):
+    """Over 400 random ratio sets on a tabulated curve, level and uphill --
+    normal, stalling, undriven and infeasible designs -- the segments of
+    ``_run(..., return_segments=True)`` equal those of ``_segments`` from the
+    same prelude bit for bit, and the history's times never step back."""
+    from drivetrain.performance import driver
+
+    monkeypatch.setenv("DRIVETRAIN_NUMBA", "1")
+    study = TABLE_STUDIES["table, max speed"]
+    rng = np.random.default_rng(7)
+    first = rng.uniform(2.0, 5.0, 400)
+    steps = rng.uniform(1.15, 3.5, (400, 4))
+    steps[:20, 0] = 8.0                         # below idle after the first shift
+    ratios = first[:, None] / np.cumprod(np.c_[np.ones(400), steps], axis=1) * 4.06
+    kw = study.model_parameters()
+    opts = study.run_options()
+    seen = {}
+    real = driver._kernel_prelude
+
+    def spy(car_, pre):
+        got = real(car_, pre)
+        seen["pre"] = copy.deepcopy(got)
+        return got
+
+    monkeypatch.setattr(driver, "_kernel_prelude", spy)
+    used = []
+    real_rows = driver._table_segments
+
+    def rows_spy(car_, pre, rows):
+        used.append(rows.shape[0])
+        return real_rows(car_, pre, rows)
+
+    monkeypatch.setattr(driver, "_table_segments", rows_spy)
+    nodes, weights = _nodes(6)
+    reasons = set()
+    for slope in (0.0, 0.2):
+        kw_s = dict(kw, slope=np.full(400, slope))
+        car = build_car(ratios, **kw_s, torque_breakpoints=opts["torque_breakpoints"])
+        assert _fast.applies(car)
+        args = (car, opts["shift_speed"], opts["shift_time"],
+                study.powertrain.launch_speed, None, opts["target_speed"],
+                opts["target_distance"], study.passing_speeds, nodes, weights)
+        _m, sg = _run(*args, return_segments=True)
+        ref = _segments(car, opts["shift_speed"], opts["shift_time"],
+                        study.powertrain.launch_speed, None, nodes, weights,
+                        prelude=seen["pre"])
+        for field, a, b in zip(sg._fields, sg, ref, strict=True):
+            _same(a, b, field)
+        reasons |= set(np.unique(sg.reason).tolist())
+        assert np.all(np.diff(sg.t_start, axis=1) >= 0)
+    assert used == [400, 400]                  # the kernel's rows, both calls
+    assert {0, 2, 4} <= reasons

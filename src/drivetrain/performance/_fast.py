@@ -333,7 +333,8 @@ def _prelude_outputs(pre, nd, ng, keep, extra=0, zero=True):
             out, done, more)
 
 
-def run(car, pre, v_t, x_t, v1, v2, nodes, weights, rtol, tie, keep=False):
+def run(car, pre, v_t, x_t, v1, v2, nodes, weights, rtol, tie, keep=False,
+        segments=False):
     """The whole run of the quadrature driver per design, compiled: the
     prelude (:func:`drivetrain.performance._kernels_prelude.prelude_designs`:
     launch, level-off, early upshifts, coasts, as
@@ -357,7 +358,9 @@ def run(car, pre, v_t, x_t, v1, v2, nodes, weights, rtol, tie, keep=False):
     start times of those pieces, the distance left, the speed at the start
     of the shift and the stalling gear's start, balance and kink speeds;
     and the mask of the designs done (the others, with a target inside the
-    launch, are left to the numpy driver as a whole). None where the
+    launch, are left to the numpy driver as a whole). With `segments`, a third
+    output: each design's segments in a row
+    (:func:`drivetrain.performance._kernels.segment_row`). None where the
     kernels do not apply."""
     if _applies(car) is None:
         return None
@@ -365,6 +368,7 @@ def run(car, pre, v_t, x_t, v1, v2, nodes, weights, rtol, tie, keep=False):
     nd, ng = car.n.shape
     (vb, v_up, v_after, x_shift, lau_t, lau_x, v_lock, lau_ok, level, v_level, out,
      done, _) = _prelude_outputs(pre, nd, ng, keep)
+    sg = np.empty((nd, 4 + 6 * ng)) if segments else _NO_SEGMENTS
     pieces = car.pieces
     gears = pre.gears
     kp.prelude_run_2d(
@@ -374,8 +378,8 @@ def run(car, pre, v_t, x_t, v1, v2, nodes, weights, rtol, tie, keep=False):
         car.breaks, _c2(pre.w_up), *(_flat(a) for a in (v_t, x_t, v1, v2)),
         pieces.breaks, pieces.coefficients, nodes, weights, float(rtol), float(tie),
         vb, v_up, v_after, x_shift, lau_t, lau_x, v_lock, lau_ok, level, v_level, out,
-        done)
-    return out, done
+        done, sg)
+    return (out, done, sg) if segments else (out, done)
 
 
 def applies_cf(car):

@@ -21,6 +21,43 @@ import math
 import numba
 import numpy as np
 from numba import types
+from numba.core import cgutils
+from numba.extending import intrinsic
+
+
+def _borrowed_array(context, builder, typ, value):
+    src = context.make_array(typ)(context, builder, value=value)
+    dst = context.make_array(typ)(context, builder)
+    for name in ("nitems", "itemsize", "data", "shape", "strides"):
+        setattr(dst, name, getattr(src, name))
+    dst.meminfo = cgutils.get_null_value(dst.meminfo.type)
+    dst.parent = cgutils.get_null_value(dst.parent.type)
+    return dst._getvalue()
+
+
+@intrinsic
+def borrowed(typingctx, arrays):
+    """Views of a tuple of arrays without their reference counts (no NRT
+    meminfo).
+
+    numba counts the references of the arrays it hands to a function that
+    is not inlined: an atomic increment and decrement of each array's
+    meminfo per argument per call (~20 cycles each). The fused drivers pass
+    8 arrays to every segment integral, and the counts cost more than a
+    short integral's arithmetic. A view without a meminfo skips them
+    (NRT_incref and NRT_decref return at once on a null meminfo). Only for
+    views that do not outlive the arrays they are taken of: the inputs and
+    the work arrays of one compiled call, used inside it."""
+    if not isinstance(arrays, types.BaseTuple) or not all(
+            isinstance(t, types.Array) for t in arrays):
+        return None
+
+    def codegen(context, builder, sig, args):
+        items = [_borrowed_array(context, builder, t, builder.extract_value(args[0], k))
+                 for k, t in enumerate(sig.args[0])]
+        return context.make_tuple(builder, sig.return_type, items)
+    return arrays(arrays), codegen
+
 
 #: read-only views of any strides (np.broadcast_to gives read-only views)
 _R3 = types.Array(types.float64, 3, "A", readonly=True)
@@ -118,7 +155,7 @@ _B = types.boolean
 
 
 @numba.njit(_F(_F, _F, _F, _F, _F, _B, _F, _F, _F, _F, _R1, _R2), cache=True,
-            error_model="numpy")
+            error_model="numpy", inline="always")
 def net_force(v, ws, kf, mass, wf, locked, a0, rc, fa, m, x, c):
     """:func:`~drivetrain.performance.car._net_force` at one speed [N]."""
     w = v * ws if locked else wf
@@ -130,7 +167,7 @@ def net_force(v, ws, kf, mass, wf, locked, a0, rc, fa, m, x, c):
 
 
 @numba.njit(_F(_F, _F, _F, _F, _F, _B, _F, _F, _F, _F, _R1, _R2), cache=True,
-            error_model="numpy")
+            error_model="numpy", inline="always")
 def kink_gap(v, ws, kf, mass, wf, locked, a0, rc, fa, m, x, c):
     """Engine force minus the adhesion limit (the kink's function) [N]."""
     w = v * ws if locked else wf
@@ -139,7 +176,7 @@ def kink_gap(v, ws, kf, mass, wf, locked, a0, rc, fa, m, x, c):
     return f_e - (res + (fa - res) * (mass / m))
 
 
-@numba.njit(cache=True, error_model="numpy")
+@numba.njit(cache=True, error_model="numpy", inline="always")
 def net_and_gap(v, ws, kf, mass, m, a0, rc, fa, x, c):
     """:func:`net_force` and :func:`kink_gap` of a locked gear at one speed
     (one torque evaluation, the same arithmetic)."""
@@ -150,7 +187,7 @@ def net_and_gap(v, ws, kf, mass, m, a0, rc, fa, x, c):
     return f - a0 - rc * (v * v), f_e - grip
 
 
-@numba.njit(cache=True, error_model="numpy")
+@numba.njit(cache=True, error_model="numpy", inline="always")
 def _h(mode, v, ws, kf, mass, wf, locked, a0, rc, fa, m, ws2, kf2, x, c):
     if mode == 0:
         return net_force(v, ws, kf, mass, wf, locked, a0, rc, fa, m, x, c)
@@ -456,8 +493,11 @@ def integrals_3d(va, vb, vk_in, skip, ws, kf, mass, w_fixed, a0, c_aero, f_adh, 
                  vk_out):
     """:func:`integral` elementwise."""
     n0, n1, n2 = va.shape
-    pts = np.empty(2 * (breaks.size + 40))
-    grade = _grades()
+    o_pts = np.empty(2 * (breaks.size + 40))
+    o_grade = _grades()
+    # the arrays handed to integral per entry are borrowed views (see borrowed)
+    pts, grade, breaks, x, c, nodes, weights = borrowed((o_pts, o_grade, breaks, x, c, nodes,
+                                                         weights))
     for i in range(n0):
         for j in range(n1):
             for k in range(n2):
@@ -479,6 +519,7 @@ def roots_3d(mode, lo, hi, f_lo, f_hi, ws, kf, mass, w_fixed, a0, c_aero, f_adh,
     """:func:`illinois` elementwise on the function `mode` (0 net force,
     1 kink gap, 2 crossing of the forces of gears (ws, kf) and (ws2, kf2))."""
     n0, n1, n2 = lo.shape
+    x, c = borrowed((x, c))        # handed to illinois per entry (see borrowed)
     for i in range(n0):
         for j in range(n1):
             for k in range(n2):
@@ -653,11 +694,38 @@ def distance_after_the_run(i, ng, ns, x_start, x_seg, t_start, t_seg, x_t, vb,
     return t_dist, v_exit, reached
 
 
+def segment_columns(ng):
+    """Columns of a design's row of :func:`segment_row` with `ng` gears."""
+    return 4 + 6 * ng
+
+
+@numba.njit(cache=True, error_model="numpy")
+def segment_row(row, ng, last, stalls, reason, va, vb, d_a, t_seg, x_seg, vk_g):
+    """One design's segments in `row` (:func:`segment_columns` values):
+    ``last``, ``stalls``, ``reason``, ``v_run_max`` (written by the caller
+    once known), then ``va``, ``vb`` (after the balance speed and the
+    undriven gears' vb = va), ``d_a`` (net force at va) and the gears'
+    integrals ``t_g``, ``x_g`` with their kink speeds ``vk_g`` (G each) --
+    the fields of ``driver._Segments`` with the meaning ``driver._segments``
+    gives them (the integrals as the gears' segment integrals left them:
+    before the run's end sets those past it to inf)."""
+    row[0] = last
+    row[1] = 1.0 if stalls else 0.0
+    row[2] = reason
+    for g in range(ng):
+        row[4 + g] = va[g]
+        row[4 + ng + g] = vb[g]
+        row[4 + 2 * ng + g] = d_a[g]
+        row[4 + 3 * ng + g] = t_seg[g + 1]
+        row[4 + 4 * ng + g] = x_seg[g + 1]
+        row[4 + 5 * ng + g] = vk_g[g]
+
+
 @numba.njit(cache=True, error_model="numpy")
 def run_designs(nd, n, ws, kf, m_lock, vb0, v_after, x_shift, a0, rc, fa, mm, r, w_idle,
                w_max, ts, lau_t, lau_x, v_lock, lau_ok, level, v_level, v_t, x_t, v1,
                v2, breaks, x, c, nodes, weights, pts, grade, va, vb, d_a, t_seg, x_seg,
-               t_start, x_start, vk_g, ends, mem, out, done):
+               t_start, x_start, vk_g, ends, mem, out, done, sg):
     """The segments and events of designs 0 .. nd - 1, one after the other
     (``_segments`` and ``_run_general`` of
     :mod:`drivetrain.performance.driver`, same rules in the same order; one
@@ -675,8 +743,12 @@ def run_designs(nd, n, ws, kf, m_lock, vb0, v_after, x_shift, a0, rc, fa, mm, r,
     instead of integrating from the gear's start again, and the 400 m
     target is solved inside the one kept piece that holds it
     (:func:`_distance_in_pieces`). Where a target's own mesh is graded
-    (``_near_balance``), it is integrated afresh, as the definition does."""
+    (``_near_balance``), it is integrated afresh, as the definition does.
+
+    Where `sg` has a row per design (else zero rows: the batch path), row i
+    receives design i's segments (:func:`segment_row`)."""
     m_g = 1 + 4 * (breaks.size + 2)     # the kept pieces of a gear in `mem`
+    keep_sg = sg.shape[0] > 0
     for i in range(nd):
         ng = n.shape[1]
         ns = ng + 1
@@ -750,10 +822,14 @@ def run_designs(nd, n, ws, kf, m_lock, vb0, v_after, x_shift, a0, rc, fa, mm, r,
             vk_g[g] = vk
             t_seg[g + 1] = t
             x_seg[g + 1] = xx
+        if keep_sg:
+            segment_row(sg[i], ng, last, stalls, reason, va, vb, d_a, t_seg, x_seg, vk_g)
         v_run_max = segment_starts(i, ns, last, stalls, ts, x_shift, t_seg, x_seg,
                                    t_start, x_start, va, vb, v_level[i], True)
         if level[i]:
             v_run_max = v_level[i]
+        if keep_sg:
+            sg[i, 3] = v_run_max
         engine_limited_end = (not stalls) and last == ns - 1 and reason == 0
 
         # --- 0 to target speed: first segment whose end speed reaches it

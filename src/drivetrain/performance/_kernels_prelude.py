@@ -43,6 +43,7 @@ from drivetrain.performance._kernels import (
     _W2,
     _grades,
     _nan_to_num,
+    borrowed,
     illinois,
     integral,
     net_force,
@@ -335,11 +336,23 @@ def prelude_run_cf_2d(n, eta, m_lock, m_slip, m_coast, mm, r, a0, rc, fa, k_adh,
     keep = ae.shape[0] == nd
     keep_sg = sg.shape[0] == nd
     blk = 1 if keep else _BLOCK
-    w_ae, w_be, w_ce = np.empty((blk, ng)), np.empty((blk, ng)), np.empty((blk, ng))
-    w_aa, w_ca, w_vb = np.empty((blk, ng)), np.empty((blk, ng)), np.empty((blk, ng))
-    w_after = np.empty((blk, max(ng - 1, 0)))
-    w_shift = np.empty((blk, max(ng - 1, 0)))
-    va, vbw, t_seg, x_seg, t_start, x_start = segment_work(ng)
+    # the arrays handed down are borrowed views (see borrowed); the owners
+    # live to the end of this call
+    o_ae, o_be, o_ce = np.empty((blk, ng)), np.empty((blk, ng)), np.empty((blk, ng))
+    o_aa, o_ca, o_vb = np.empty((blk, ng)), np.empty((blk, ng)), np.empty((blk, ng))
+    o_after = np.empty((blk, max(ng - 1, 0)))
+    o_shift = np.empty((blk, max(ng - 1, 0)))
+    o_va, o_vbw, o_t_seg, o_x_seg, o_t_start, o_x_start = segment_work(ng)
+    (w_ae, w_be, w_ce, w_aa, w_ca, w_vb, w_after, w_shift, va, vbw, t_seg, x_seg, t_start,
+     x_start) = borrowed((o_ae, o_be, o_ce, o_aa, o_ca, o_vb, o_after, o_shift, o_va, o_vbw,
+                          o_t_seg, o_x_seg, o_t_start, o_x_start))
+    (n, eta, m_lock, m_slip, m_coast, mm, r, a0, rc, fa, k_adh, w_idle, w_max, ts, w_l,
+     w_up, v_t, x_t, v1, v2) = borrowed((n, eta, m_lock, m_slip, m_coast, mm, r, a0, rc, fa,
+                                         k_adh, w_idle, w_max, ts, w_l, w_up, v_t, x_t, v1,
+                                         v2))
+    (ae, be, ce, aa, ca, eng, vb, v_up, v_after, x_shift, lau_t, lau_x, v_lock, lau_ok,
+     level, out, done, sg) = borrowed((ae, be, ce, aa, ca, eng, vb, v_up, v_after, x_shift,
+                                       lau_t, lau_x, v_lock, lau_ok, level, out, done, sg))
     for a in range(0, nd, _BLOCK):
         b = min(nd, a + _BLOCK)
         m = b - a
@@ -447,12 +460,13 @@ def prelude_designs(nd, n, ws, kf, m_lock, m_slip, m_coast, mm, r, a0, rc, fa, w
 
 
 @numba.njit(types.void(*([_A2] * 4), *([_R1] * 12), _A2, *([_R1] * 5), _R2A, _R1, _R1,
-                       _F, _F, *([_W2] * 4), *([_W1] * 3), _WB1, _WB1, _W1, _W2, _WB1),
+                       _F, _F, *([_W2] * 4), *([_W1] * 3), _WB1, _WB1, _W1, _W2, _WB1,
+                       _W2),
             cache=True, error_model="numpy")
 def prelude_run_2d(n, ws, kf, m_lock, m_slip, m_coast, mm, r, a0, rc, fa, w_idle, w_max,
                    ts, w_l, breaks, w_up, v_t, x_t, v1, v2, xk, ck, nodes,
                    weights, rtol, tie, vb, v_up, v_after, x_shift, lau_t, lau_x, v_lock,
-                   lau_ok, level, v_level, out, done):
+                   lau_ok, level, v_level, out, done, sg):
     """:func:`prelude_designs` and then
     :func:`~drivetrain.performance._kernels.run_designs` on its outputs,
     block by block (:data:`_BLOCK` designs): the whole run of every design
@@ -462,26 +476,42 @@ def prelude_run_2d(n, ws, kf, m_lock, m_slip, m_coast, mm, r, a0, rc, fa, w_idle
     where they have a row per design, else (zero rows) they stay in
     per-block work arrays. `out` and `done` as in
     :func:`~drivetrain.performance._kernels.run_designs`, the distances covered
-    during a shift finished (:func:`finish_in_shift`)."""
+    during a shift finished (:func:`finish_in_shift`). Where `sg` has a row
+    per design (else zero rows: the batch path), row i receives design i's
+    segments (:func:`~drivetrain.performance._kernels.segment_row`)."""
     nd, ng = n.shape
     keep = vb.shape[0] == nd
+    keep_sg = sg.shape[0] == nd
     blk = 1 if keep else _BLOCK
-    w_vb = np.empty((blk, ng))
-    w_after = np.empty((blk, max(ng - 1, 0)))
-    w_shift = np.empty((blk, max(ng - 1, 0)))
-    pts = np.empty(2 * (breaks.size + 40))
-    grade = _grades()
-    va, vbw, t_seg, x_seg, t_start, x_start = segment_work(ng)
-    d_a = np.empty(ng)
-    vk_g = np.empty(ng)
-    ends = np.empty((4, ng))
-    mem = np.zeros(ng * (1 + 4 * (breaks.size + 2)))    # run_designs' kept pieces
+    # the arrays handed down are borrowed views (see borrowed); the owners
+    # live to the end of this call
+    o_vb = np.empty((blk, ng))
+    o_after = np.empty((blk, max(ng - 1, 0)))
+    o_shift = np.empty((blk, max(ng - 1, 0)))
+    o_pts = np.empty(2 * (breaks.size + 40))
+    o_grade = _grades()
+    o_va, o_vbw, o_t_seg, o_x_seg, o_t_start, o_x_start = segment_work(ng)
+    o_d_a = np.empty(ng)
+    o_vk_g = np.empty(ng)
+    o_ends = np.empty((4, ng))
+    o_mem = np.zeros(ng * (1 + 4 * (breaks.size + 2)))    # run_designs' kept pieces
+    (w_vb, w_after, w_shift, pts, grade, mem, va, vbw, t_seg, x_seg, t_start, x_start, d_a,
+     vk_g, ends) = borrowed((o_vb, o_after, o_shift, o_pts, o_grade, o_mem, o_va, o_vbw,
+                             o_t_seg, o_x_seg, o_t_start, o_x_start, o_d_a, o_vk_g, o_ends))
+    (n, ws, kf, m_lock, m_slip, m_coast, mm, r, a0, rc, fa, w_idle, w_max, ts, w_l, breaks,
+     w_up, v_t, x_t, v1, v2, xk, ck, nodes, weights) = borrowed((
+         n, ws, kf, m_lock, m_slip, m_coast, mm, r, a0, rc, fa, w_idle, w_max, ts, w_l, breaks,
+         w_up, v_t, x_t, v1, v2, xk, ck, nodes, weights))
+    (vb, v_up, v_after, x_shift, lau_t, lau_x, v_lock, lau_ok, level, v_level, out, done,
+     sg) = borrowed((vb, v_up, v_after, x_shift, lau_t, lau_x, v_lock, lau_ok, level,
+                     v_level, out, done, sg))
     for a in range(0, nd, _BLOCK):
         b = min(nd, a + _BLOCK)
         m = b - a
         vb_ = _part(vb, w_vb, a, b, keep)
         after = _part(v_after, w_after, a, b, keep)
         shift = _part(x_shift, w_shift, a, b, keep)
+        sg_ = sg[a:b] if keep_sg else sg[0:0]
         prelude_designs(m, n[a:b], ws[a:b], kf[a:b], m_lock[a:b], m_slip[a:b],
                         m_coast[a:b], mm[a:b], r[a:b], a0[a:b], rc[a:b], fa[a:b],
                         w_idle[a:b], w_max[a:b], ts[a:b], w_l[a:b], w_up[a:b], breaks, xk,
@@ -493,5 +523,5 @@ def prelude_run_2d(n, ws, kf, m_lock, m_slip, m_coast, mm, r, a0, rc, fa, w_idle
                     lau_t[a:b], lau_x[a:b], v_lock[a:b], lau_ok[a:b], level[a:b],
                     v_level[a:b], v_t[a:b], x_t[a:b], v1[a:b], v2[a:b], breaks, xk, ck,
                     nodes, weights, pts, grade, va, vbw, d_a, t_seg, x_seg, t_start,
-                    x_start, vk_g, ends, mem, out[a:b], done[a:b])
+                    x_start, vk_g, ends, mem, out[a:b], done[a:b], sg_)
         finish_in_shift(m, out[a:b], m_coast[a:b], a0[a:b], rc[a:b])

@@ -64,6 +64,14 @@ from drivetrain.performance.roots import (
     _hermite_inverse,
     _quadratic_balance_speed,
 )
+from drivetrain.performance.segments import (
+    _compiled_segments,
+    _cumulative,
+    _Prelude,
+    _segment_starts,
+    _Segments,
+    _table_segments,
+)
 from drivetrain.performance.shifting import _early_upshifts, _upshift_engine_speeds
 
 
@@ -150,17 +158,6 @@ def _kickdown(car, gears, v1, v2, nodes, weights, coef=None, eng=None):
     t_pass = t_pass[:, 0]
     possible &= np.isfinite(t_pass) & (t_pass > 0)
     return np.where(possible, t_pass, np.inf), pg, possible
-
-
-def _cumulative(seg, shift):
-    """Start values of the drive segments: first segment, then shift + segment."""
-    nd, ns = seg.shape
-    out = np.zeros((nd, ns))
-    if ns > 1:
-        out[:, 1] = seg[:, 0]
-    for s in range(2, ns):
-        out[:, s] = out[:, s - 1] + seg[:, s - 1] + shift[:, s - 2]
-    return out
 
 
 def _speed_event(vb_s, v_t, driven):
@@ -255,7 +252,7 @@ def _run(car, shift_speed, shift_time, launch_speed, launch, target_speed,
     compiled quadrature driver's prelude, :func:`_kernel_prelude`); None
     where the designs are split between the closed form and the quadrature
     (``car.cf_bad``)."""
-    sg = pre = None
+    sg = None
     if car.cf_bad is not None:
         res = _run_split(car, shift_speed, shift_time, launch_speed, launch,
                          target_speed, target_distance, passing_speeds, nodes, weights)
@@ -263,9 +260,9 @@ def _run(car, shift_speed, shift_time, launch_speed, launch, target_speed,
         if launch is None and _fast.applies(car):
             res = _run_compiled(car, shift_speed, shift_time, launch_speed,
                                 target_speed, target_distance, passing_speeds, nodes,
-                                weights, prelude=return_segments)
+                                weights, segments=return_segments)
             if return_segments:
-                res, pre = res
+                res, sg = res
         else:
             res = _run_general(car, shift_speed, shift_time, launch_speed, launch,
                                target_speed, target_distance, passing_speeds, nodes,
@@ -295,10 +292,10 @@ def _run(car, shift_speed, shift_time, launch_speed, launch, target_speed,
     if not return_segments:
         return res
     if sg is None and car.cf_bad is None:
-        # the drivers that keep their segments per design (compiled, closed
+        # the drivers that keep their segments per design (the numpy closed
         # form): the segments of the general driver's rules, once
         sg = _segments(car, shift_speed, shift_time, launch_speed, launch, nodes,
-                       weights, prelude=pre)
+                       weights)
     return res, sg
 
 
@@ -332,77 +329,6 @@ def _run_split(car, shift_speed, shift_time, launch_speed, launch, target_speed,
             out[idx] = getattr(res, name)
         fields[name] = out
     return PerformanceMeasures(**fields)
-
-
-class _Segments(NamedTuple):
-    """The segments of the run of every design (launch, gears, shifts).
-
-    Computed once by :func:`_segments` and used by the general driver's
-    events and by the time history (:mod:`drivetrain.performance.history`):
-    start and end speeds ``va``, ``vb`` (N, G) of the gears, the launch
-    (``lau``, ``slip``, ``level``, ``v_level``), the coasts of the shifts
-    (``ts``, ``x_shift``), the last segment driven (``last``; segment 0 is the
-    launch, s the gear s), whether it ends at a balance speed (``stall``,
-    ``stalls``), the reason code, the segment integrals and their cumulative
-    start times and distances (``t_start``, ``x_start``)."""
-
-    nd: object
-    ng: object
-    ns: object
-    rows: object
-    seg: object
-    ts: object
-    lau: object
-    w_l: object
-    slip: object
-    gears: object
-    v_lock: object
-    level: object
-    v_level: object
-    v_up: object
-    va: object
-    vb: object
-    x_shift: object
-    d_a: object
-    stall: object
-    last: object
-    stalls: object
-    reason: object
-    driven: object
-    t_g: object
-    x_g: object
-    vk_g: object
-    t_seg: object
-    x_seg: object
-    later: object
-    t_sh: object
-    x_sh: object
-    t_start: object
-    x_start: object
-    vb_s: object
-    va_s: object
-    v_run_max: object
-    engine_limited_end: object
-
-
-class _Prelude(NamedTuple):
-    """The launch and the gears' start and end speeds of the run (before its
-    feasibility): the input of :func:`_segments` and of the compiled driver."""
-
-    ts: object
-    lau: object
-    w_l: object
-    slip: object
-    gears: object
-    v_lock: object
-    level: object
-    v_level: object
-    w_up: object
-    v_up: object
-    vb: object
-    v_after: object
-    x_shift: object
-    va: object
 
 
 def _prelude(car, shift_speed, shift_time, launch_speed, launch, nodes, weights):
@@ -439,31 +365,6 @@ def _prelude(car, shift_speed, shift_time, launch_speed, launch, nodes, weights)
 
 
 #: the largest float, what np.nan_to_num makes of inf
-_BIG = np.finfo(float).max
-
-
-def _segment_starts(lau, t_g, x_g, stall, last, seg, ts, x_shift):
-    """The segment integrals (launch, gears; inf where not driven through or
-    ending at a balance speed), the shifts after the last segment driven
-    (``later``) and the coasts' times and distances (inf there), and the
-    start time and distance of every segment (kept finite: NaN -> inf, inf
-    -> the largest float), from the gears' integrals `t_g`, `x_g`."""
-    t_seg = np.concatenate([lau.time[:, None], t_g], axis=1)
-    x_seg = np.concatenate([lau.distance[:, None], x_g], axis=1)
-    gone = stall | (seg > last[:, None])
-    t_seg = np.where(gone, np.inf, t_seg)
-    x_seg = np.where(gone, np.inf, x_seg)
-    later = seg[:, 1:-1] >= last[:, None]
-    t_sh = np.where(later, np.inf, ts)               # (N, G - 1): ts broadcast
-    x_sh = np.where(later, np.inf, x_shift)
-    with np.errstate(invalid="ignore"):
-        # np.nan_to_num(., nan=np.inf): NaN -> inf, +-inf -> +-the largest float
-        t_start, x_start = (np.where(np.isnan(y), np.inf,
-                                     np.minimum(np.maximum(y, -_BIG), _BIG))
-                            for y in (_cumulative(t_seg, t_sh), _cumulative(x_seg, x_sh)))
-    return t_seg, x_seg, later, t_sh, x_sh, t_start, x_start
-
-
 def _segments(car, shift_speed, shift_time, launch_speed, launch, nodes, weights,
               prelude=None):
     """Segment speeds, feasibility and integrals of the run (quadrature path).
@@ -725,22 +626,25 @@ def _kernel_prelude(car, pre):
 
 
 def _run_compiled(car, shift_speed, shift_time, launch_speed, target_speed,
-                  target_distance, passing_speeds, nodes, weights, prelude=False):
+                  target_distance, passing_speeds, nodes, weights, segments=False):
     """:func:`_run_general` (own launch) with its prelude, segments and events
     per design in one compiled call (:func:`drivetrain.performance._fast.run`,
     numba; the numpy :func:`_prelude` is its definition); the targets in a
     gear that approaches its balance speed or in a shift are finished by the
     numpy driver's own solutions (:func:`_finish_compiled`), and the designs
     with a target inside the launch go to :func:`_run_general` as they are.
-    With `prelude`, returns ``(measures, the kernel's prelude as a
-    _Prelude)`` (:func:`_kernel_prelude`)."""
+    With `segments`, returns ``(measures, segments)``: the
+    :class:`_Segments` the kernel wrote in the same call
+    (:func:`~drivetrain.performance.segments._table_segments`) where it did
+    every design, else those of :func:`_segments` started from the kernel's
+    prelude (:func:`_kernel_prelude`)."""
     ts, w_l, w_up, v_t, x_t, v1, v2 = _run_inputs(
         car, shift_speed, shift_time, launch_speed, target_speed, target_distance,
         passing_speeds)
     pre = _KernelPrelude(ts, w_l, w_up, _gear_factors(car, car.n, car.eta, car.m_lock))
-    # (keep: the prelude's arrays per design, with `prelude`)
-    out, done = _fast.run(car, pre, v_t, x_t, v1, v2, nodes, weights, _RTOL, _TIE,
-                          prelude)
+    # (keep: the prelude's arrays and the segments per design, with `segments`)
+    out, done, *rows = _fast.run(car, pre, v_t, x_t, v1, v2, nodes, weights, _RTOL, _TIE,
+                                 segments, segments)
     _finish_compiled(car, pre, out, v_t, nodes, weights, shifts_done=True)
     res = _kernel_measures(out, pre)
     if not done.all():
@@ -751,7 +655,13 @@ def _run_compiled(car, shift_speed, shift_time, launch_speed, target_speed,
                            None, v_t[idx], x_t[idx], (v1[idx], v2[idx]), nodes, weights)
         for name, arr in zip(res._fields, res, strict=True):
             arr[idx] = getattr(sub, name)
-    return (res, _kernel_prelude(car, pre)) if prelude else res
+    if not segments:
+        return res
+    kp = _kernel_prelude(car, pre)
+    if done.all():
+        return res, _table_segments(car, kp, rows[0])
+    return res, _segments(car, shift_speed, shift_time, launch_speed, None, nodes,
+                          weights, prelude=kp)
 
 
 def _finish_compiled(car, pre, out, v_t, nodes, weights, shifts_done=False):
@@ -896,47 +806,6 @@ def _run_cf_compiled(car, ts, w_l, w_up, v_t, x_t, v1, v2, nodes, weights,
     sg = (_compiled_segments(car, pre, rows) if rows is not None and done.all()
           else None)
     return res, ~done, sg
-
-
-def _compiled_segments(car, pre, rows):
-    """The :class:`_Segments` of the compiled closed-form driver's call: its
-    prelude `pre` (the kernel's outputs, kept per design) and its segment
-    `rows` (:func:`drivetrain.performance._kernels_cf.segment_row`), with the
-    meaning :func:`_segments` gives every field (tests hold them together).
-    The gears' integrals and the segments' start times and distances are
-    those of :func:`_segments` on the kernel's speeds (``_integrals``, one
-    closed-form call for all gears): the arithmetic the history samples
-    each gear with, so that a gear's last sample, the coast after it and
-    the next gear's start follow one another (the kernel's own integrals
-    differ from numpy's by ulps). Every design done: no launch levels off
-    (``v_level`` is the lock-up speed)."""
-    nd, ng = car.n.shape
-    ns = ng + 1
-    seg = np.arange(ns)[None, :]
-    last = rows[:, 0].astype(np.int64)
-    stalls = rows[:, 1] != 0
-    reason = rows[:, 2].astype(np.int64)
-    v_run_max = rows[:, 3].copy()
-    va, vb, d_a = (rows[:, 4 + j * ng:4 + (j + 1) * ng] for j in range(3))
-    stall = seg == np.where(stalls, last, -1)[:, None]
-    driven = seg[:, 1:] <= last[:, None]
-    gears = _gear_factors(car, car.n, car.eta, car.m_lock)
-    lau = pre.lau
-    # (closed form: no quadrature nodes)
-    t_g, x_g, vk_g = _integrals(car, va, vb, gears, None, None,
-                                skip=stall[:, 1:] | ~driven)
-    t_seg, x_seg, later, t_sh, x_sh, t_start, x_start = _segment_starts(
-        lau, t_g, x_g, stall, last, seg, pre.ts, pre.x_shift)
-    v_lock = lau.speed[:, None]
-    v_level = v_lock.copy()
-    vb_s = np.concatenate([v_lock, vb], axis=1)
-    va_s = np.concatenate([np.zeros((nd, 1)), va], axis=1)
-    engine_limited_end = ~stalls & (last == ns - 1) & (reason == 0)
-    return _Segments(
-        nd, ng, ns, np.arange(nd), seg, pre.ts, lau, pre.w_l, _slip_gear(car, pre.w_l),
-        gears, v_lock, pre.level, v_level, pre.v_up, va, vb, pre.x_shift, d_a, stall,
-        last, stalls, reason, driven, t_g, x_g, vk_g, t_seg, x_seg, later, t_sh, x_sh,
-        t_start, x_start, vb_s, va_s, v_run_max, engine_limited_end)
 
 
 def _kernel_measures(out, pre):
