@@ -462,6 +462,23 @@ def run_cf(car, pre, v_t, x_t, v1, v2, tail, tie, keep=False, segments=False):
     return (out, done, sg) if segments else (out, done)
 
 
+def cf_piecewise(car, ae, be, ce, aa, ca, va, vb):
+    """Compiled :func:`~drivetrain.performance.closed_form._cf_piecewise`
+    (I0, I1 per unit mass and the first crossing speed, entry by entry:
+    :func:`drivetrain.performance._kernels_cf.cf_piecewise`, the arithmetic
+    of the compiled closed-form driver), or None where the kernels are not
+    in use for `car`."""
+    if car.poly is None or _for(car) is None:
+        return None
+    from drivetrain.performance import _kernels_cf as k  # compiled in _compile
+    args, shape = _as_3d([ae, be, ce, aa, ca, va, vb])
+    if args is None:
+        return None
+    i0, i1, vk = (np.empty(args[0].shape) for _ in range(3))
+    k.cf_piecewise_3d(*args, i0, i1, vk)
+    return i0.reshape(shape), i1.reshape(shape), vk.reshape(shape)
+
+
 def _run_cf_given(car, pre, v_t, x_t, v1, v2, tail):
     """:func:`run_cf` after the numpy prelude `pre`
     (:func:`drivetrain.performance._kernels_cf.run_cf_2d`)."""

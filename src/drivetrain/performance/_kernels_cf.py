@@ -22,7 +22,9 @@ from drivetrain.performance._kernels import (
     _F,
     _R1,
     _R2A,
+    _R3,
     _W2,
+    _W3,
     _nan_to_num,
     distance_after_the_run,
     distance_in_shift,
@@ -135,6 +137,20 @@ def cf_piecewise(ae, be, ce, aa, ca, va, vb):
         i0 = i0 + j0
         i1 = i1 + j1
     return i0, i1, c1
+
+
+@numba.njit(types.void(*([_R3] * 7), _W3, _W3, _W3), cache=True, error_model="numpy")
+def cf_piecewise_3d(ae, be, ce, aa, ca, va, vb, i0, i1, vk):
+    """:func:`cf_piecewise` elementwise (the time history's and the segments'
+    closed-form integrals with numba loaded: the arithmetic of the compiled
+    driver's own integrals)."""
+    n0, n1, n2 = va.shape
+    for i in range(n0):
+        for j in range(n1):
+            for k in range(n2):
+                i0[i, j, k], i1[i, j, k], vk[i, j, k] = cf_piecewise(
+                    ae[i, j, k], be[i, j, k], ce[i, j, k], aa[i, j, k], ca[i, j, k],
+                    va[i, j, k], vb[i, j, k])
 
 
 @numba.njit(cache=True, error_model="numpy")

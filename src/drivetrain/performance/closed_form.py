@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from drivetrain.performance import _fast
 from drivetrain.performance.car import (
     _cf_engine_coefficients,
     _cf_grip_coefficients,
@@ -137,10 +138,15 @@ def _cf_integrals(car, va, vb, gear):
     adhesion branch (linear in the aerodynamic load); the interval is split
     where the two branches cross (up to twice). Returns t, x and the first
     crossing speed (vb where none), like
-    :func:`~drivetrain.performance.quadrature._integrals`."""
+    :func:`~drivetrain.performance.quadrature._integrals`. With numba in use
+    the same formulas entry by entry, compiled
+    (:func:`drivetrain.performance._fast.cf_piecewise`: the arithmetic of the
+    compiled closed-form driver, so that the segments it writes and the time
+    history sampled here agree to the last bit)."""
     ae, be, ce = _cf_engine_coefficients(car, gear)
     aa, ca = _cf_grip_coefficients(car, gear.mass)
-    i0, i1, vk = _cf_piecewise(ae, be, ce, aa, ca, va, vb)
+    got = _fast.cf_piecewise(car, ae, be, ce, aa, ca, va, vb)
+    i0, i1, vk = _cf_piecewise(ae, be, ce, aa, ca, va, vb) if got is None else got
     return i0 * gear.mass, i1 * gear.mass, vk
 
 
