@@ -274,10 +274,11 @@ def test_compiled_driver_equals_numpy_driver(monkeypatch, shift, gears):
     fast = performance.acceleration_performance(ratios, **kw)
     done = np.concatenate(seen)
     assert done.any() and not done.all()          # both drivers ran
-    # and the targets finished by the numpy driver's solutions: the speed and
-    # the distance in a stalling gear, the distance in a shift
+    # and the targets finished by the numpy driver's solutions: the speed in
+    # a stalling gear, the distance in a shift (the distance in a stalling
+    # gear is the kernel's own: tests/test_performance_compiled_stall.py)
     pending = np.concatenate(pending)[done]
-    assert (pending[:, 0] == 1).any() and (pending[:, 1] == 1).any()
+    assert (pending[:, 0] == 1).any() and not (pending[:, 1] == 1).any()
     assert gears == 1 or (pending[:, 1] == 2).any()
     _numpy_path(monkeypatch)
     ref = performance.acceleration_performance(ratios, **kw)

@@ -1,6 +1,6 @@
 """The compiled table driver reuses each gear's segment pieces (issue 10).
 
-``performance._kernels.run_designs`` keeps the Gauss sums of every gear's
+``performance._kernels_run.run_designs`` keeps the Gauss sums of every gear's
 pieces (start, kink, the torque table's knots, end) and takes them for the
 0-100 target, the 400 m Newton (inside the one piece that holds the distance)
 and the kick-down instead of integrating from the gear's start again. The

@@ -89,7 +89,7 @@ def _compile():
 #: the compiled kernels (compiled or loaded at the first call), or None
 _kernels = KernelLoader(_compile, depends=(
     "drivetrain.performance._kernels", "drivetrain.performance._kernels_cf",
-    "drivetrain.performance._kernels_prelude"))
+    "drivetrain.performance._kernels_run", "drivetrain.performance._kernels_prelude"))
 
 
 def available() -> bool:
@@ -340,7 +340,7 @@ def run(car, pre, v_t, x_t, v1, v2, nodes, weights, rtol, tie, keep=False,
     launch, level-off, early upshifts, coasts, as
     :func:`~drivetrain.performance.driver._prelude` computes them) and then
     the segments and events
-    (:func:`drivetrain.performance._kernels.run_designs`), in one call.
+    (:func:`drivetrain.performance._kernels_run.run_designs`), in one call.
 
     `pre` holds the inputs of the prelude -- ``ts`` shift times (N, 1),
     ``w_l`` launch engine speeds (N, 1), ``w_up`` the rule's upshift engine
@@ -360,7 +360,7 @@ def run(car, pre, v_t, x_t, v1, v2, nodes, weights, rtol, tie, keep=False,
     and the mask of the designs done (the others, with a target inside the
     launch, are left to the numpy driver as a whole). With `segments`, a third
     output: each design's segments in a row
-    (:func:`drivetrain.performance._kernels.segment_row`). None where the
+    (:func:`drivetrain.performance._kernels_run.segment_row`). None where the
     kernels do not apply."""
     if _applies(car) is None:
         return None

@@ -310,8 +310,8 @@ def run_cf_designs(nd, n, ae, be, ce, aa, ca, eng, m_lock, vb0, v_after, x_shift
     engine force stays below the adhesion limit), with the reasons of the
     general driver (``_segments``: 1 no launch, 2 below idle, 3 at rest
     after a shift, 4 no pull) as
-    :func:`~drivetrain.performance._kernels.run_designs` writes them. Row i
-    of `out` as in :func:`~drivetrain.performance._kernels.run_designs` (a
+    :func:`~drivetrain.performance._kernels_run.run_designs` writes them. Row i
+    of `out` as in :func:`~drivetrain.performance._kernels_run.run_designs` (a
     distance covered during a shift is left to the numpy driver's coast
     solution); ``done[i]`` is False where
     ``_run_cf_numpy`` hands the design to the general driver (a launch that

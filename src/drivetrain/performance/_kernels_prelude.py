@@ -21,7 +21,7 @@ per chunk:
   ``_launch`` does, its balance speed where it levels off, the early
   upshifts by the Illinois roots of
   :func:`~drivetrain.performance._kernels.illinois`, then
-  :func:`~drivetrain.performance._kernels.run_designs`.
+  :func:`~drivetrain.performance._kernels_run.run_designs`.
 
 The upshift rule itself is not here: its engine speeds come from
 :func:`drivetrain.shifting.rules.upshift_engine_speeds` (numpy), the one
@@ -48,7 +48,6 @@ from drivetrain.performance._kernels import (
     integral,
     net_force,
     pchip,
-    run_designs,
 )
 from drivetrain.performance._kernels_cf import (
     _first_root,
@@ -58,6 +57,7 @@ from drivetrain.performance._kernels_cf import (
     run_cf_designs,
     segment_work,
 )
+from drivetrain.performance._kernels_run import run_designs
 
 #: (N, G) inputs of any layout (a ratio array built column by column is
 #: Fortran-ordered: not copied)
@@ -468,17 +468,17 @@ def prelude_run_2d(n, ws, kf, m_lock, m_slip, m_coast, mm, r, a0, rc, fa, w_idle
                    weights, rtol, tie, vb, v_up, v_after, x_shift, lau_t, lau_x, v_lock,
                    lau_ok, level, v_level, out, done, sg):
     """:func:`prelude_designs` and then
-    :func:`~drivetrain.performance._kernels.run_designs` on its outputs,
+    :func:`~drivetrain.performance._kernels_run.run_designs` on its outputs,
     block by block (:data:`_BLOCK` designs): the whole run of every design
     with a tabulated curve in one call (`xk`, `ck` the curve's knots and
     cubic coefficients). The upshift speeds, the launch and its level-off
     are outputs; the end speeds `vb` and the coasts `v_after`, `x_shift` too
     where they have a row per design, else (zero rows) they stay in
     per-block work arrays. `out` and `done` as in
-    :func:`~drivetrain.performance._kernels.run_designs`, the distances covered
+    :func:`~drivetrain.performance._kernels_run.run_designs`, the distances covered
     during a shift finished (:func:`finish_in_shift`). Where `sg` has a row
     per design (else zero rows: the batch path), row i receives design i's
-    segments (:func:`~drivetrain.performance._kernels.segment_row`)."""
+    segments (:func:`~drivetrain.performance._kernels_run.segment_row`)."""
     nd, ng = n.shape
     keep = vb.shape[0] == nd
     keep_sg = sg.shape[0] == nd

@@ -5,7 +5,7 @@ drivers and the time history share them (section 4.3.4).
 computes (the definition) and what the time history
 (:mod:`drivetrain.performance.history`) samples; :class:`_Prelude` its input.
 The compiled drivers write each design's segments in a row when asked
-(``_kernels_cf.segment_row``, ``_kernels.segment_row``);
+(``_kernels_cf.segment_row``, ``_kernels_run.segment_row``);
 :func:`_compiled_segments` and :func:`_table_segments` read those rows
 back into a :class:`_Segments` with the meaning ``_segments`` gives every
 field (tests hold them together), so that a one-design run with its history
@@ -188,7 +188,7 @@ def _compiled_segments(car, pre, rows):
 def _table_segments(car, pre, rows):
     """The :class:`_Segments` of the compiled quadrature driver's call: its
     prelude `pre` (a :class:`_Prelude`, ``driver._kernel_prelude``) and its
-    segment `rows` (:func:`drivetrain.performance._kernels.segment_row`),
+    segment `rows` (:func:`drivetrain.performance._kernels_run.segment_row`),
     with the meaning ``driver._segments`` gives every field (tests hold them
     together). The gears' integrals are the kernel's: the same compiled
     quadrature (:func:`drivetrain.performance._kernels.integral`) the
