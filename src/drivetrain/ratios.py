@@ -795,7 +795,8 @@ def _top_speed(ratio, torque_curve, idle_speed, max_speed, mass, radius, f_r, c_
         k = np.arange(idx.size)
         f_lo, f_hi = e_rows[k, i_lo][:, None], e_rows[k, i_lo + 1][:, None]
 
-        sub = {key: np.broadcast_to(x, (*shape, 1)).reshape(-1, 1)[idx] for key, x in
+        # (np.full broadcasts as np.broadcast_to, for a few values at less cost)
+        sub = {key: np.full((*shape, 1), x).reshape(-1, 1)[idx] for key, x in
                dict(eta_n=eta_n, n=n, r=r, c=c, load=load).items()}
         w_root = np.full((idx.size, 1), np.nan) if root is None else root(
             lo, hi, f_lo, f_hi, **sub)
@@ -805,7 +806,7 @@ def _top_speed(ratio, torque_curve, idle_speed, max_speed, mass, radius, f_r, c_
             w_root[j] = illinois(lambda w: excess(w, **s_j), lo[j], hi[j], f_lo[j],
                                  f_hi[j], xtol=1e-13 * np.maximum(hi[j], 1.0),
                                  max_iterations=max(int(iterations), 1) + 150)
-        w_top = np.broadcast_to(w_top, shape).copy()
+        w_top = np.full(shape, w_top)
         w_top.reshape(-1)[idx] = w_root[:, 0]
     w_top = np.where(any_pos, w_top, 0.0)
     return r[..., 0] * w_top / n[..., 0]

@@ -122,10 +122,14 @@ _COPY_SIZE = 256
 
 def _broadcast_shape(shapes):
     """``np.broadcast_shapes(*shapes)`` (ValueError where they do not
-    broadcast), without the set-up cost of numpy's for a few small shapes."""
-    nd = max(len(s) for s in shapes)
+    broadcast), without the set-up cost of numpy's for a few small shapes
+    (each distinct shape looked at once: a call has many equal ones)."""
+    distinct = set(shapes)
+    if len(distinct) == 1:
+        return shapes[0]
+    nd = max(len(s) for s in distinct)
     out = [1] * nd
-    for s in shapes:
+    for s in distinct:
         off = nd - len(s)
         for i, d in enumerate(s):
             j = off + i
@@ -146,9 +150,10 @@ def _as_3d(arrays):
     (at most :data:`_COPY_SIZE` elements, e.g. one design) are copied into
     fresh arrays, which costs less than building the views. The kernels take
     both: their signatures are read-only arrays of any layout."""
-    arrays = [a if type(a) is np.ndarray and a.dtype == np.float64 else
-              np.asarray(a, dtype=float) for a in arrays]
-    shape = _broadcast_shape([a.shape for a in arrays])
+    # (a Python float -- NaN or 0 of an unused input -- stays one: filled below)
+    arrays = [a if type(a) is float or (type(a) is np.ndarray and a.dtype == np.float64)
+              else np.asarray(a, dtype=float) for a in arrays]
+    shape = _broadcast_shape([() if type(a) is float else a.shape for a in arrays])
     if len(shape) > 3:
         return None, shape
     shape3 = (1,) * (3 - len(shape)) + shape
@@ -158,6 +163,10 @@ def _as_3d(arrays):
     if size <= _COPY_SIZE:
         out = []
         for a in arrays:
+            if type(a) is not float and a.shape == shape and a.flags.c_contiguous:
+                # already of the full shape: a view (the kernels only read it)
+                out.append(a.reshape(shape3))
+                continue
             b = np.empty(shape3)
             b[...] = a
             out.append(b)

@@ -9,6 +9,7 @@ is described in the package docstring of :mod:`drivetrain.performance`.
 
 from __future__ import annotations
 
+import math
 from typing import NamedTuple
 
 import numpy as np
@@ -51,6 +52,18 @@ def _designs(overall_ratios):
     """`overall_ratios` as an (n_designs, n_gears) array."""
     n = as_float_array(overall_ratios, "overall_ratios")
     return n[None, :] if n.ndim == 1 else n
+
+
+def _columns_of(n_designs):
+    """``col(x, name)``: a per-design argument as an (n_designs, 1) column
+    (:func:`~drivetrain.performance.car._per_design`), a finite float kept as
+    it is (it broadcasts to the same values, without the array)."""
+    def col(x, name):
+        if type(x) is float and math.isfinite(x):
+            return x
+        return _per_design(x, name, n_designs)
+
+    return col
 
 
 def optimal_upshift_speeds(overall_ratios, torque_curve, idle_speed, max_speed,
@@ -476,16 +489,28 @@ def passing_times_per_gear(overall_ratios, torque_curve, idle_speed, max_speed,
 
 def _passing_of(car, passing_speeds, quadrature_order):
     """:func:`passing_times_per_gear` from built arrays `car`."""
+    ok, (lo, hi, gears) = _passing_columns(car, passing_speeds)
+    nodes, weights = _nodes(quadrature_order)
+    with np.errstate(all="ignore"):
+        t, _, _ = _integrals(car, lo, hi, gears, nodes, weights)
+    return _passing_times(ok, t)
+
+
+def _passing_columns(car, passing_speeds):
+    """The gears in which the passing test is possible (N, G) and the
+    ``(v1, v2, gears)`` of its integrals in every gear, (N, G) each."""
     nd, ng = car.n.shape
     v1, v2 = _passing_speeds(car, passing_speeds)
-    nodes, weights = _nodes(quadrature_order)
     gears = _gear_factors(car, car.n, car.eta, car.m_lock)
     ok = _passing_possible(car, gears, v1, v2)
     lo, hi = np.empty((nd, ng)), np.empty((nd, ng))   # v1, v2 in every gear
     lo[...] = v1
     hi[...] = v2
-    with np.errstate(all="ignore"):
-        t, _, _ = _integrals(car, lo, hi, gears, nodes, weights)
+    return ok, (lo, hi, gears)
+
+
+def _passing_times(ok, t):
+    """Passing times per gear: `t` where possible and finite, else inf."""
     return np.where(ok & np.isfinite(t), t, np.inf)
 
 
@@ -553,8 +578,7 @@ def top_speeds_per_gear(overall_ratios, torque_curve, idle_speed, max_speed,
     180.0
     """
     n = _designs(overall_ratios)
-    nd = n.shape[0]
-    col = lambda x, name: _per_design(x, name, nd)  # noqa: E731
+    col = _columns_of(n.shape[0])
     per_gear = np.asarray(ratios._top_speed(
         n, torque_curve, idle_speed, max_speed, col(vehicle_mass, "vehicle_mass"),
         col(wheel_radius, "wheel_radius"),
@@ -682,8 +706,7 @@ def gradeability_per_gear(overall_ratios, engine_max_torque, vehicle_mass,
     [[26.12, 15.64]]
     """
     n = _designs(overall_ratios)
-    nd = n.shape[0]
-    col = lambda x, name: _per_design(x, name, nd)  # noqa: E731
+    col = _columns_of(n.shape[0])
     torque = np.asarray(ratios.gradeability_torque_limited(
         col(engine_max_torque, "engine_max_torque"), n,
         col(wheel_radius, "wheel_radius"), col(vehicle_mass, "vehicle_mass"),
@@ -809,7 +832,7 @@ def time_history(overall_ratios, torque_curve, idle_speed, max_speed, vehicle_ma
 
 def _history_of(car, shift_speed, shift_time, launch_speed, target_speed,
                 target_distance, samples, quadrature_order, launch, launch_history,
-                segments=None):
+                segments=None, also=None):
     """:func:`time_history` from built arrays `car` (one design).
 
     `segments`, the :class:`~drivetrain.performance.driver._Segments` of the
@@ -820,7 +843,10 @@ def _history_of(car, shift_speed, shift_time, launch_speed, target_speed,
     the driver would hand over where a compiled driver applies (own launch,
     numba in use: the closed-form driver's own, :func:`_segments` from the
     quadrature driver's prelude), else
-    :func:`~drivetrain.performance.driver._segments`."""
+    :func:`~drivetrain.performance.driver._segments`. With `also`, sets of
+    columns integrated with the history's own
+    (:func:`~drivetrain.performance.history._sampled_history`): returns
+    ``(history, [(t, x) of each])``."""
     if car.n.shape[0] != 1:
         raise ParameterError(
             f"time_history takes one design, got {car.n.shape[0]} rows of ratios")
@@ -841,7 +867,7 @@ def _history_of(car, shift_speed, shift_time, launch_speed, target_speed,
                            weights)
     return _sampled_history(car, sg, float(target_speed), float(target_distance),
                             nodes, weights, samples,
-                            launch_history if launch is not None else None)
+                            launch_history if launch is not None else None, also)
 
 
 time_history.__doc__ = time_history.__doc__.replace("{common}", _COMMON_DOC)
@@ -934,12 +960,14 @@ def full_throttle_run(overall_ratios, torque_curve, idle_speed, max_speed,
                                       passing_speeds, quadrature_order,
                                       return_segments=True)
     # one design: closed_form_rows leaves cf_bad None (all or nothing), so the
-    # arrays are those passing_times_per_gear builds without it
-    per_gear = _passing_of(car, passing_speeds, quadrature_order)[0]
-    history = _history_of(car, shift_speed, shift_time, launch_speed, target_speed,
-                          target_distance, samples, quadrature_order, launch,
-                          launch_history, segments=segments)
-    return measures, per_gear, history
+    # arrays are those passing_times_per_gear builds without it; its integrals
+    # are evaluated with the history's (the same values as alone)
+    ok, columns = _passing_columns(car, passing_speeds)
+    history, ((t_pass, _),) = _history_of(
+        car, shift_speed, shift_time, launch_speed, target_speed, target_distance,
+        samples, quadrature_order, launch, launch_history, segments=segments,
+        also=[columns])
+    return measures, _passing_times(ok, t_pass)[0], history
 
 
 full_throttle_run.__doc__ = full_throttle_run.__doc__.replace("{common}", _COMMON_DOC)

@@ -208,22 +208,18 @@ def build_car(overall_ratios, torque_curve, idle_speed, max_speed, vehicle_mass,
     th = _per_design(slope, "slope", nd)
     w_idle = _per_design(idle_speed, "idle_speed", nd)
     w_max = _per_design(max_speed, "max_speed", nd)
-    for arr, name in ((m, "vehicle_mass"), (r, "wheel_radius"), (mu,
-                      "adhesion_coefficient"), (w_max, "max_speed")):
-        if (arr <= 0).any():
-            raise ParameterError(f"{name} must be > 0")
-    if (c < 0).any() or (f_r < 0).any():
-        raise ParameterError(
-            "aerodynamic_coefficient and rolling_resistance_coefficient must be >= 0")
-    if (w_idle < 0).any() or (w_max <= w_idle).any():
-        raise ParameterError("need 0 <= idle_speed < max_speed")
-    if (np.abs(th) >= np.pi / 2).any():
-        raise ParameterError("slope must lie in (-pi/2, pi/2)")
+    given = (vehicle_mass, wheel_radius, adhesion_coefficient, max_speed,
+             aerodynamic_coefficient, rolling_resistance_coefficient, idle_speed, slope)
+    # the rules on the numbers given where all are plain floats (one design:
+    # no numpy reduction per rule), else on the arrays; the same rules
+    plain = all(type(x) in (float, int) for x in given)
+    _check_car(bool if plain else np.any,
+               *(given if plain else (m, r, mu, w_max, c, f_r, w_idle, th)))
     eta = _per_gear(driveline_efficiency, "driveline_efficiency", n.shape)
     if ((eta <= 0) | (eta > 1)).any():
         raise ParameterError("driveline_efficiency must be in (0, 1]")
     scale = _per_design(torque_scale, "torque_scale", nd)
-    if (scale <= 0).any():
+    if (torque_scale <= 0 if type(torque_scale) in (float, int) else (scale <= 0).any()):
         raise ParameterError("torque_scale must be > 0")
     # the tractive force is eta n T(w) / r everywhere in the engine: a torque
     # factor per design is carried with the efficiency
@@ -260,6 +256,22 @@ def build_car(overall_ratios, torque_curve, idle_speed, max_speed, vehicle_mass,
 
 
 build_car.__doc__ = build_car.__doc__.replace("{common}", _COMMON_DOC)
+
+
+def _check_car(anywhere, m, r, mu, w_max, c, f_r, w_idle, th):
+    """The range rules of :func:`build_car` on the vehicle's values (floats or
+    arrays; `anywhere` reduces a rule's outcome: ``bool`` or ``np.any``)."""
+    for x, name in ((m, "vehicle_mass"), (r, "wheel_radius"), (mu,
+                    "adhesion_coefficient"), (w_max, "max_speed")):
+        if anywhere(x <= 0):
+            raise ParameterError(f"{name} must be > 0")
+    if anywhere(c < 0) or anywhere(f_r < 0):
+        raise ParameterError(
+            "aerodynamic_coefficient and rolling_resistance_coefficient must be >= 0")
+    if anywhere(w_idle < 0) or anywhere(w_max <= w_idle):
+        raise ParameterError("need 0 <= idle_speed < max_speed")
+    if anywhere(abs(th) >= np.pi / 2):
+        raise ParameterError("slope must lie in (-pi/2, pi/2)")
 
 
 def _pieces_of(curve):

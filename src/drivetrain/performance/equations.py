@@ -8,6 +8,8 @@ distance, and the time to cover a distance), which both batch drivers use.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from drivetrain import road_loads
@@ -125,6 +127,14 @@ def _coast(v0, t, m_c, a0, c):
     batch drivers and :func:`_coast_time_to_distance` use it. Arguments
     broadcast; a0 is the rolling and grade resistance m g (f_R cos θ + sin θ)
     [N]."""
+    if isinstance(m_c, float) and isinstance(a0, float) and isinstance(c, float) \
+            and a0 > 0 and c > 0:
+        # one vehicle (the history of one design): the tangent law with its
+        # factors as floats (sqrt correctly rounded either way: the same values)
+        s, tau = math.sqrt(a0 / c), m_c / math.sqrt(a0 * c)
+        v = s * np.tan(np.maximum(np.arctan(v0 / s) - t / tau, 0.0))
+        x = m_c / (2 * c) * np.log((a0 + c * v0 * v0) / (a0 + c * v * v))
+        return v, x
     v0, t, m_c, a0, c = (np.asarray(x, dtype=float) for x in (v0, t, m_c, a0, c))
     if np.all(a0 > 0) and np.all(c > 0):
         # the usual case (level or uphill road with drag): tangent law only

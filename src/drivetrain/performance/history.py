@@ -22,7 +22,15 @@ from typing import ClassVar
 import numpy as np
 
 from drivetrain._results import Result
-from drivetrain.performance.car import _drive_forces, _Gear, _net_force
+from drivetrain.performance import _fast
+from drivetrain.performance.car import (
+    _cf_engine_coefficients,
+    _cf_grip_coefficients,
+    _drive_forces,
+    _Gear,
+    _net_force,
+)
+from drivetrain.performance.closed_form import _cf_piecewise
 from drivetrain.performance.equations import _coast
 from drivetrain.performance.quadrature import _graded_log, _integrals
 
@@ -71,14 +79,13 @@ def _wide(gear, k, shape=None):
     return _Gear(*(None if a is None else _filled(a, shape) for a in gear))
 
 
-def _drive_samples(car, gear, va, vb, stall, k, nodes, weights):
-    """Speeds, times and distances from va along a gear segment (1-design).
+def _drive_samples(car, gear, va, vb, stall, k, nodes, weights, wide=None):
+    """Speeds, times and distances from va along a gear segment (1-design);
+    `wide`, if given, is ``_wide(gear, k)`` (:func:`_wide`).
 
     A segment that ends at its balance speed is sampled in the log of the
     gap to it (the speed approaches it exponentially in time), up to where
     the acceleration falls to :data:`BALANCE_ACCELERATION`."""
-    lo = _filled(va, (1, k))
-    g = _wide(gear, k)
     if stall:
         # the graded quadrature works on (M, 1) columns: one row per sample
         gap = vb - va
@@ -93,7 +100,8 @@ def _drive_samples(car, gear, va, vb, stall, k, nodes, weights):
                                  _wide(gear, k, col), np.full(col, vb), nodes, weights)
         return v[:, 0], t[:, 0], x[:, 0]
     v = _line(va, vb, k)[None, :]
-    t, x, _ = _integrals(car, lo, v, g, nodes, weights)
+    g = _wide(gear, k) if wide is None else wide
+    t, x, _ = _integrals(car, _filled(va, (1, k)), v, g, nodes, weights)
     return v[0], t[0], x[0]
 
 
@@ -122,9 +130,11 @@ def _grid(lo, hi, k):
 
 
 def _line(lo, hi, k):
-    """``np.linspace(lo, hi, k)`` of two floats, by :func:`_grid` (the same
-    arithmetic and samples, without linspace's set-up)."""
-    return _grid(np.array([lo]), np.array([hi]), k)[0]
+    """``np.linspace(lo, hi, k)`` of two floats: the arithmetic of
+    :func:`_grid` (step, then the end point set exactly), the same samples."""
+    y = np.arange(k, dtype=float) * ((hi - lo) / (k - 1)) + lo
+    y[-1] = hi
+    return y
 
 
 def _columns(gears, idx, k):
@@ -137,39 +147,60 @@ def _columns(gears, idx, k):
                    for a in gears))
 
 
-def _gear_samples(car, sg, n_drive, k, nodes, weights):
-    """Speeds, times and distances (from each gear's entry) of gears
-    1..`n_drive` of design 0, (n_drive, k) each, and their acceleration and
-    grip flags: one evaluation of t(v), x(v) for all gears on their sampled
-    grids (the last gear may end at its balance speed: graded in the log of
-    the gap, :func:`_drive_samples`)."""
-    va, vb = sg.va[0, :n_drive], sg.vb[0, :n_drive]
-    stall = bool(sg.stall[0, n_drive])
-    smooth = n_drive - 1 if stall else n_drive
-    v = np.empty((n_drive, k))
-    t = np.empty((n_drive, k))
-    x = np.empty((n_drive, k))
-    cols = _columns(sg.gears, np.arange(n_drive), k)   # all gears' columns
-    if smooth:
-        v[:smooth] = _grid(va[:smooth], vb[:smooth], k)
-        lo = np.repeat(va[:smooth], k)[None, :]
-        # (the columns of the smooth gears: all, or those before the last)
-        g_s = cols if smooth == n_drive else _Gear(
-            *(None if a is None else a[:, :smooth * k] for a in cols))
-        ti, xi, _ = _integrals(car, lo, v[:smooth].reshape(1, -1), g_s, nodes, weights)
-        t[:smooth] = ti.reshape(smooth, k)
-        x[:smooth] = xi.reshape(smooth, k)
-    if stall:
-        i = n_drive - 1
-        v[i], t[i], x[i] = _drive_samples(car, sg.gears.take(np.array([i])),
-                                          float(va[i]), float(vb[i]), True, k, nodes,
-                                          weights)
-    a, grip = _drive_state(car, cols, v.ravel())
-    return v, t, x, a.reshape(n_drive, k), grip.reshape(n_drive, k)
+def _batched_integrals(car, sets, nodes, weights):
+    """Time and distance from va to vb of several sets of columns of one
+    design: `sets` of ``(va, vb, gear)``, (1, m) speeds and gear factors
+    broadcasting to them. Returns ``[(t, x), ...]``, (1, m) each.
+
+    Where each entry's integrals depend on that entry alone -- the closed
+    form (:func:`~drivetrain.performance.closed_form._cf_piecewise`: the
+    sets' net-force quadratics side by side, locked or slipping) and the
+    compiled kernel (the locked sets together) -- the sets are evaluated in
+    one call, with the values of one call per set; otherwise (the numpy
+    quadrature, whose iterations run over all entries of a call) one
+    :func:`~drivetrain.performance.quadrature._integrals` call per set."""
+    sizes = [np.shape(va)[-1] for va, _, _ in sets]
+    with np.errstate(all="ignore"):
+        if car.poly is not None and len(sets) > 1:
+            cols = [[] for _ in range(8)]
+            for (va, vb, gear), m in zip(sets, sizes, strict=True):
+                for j, arr in enumerate((*_cf_engine_coefficients(car, gear),
+                                         *_cf_grip_coefficients(car, gear.mass),
+                                         va, vb, gear.mass)):
+                    cols[j].append(_filled(arr, (1, m)))
+            cols = [np.concatenate(c, axis=1) for c in cols]
+            i0, i1, _ = _cf_piecewise(*cols[:7])
+            return _split(i0 * cols[7], i1 * cols[7], sizes)
+        locked = [i for i, (_, _, g) in enumerate(sets) if g.w_fixed is None]
+        out = [None] * len(sets)
+        if len(locked) > 1 and car.poly is None and _fast.applies(car):
+            # va, vb, then the gear factors ws, kf, mass of the locked sets
+            joint = [np.concatenate([_filled(z(sets[i]), (1, sizes[i])) for i in locked],
+                                    axis=1)
+                     for z in (lambda st: st[0], lambda st: st[1], lambda st: st[2].ws,
+                               lambda st: st[2].kf, lambda st: st[2].mass)]
+            t, x, _ = _integrals(car, joint[0], joint[1], _Gear(*joint[2:]), nodes,
+                                 weights)
+            for i, tx in zip(locked, _split(t, x, [sizes[i] for i in locked]),
+                             strict=True):
+                out[i] = tx
+        for i, (va, vb, gear) in enumerate(sets):
+            if out[i] is None:
+                out[i] = _integrals(car, va, vb, gear, nodes, weights)[:2]
+    return out
+
+
+def _split(t, x, sizes):
+    """(1, sum(sizes)) columns `t`, `x` as consecutive (1, size) pieces."""
+    out, j = [], 0
+    for m in sizes:
+        out.append((t[:, j:j + m], x[:, j:j + m]))
+        j += m
+    return out
 
 
 def _sampled_history(car, sg, target_speed, target_distance, nodes, weights,
-                     samples=60, launch_history=None):
+                     samples=60, launch_history=None, also=None):
     """The history of design 0 of `car` from its segments `sg`.
 
     The run is kept up to the end of the segment in which both targets are
@@ -179,17 +210,30 @@ def _sampled_history(car, sg, target_speed, target_distance, nodes, weights,
     (time, distance, speed, acceleration, engine speed) arrays of a launch
     computed by another model (the clutch engagement of section 4.5.4), takes
     the place of the slipping-clutch launch. The gears are sampled all at
-    once (:func:`_gear_samples`), the coasts of the shifts likewise.
+    once, the coasts of the shifts likewise; the launch, the gears and the
+    sets of columns `also` (``(va, vb, gear)``, see :func:`_batched_integrals`)
+    are integrated together where that gives the same values. With `also`
+    (a list), returns ``(history, [(t, x) of each set of also])``.
     """
     k = max(int(samples), 2)
     r = float(car.r[0, 0])
     n = car.n[0]
     last = int(sg.last[0])
     ng = n.size
+    sets = [] if also is None else list(also)
+    n_also = len(sets)
     parts = []          # (t, x, v, a, gear, w, grip)
     events = []
+
+    def finish(history, results=None):
+        if also is None:
+            return history
+        if results is None:
+            results = _batched_integrals(car, sets[:n_also], nodes, weights)
+        return history, results[:n_also]
+
     if not bool(sg.lau.feasible[0]):
-        return _assemble(parts, [(0.0, "cannot launch")])
+        return finish(_assemble(parts, [(0.0, "cannot launch")]))
     t_start, x_start = sg.t_start[0], sg.x_start[0]
     x_seg = sg.x_seg[0]
     vb_s = sg.vb_s[0]
@@ -202,65 +246,124 @@ def _sampled_history(car, sg, target_speed, target_distance, nodes, weights,
     end = int(np.argmax(done)) if reached else last
     # --- launch (segment 0)
     v_lock = float(sg.v_lock[0, 0])
+    slip = None         # the slipping-clutch launch's speeds and gear columns
     if launch_history is not None:
         t, x, v, a, w = (np.asarray(z, dtype=float) for z in launch_history)
         parts.append((t, x, v, a, np.zeros(t.size, int), w, np.zeros(t.size, bool)))
         events.append((float(t[-1]), "clutch lock-up"))
     elif v_lock > 0:
         w_l = float(sg.slip.w_fixed[0, 0])
-        level = bool(sg.level[0])
-        v_end = float(sg.v_level[0, 0]) if level else v_lock
-        v, t, x = _drive_samples(car, _row(sg.slip), 0.0, v_end, level, k, nodes,
-                                 weights)
-        a, grip = _drive_state(car, _row(sg.slip), v)
-        parts.append((t, x, v, a, np.zeros(v.size, int), np.full(v.size, w_l), grip))
-        if level:
+        g = _wide(_row(sg.slip), k)       # its factors as (1, k) columns
+        if bool(sg.level[0]):
+            v, t, x = _drive_samples(car, _row(sg.slip), 0.0, float(sg.v_level[0, 0]),
+                                     True, k, nodes, weights)
+            a, grip = _drive_state(car, g, v)
+            parts.append((t, x, v, a, np.zeros(v.size, int), np.full(v.size, w_l),
+                          grip))
             events.append((float(t[-1]),
                            "balance speed with the clutch slipping (no lock-up)"))
-            return _assemble(parts, events)
-        events.append((float(t[-1]), "clutch lock-up"))
-    # --- gears 1..end (segment s = gear index + 1) and the shifts between them
+            return finish(_assemble(parts, events))
+        slip = (len(sets), _line(0.0, v_lock, k)[None, :], g)
+        sets.append((_filled(0.0, (1, k)), slip[1], g))
+    # --- gears 1..end (segment s = gear index + 1): their grids
     n_drive = min(end, ng)
+    if n_drive >= 1:
+        va, vb = sg.va[0, :n_drive], sg.vb[0, :n_drive]
+        stall = bool(sg.stall[0, n_drive])
+        smooth = n_drive - 1 if stall else n_drive
+        v_g = np.empty((n_drive, k))
+        t_g = np.empty((n_drive, k))
+        x_g = np.empty((n_drive, k))
+        cols = _columns(sg.gears, np.arange(n_drive), k)   # all gears' columns
+        if smooth:
+            v_g[:smooth] = _grid(va[:smooth], vb[:smooth], k)
+            # (the columns of the smooth gears: all, or those before the last)
+            g_s = cols if smooth == n_drive else _Gear(
+                *(None if a is None else a[:, :smooth * k] for a in cols))
+            i_gears = len(sets)
+            sets.append((np.repeat(va[:smooth], k)[None, :],
+                         v_g[:smooth].reshape(1, -1), g_s))
+    results = _batched_integrals(car, sets, nodes, weights)
+    if slip is not None:
+        i, v, g = slip
+        t, x = results[i]
+        a, grip = _drive_state(car, g, v[0])
+        parts.append((t[0], x[0], v[0], a, np.zeros(k, int), np.full(k, w_l), grip))
+        events.append((float(t[0, -1]), "clutch lock-up"))
     if n_drive < 1:
-        return _assemble(parts, events)
-    v_g, t_g, x_g, a_g, grip_g = _gear_samples(car, sg, n_drive, k, nodes, weights)
+        return finish(_assemble(parts, events), results)
+    # --- the gears' samples, their states, and the shifts between them
+    if smooth:
+        ti, xi = results[i_gears]
+        t_g[:smooth] = ti.reshape(smooth, k)
+        x_g[:smooth] = xi.reshape(smooth, k)
+    if stall:
+        i = n_drive - 1
+        v_g[i], t_g[i], x_g[i] = _drive_samples(
+            car, sg.gears.take(np.array([i])), float(va[i]), float(vb[i]), True, k,
+            nodes, weights)
+    a_g, grip_g = _drive_state(car, cols, v_g.ravel())
+    a_g, grip_g = a_g.reshape(n_drive, k), grip_g.reshape(n_drive, k)
     t_g += t_start[1:n_drive + 1, None]
     x_g += x_start[1:n_drive + 1, None]
     w_g = n[:n_drive, None] * v_g / r
-    # the coasts after each gear (the torque interrupted), all at once
+    # how far the run goes: the gears sampled and whether the last is
+    # followed by its shift (events in order, as the run passes them)
     ts = float(sg.ts[0, 0])
-    if ts > 0:
-        tt = _line(0.0, ts, k)
-        m_c, a0, c = car.m_coast[0, 0], car.a0[0, 0], car.c[0, 0]
-        vc, xc = _coast(sg.vb[0, :n_drive, None], tt[None, :], m_c, a0, c)
-        ac = -(a0 + c * vc * vc) / m_c
-    in_shift = (np.full(k, -1), np.full(k, np.nan), np.zeros(k, bool))
+    n_g, final_shift = n_drive, True
     for i in range(n_drive):
         s = i + 1
         t_end = float(t_g[i, -1])
-        parts.append((t_g[i], x_g[i], v_g[i], a_g[i], np.full(k, s), w_g[i], grip_g[i]))
         if bool(sg.stall[0, s]):
             events.append((t_end, f"balance speed in gear {s}"))
+            n_g, final_shift = s, False
             break
         if s == ng:
             events.append((t_end, "engine speed limit in top gear"))
+            n_g, final_shift = s, False
             break
         if s == end and reached:
             events.append((t_end, "targets reached"))
+            n_g, final_shift = s, False
             break
         events.append((t_end, f"upshift {s}-{s + 1}"))
         if ts > 0:
-            parts.append((t_g[i, -1] + tt, x_g[i, -1] + xc[i], vc[i], ac[i],
-                          *in_shift))
-            events.append((float(t_g[i, -1] + ts), f"shift {s}-{s + 1} done"))
+            events.append((t_end + ts, f"shift {s}-{s + 1} done"))
         if s == last:
             # the run could not go on in the next gear
             why = {2: "engine below idle after shift",
                    3: "vehicle at rest during shift"}.get(int(sg.reason[0]),
                                                           f"no acceleration in gear {s + 1}")
-            events.append((float(t_g[i, -1] + ts), why))
+            events.append((t_end + ts, why))
+            n_g = s
             break
-    return _assemble(parts, events)
+    gear_no = np.arange(1, n_g + 1)[:, None]
+    if ts > 0:
+        # each gear followed by its coast (the torque interrupted): the rows
+        # of (n_g, 2k) blocks, the last coast cut where the run ends with a gear
+        tt = _line(0.0, ts, k)
+        m_c, a0, c = car.m_coast[0, 0], car.a0[0, 0], car.c[0, 0]
+        vc, xc = _coast(sg.vb[0, :n_g, None], tt[None, :], m_c, a0, c)
+        size = 2 * k * n_g - (0 if final_shift else k)
+        blocks = []
+        for gear_part, shift_part, dtype in (
+                (t_g[:n_g], t_g[:n_g, -1:] + tt, float),
+                (x_g[:n_g], x_g[:n_g, -1:] + xc, float),
+                (v_g[:n_g], vc, float),
+                (a_g[:n_g], -(a0 + c * vc * vc) / m_c, float),
+                (gear_no, -1, int),
+                (w_g[:n_g], np.nan, float),
+                (grip_g[:n_g], False, bool)):
+            b = np.empty((n_g, 2 * k), dtype)
+            b[:, :k] = gear_part
+            b[:, k:] = shift_part
+            blocks.append(b.reshape(-1)[:size])
+    else:
+        blocks = [b.reshape(-1) for b in (t_g[:n_g], x_g[:n_g], v_g[:n_g], a_g[:n_g])]
+        g = np.empty((n_g, k), int)
+        g[...] = gear_no
+        blocks += [g.reshape(-1), w_g[:n_g].reshape(-1), grip_g[:n_g].reshape(-1)]
+    return finish(_assemble(parts, events, blocks), results)
 
 
 def _row(gear):
@@ -268,7 +371,11 @@ def _row(gear):
     return _Gear(*(None if a is None else np.asarray(a)[:1, :1] for a in gear))
 
 
-def _assemble(parts, events):
+def _assemble(parts, events, blocks=None):
+    """The history of the samples `parts` (tuples of the seven columns) and
+    then `blocks` (the seven columns of the gears and shifts), if given."""
+    if blocks is not None:
+        parts = [*parts, blocks]
     if not parts:
         z = np.zeros(0)
         return FullThrottleHistory(z, z, z, z, z.astype(int), z, z.astype(bool),
