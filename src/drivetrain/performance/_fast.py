@@ -285,6 +285,8 @@ def _flat(a):
     """An (N, 1) or (N,) array as a C-contiguous (N,) float array (a view
     where it already is one; the kernels' signatures accept writable arrays
     as read-only ones, so nothing is copied for them)."""
+    if type(a) is np.ndarray and a.dtype == np.float64 and a.flags.c_contiguous:
+        return a.reshape(-1)
     return np.ascontiguousarray(a, dtype=float).reshape(-1)
 
 

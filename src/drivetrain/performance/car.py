@@ -54,6 +54,8 @@ class DesignArrays(NamedTuple):
 def _per_design(x, name, n_designs):
     if isinstance(x, (float, int, np.floating, np.integer)) and math.isfinite(x):
         # the usual scalar (one value for all designs): no array round trip
+        if n_designs == 1:
+            return np.array(float(x)).reshape(1, 1)   # (cheaper than np.full)
         return np.full((n_designs, 1), float(x))
     a = as_float_array(x, name)
     if a.ndim == 0:
@@ -498,7 +500,7 @@ def _closed_form_car(car, rows=False):
         return car
     nd = car.n.shape[0]
     k = np.zeros((nd, 1))
-    bad = np.zeros((nd, 1), dtype=bool)
+    bad = None          # (N, 1) designs that fail a check, None: all pass
     if car.adh_args is not None:
         v_hi = car.w_max * car.r / car.n[:, -1:]
         f_1 = car.c * v_hi * v_hi
@@ -510,7 +512,7 @@ def _closed_form_car(car, rows=False):
                 cap = np.asarray(_adhesion(car, np.sqrt(frac) * v_hi),
                                  dtype=float).reshape(nd, 1)
                 ok &= np.abs(car.f_adh + frac * k * f_1 - cap) <= 1e-10 * np.abs(cap_1)
-        bad |= ~ok
+        bad = ~ok
         k = np.where(ok, k, 0.0)
     p2, p1, _ = poly
     ws_max = car.n.max() / car.r.min()
@@ -521,8 +523,11 @@ def _closed_form_car(car, rows=False):
         a = car.eta * ws * ws * ws * p2 - car.c
         b = car.eta * ws * ws * p1
         v_max = car.w_max / ws
-        bad |= np.any((b != 0) & (np.abs(a) * v_max < 1e-7 * np.abs(b)), axis=1,
+        flat = np.any((b != 0) & (np.abs(a) * v_max < 1e-7 * np.abs(b)), axis=1,
                       keepdims=True)
-    if bad.all() or (bad.any() and not rows):
+        bad = flat if bad is None else bad | flat
+    if bad is None or not bad.any():
+        return car._replace(poly=poly, k_adh=k, cf_bad=None)
+    if bad.all() or not rows:
         return car
-    return car._replace(poly=poly, k_adh=k, cf_bad=bad if bad.any() else None)
+    return car._replace(poly=poly, k_adh=k, cf_bad=bad)

@@ -16,6 +16,7 @@ with the samples a gear-by-gear evaluation gives. The time-domain model of
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import ClassVar
 
@@ -73,6 +74,14 @@ def _filled(a, shape):
     return out
 
 
+def _shaped(a, shape):
+    """`a` itself where it is a float array of `shape` (read only: the
+    callers concatenate it), else :func:`_filled`."""
+    if type(a) is np.ndarray and a.shape == shape and a.dtype == np.float64:
+        return a
+    return _filled(a, shape)
+
+
 def _wide(gear, k, shape=None):
     """The factors of a one-design gear broadcast to (1, k) columns (or `shape`)."""
     shape = (1, k) if shape is None else shape
@@ -107,13 +116,10 @@ def _drive_samples(car, gear, va, vb, stall, k, nodes, weights, wide=None):
 
 def _drive_state(car, gear, v):
     """Acceleration and grip flag along speeds `v` (one row of columns) in the
-    gear factors `gear` (broadcasting against `v`; 1-design)."""
-    vv = v[None, :]
-    shape = (1, v.size)
-    g = _wide(gear, v.size) if np.shape(gear.ws) != shape else gear
-    f, cap, net = _drive_forces(car, vv, g)
-    mass = g.mass if np.shape(g.mass) == shape else _filled(g.mass, shape)
-    return net[0] / mass[0], f[0] > cap[0]
+    gear factors `gear` (broadcasting against `v`: a slipping clutch's
+    torque is evaluated once, at its engine speed; 1-design)."""
+    f, cap, net = _drive_forces(car, v[None, :], gear)
+    return (net / gear.mass)[0], (f > cap)[0]
 
 
 def _grid(lo, hi, k):
@@ -167,7 +173,7 @@ def _batched_integrals(car, sets, nodes, weights):
                 for j, arr in enumerate((*_cf_engine_coefficients(car, gear),
                                          *_cf_grip_coefficients(car, gear.mass),
                                          va, vb, gear.mass)):
-                    cols[j].append(_filled(arr, (1, m)))
+                    cols[j].append(_shaped(arr, (1, m)))
             cols = [np.concatenate(c, axis=1) for c in cols]
             i0, i1, _ = _cf_piecewise(*cols[:7])
             return _split(i0 * cols[7], i1 * cols[7], sizes)
@@ -175,7 +181,7 @@ def _batched_integrals(car, sets, nodes, weights):
         out = [None] * len(sets)
         if len(locked) > 1 and car.poly is None and _fast.applies(car):
             # va, vb, then the gear factors ws, kf, mass of the locked sets
-            joint = [np.concatenate([_filled(z(sets[i]), (1, sizes[i])) for i in locked],
+            joint = [np.concatenate([_shaped(z(sets[i]), (1, sizes[i])) for i in locked],
                                     axis=1)
                      for z in (lambda st: st[0], lambda st: st[1], lambda st: st[2].ws,
                                lambda st: st[2].kf, lambda st: st[2].mass)]
@@ -235,15 +241,19 @@ def _sampled_history(car, sg, target_speed, target_distance, nodes, weights,
     if not bool(sg.lau.feasible[0]):
         return finish(_assemble(parts, [(0.0, "cannot launch")]))
     t_start, x_start = sg.t_start[0], sg.x_start[0]
-    x_seg = sg.x_seg[0]
-    vb_s = sg.vb_s[0]
-    # the segment after which both targets are passed
-    x_end = x_start + x_seg
-    v_so_far = np.maximum.accumulate(np.where(np.isfinite(vb_s), vb_s, 0.0))
-    done = (x_end >= target_distance) & (v_so_far >= target_speed)
-    done &= np.arange(ng + 1) <= last
-    reached = bool(done.any())
-    end = int(np.argmax(done)) if reached else last
+    # the segment after which both targets are passed (the first up to the
+    # last one run whose end distance and highest finite speed so far reach
+    # them; a few segments, as floats)
+    end, reached, v_so_far = last, False, 0.0
+    for i, (x0, dx, v_seg) in enumerate(zip(x_start.tolist(), sg.x_seg[0].tolist(),
+                                            sg.vb_s[0].tolist(), strict=True)):
+        if i > last:
+            break
+        if math.isfinite(v_seg):
+            v_so_far = max(v_so_far, v_seg)
+        if x0 + dx >= target_distance and v_so_far >= target_speed:
+            end, reached = i, True
+            break
     # --- launch (segment 0)
     v_lock = float(sg.v_lock[0, 0])
     slip = None         # the slipping-clutch launch's speeds and gear columns
@@ -253,18 +263,18 @@ def _sampled_history(car, sg, target_speed, target_distance, nodes, weights,
         events.append((float(t[-1]), "clutch lock-up"))
     elif v_lock > 0:
         w_l = float(sg.slip.w_fixed[0, 0])
-        g = _wide(_row(sg.slip), k)       # its factors as (1, k) columns
         if bool(sg.level[0]):
             v, t, x = _drive_samples(car, _row(sg.slip), 0.0, float(sg.v_level[0, 0]),
                                      True, k, nodes, weights)
-            a, grip = _drive_state(car, g, v)
+            a, grip = _drive_state(car, _row(sg.slip), v)
             parts.append((t, x, v, a, np.zeros(v.size, int), np.full(v.size, w_l),
                           grip))
             events.append((float(t[-1]),
                            "balance speed with the clutch slipping (no lock-up)"))
             return finish(_assemble(parts, events))
-        slip = (len(sets), _line(0.0, v_lock, k)[None, :], g)
-        sets.append((_filled(0.0, (1, k)), slip[1], g))
+        slip = (len(sets), _line(0.0, v_lock, k)[None, :])
+        # (its factors as (1, k) columns: the numpy quadrature takes columns)
+        sets.append((_filled(0.0, (1, k)), slip[1], _wide(_row(sg.slip), k)))
     # --- gears 1..end (segment s = gear index + 1): their grids
     n_drive = min(end, ng)
     if n_drive >= 1:
@@ -285,9 +295,9 @@ def _sampled_history(car, sg, target_speed, target_distance, nodes, weights,
                          v_g[:smooth].reshape(1, -1), g_s))
     results = _batched_integrals(car, sets, nodes, weights)
     if slip is not None:
-        i, v, g = slip
+        i, v = slip
         t, x = results[i]
-        a, grip = _drive_state(car, g, v[0])
+        a, grip = _drive_state(car, _row(sg.slip), v[0])
         parts.append((t[0], x[0], v[0], a, np.zeros(k, int), np.full(k, w_l), grip))
         events.append((float(t[0, -1]), "clutch lock-up"))
     if n_drive < 1:
