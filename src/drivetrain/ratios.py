@@ -791,9 +791,8 @@ def _top_speed(ratio, torque_curve, idle_speed, max_speed, mass, radius, f_r, c_
         idx = np.flatnonzero(solve)
         i_lo = last.reshape(-1)[idx]
         lo, hi = grid[i_lo][:, None], grid[i_lo + 1][:, None]
-        e_rows = e.reshape(-1, grid_points)[idx]
-        k = np.arange(idx.size)
-        f_lo, f_hi = e_rows[k, i_lo][:, None], e_rows[k, i_lo + 1][:, None]
+        e_flat = e.reshape(-1, grid_points)
+        f_lo, f_hi = e_flat[idx, i_lo][:, None], e_flat[idx, i_lo + 1][:, None]
 
         # (np.full broadcasts as np.broadcast_to, for a few values at less cost)
         sub = {key: np.full((*shape, 1), x).reshape(-1, 1)[idx] for key, x in

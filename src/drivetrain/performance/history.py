@@ -74,14 +74,6 @@ def _filled(a, shape):
     return out
 
 
-def _shaped(a, shape):
-    """`a` itself where it is a float array of `shape` (read only: the
-    callers concatenate it), else :func:`_filled`."""
-    if type(a) is np.ndarray and a.shape == shape and a.dtype == np.float64:
-        return a
-    return _filled(a, shape)
-
-
 def _wide(gear, k, shape=None):
     """The factors of a one-design gear broadcast to (1, k) columns (or `shape`)."""
     shape = (1, k) if shape is None else shape
@@ -149,7 +141,7 @@ def _columns(gears, idx, k):
     ng = np.shape(gears.ws)[-1]
     return _Gear(*(None if a is None else
                    np.repeat((a if np.shape(a) == (1, ng) else
-                              _filled(a, (1, ng)))[0, idx], k)[None, :]
+                              _filled(a, (1, ng)))[:, idx], k, axis=1)
                    for a in gears))
 
 
@@ -168,23 +160,19 @@ def _batched_integrals(car, sets, nodes, weights):
     sizes = [np.shape(va)[-1] for va, _, _ in sets]
     with np.errstate(all="ignore"):
         if car.poly is not None and len(sets) > 1:
-            cols = [[] for _ in range(8)]
-            for (va, vb, gear), m in zip(sets, sizes, strict=True):
-                for j, arr in enumerate((*_cf_engine_coefficients(car, gear),
-                                         *_cf_grip_coefficients(car, gear.mass),
-                                         va, vb, gear.mass)):
-                    cols[j].append(_shaped(arr, (1, m)))
-            cols = [np.concatenate(c, axis=1) for c in cols]
+            cols = _side_by_side(
+                [(*_cf_engine_coefficients(car, gear),
+                  *_cf_grip_coefficients(car, gear.mass), va, vb, gear.mass)
+                 for va, vb, gear in sets], sizes)
             i0, i1, _ = _cf_piecewise(*cols[:7])
             return _split(i0 * cols[7], i1 * cols[7], sizes)
         locked = [i for i, (_, _, g) in enumerate(sets) if g.w_fixed is None]
         out = [None] * len(sets)
         if len(locked) > 1 and car.poly is None and _fast.applies(car):
             # va, vb, then the gear factors ws, kf, mass of the locked sets
-            joint = [np.concatenate([_shaped(z(sets[i]), (1, sizes[i])) for i in locked],
-                                    axis=1)
-                     for z in (lambda st: st[0], lambda st: st[1], lambda st: st[2].ws,
-                               lambda st: st[2].kf, lambda st: st[2].mass)]
+            joint = _side_by_side([(va, vb, *gear[:3]) for va, vb, gear in
+                                   (sets[i] for i in locked)],
+                                  [sizes[i] for i in locked])
             t, x, _ = _integrals(car, joint[0], joint[1], _Gear(*joint[2:]), nodes,
                                  weights)
             for i, tx in zip(locked, _split(t, x, [sizes[i] for i in locked]),
@@ -193,6 +181,22 @@ def _batched_integrals(car, sets, nodes, weights):
         for i, (va, vb, gear) in enumerate(sets):
             if out[i] is None:
                 out[i] = _integrals(car, va, vb, gear, nodes, weights)[:2]
+    return out
+
+
+def _side_by_side(rows, sizes):
+    """Each field of the tuples `rows` broadcast to (1, size) and the sets
+    side by side: one (1, sum(sizes)) array per field (the values the
+    concatenation of the broadcast arrays gives)."""
+    total = sum(sizes)
+    out = []
+    for j in range(len(rows[0])):
+        a = np.empty((1, total))
+        start = 0
+        for row, m in zip(rows, sizes, strict=True):
+            a[:, start:start + m] = row[j]
+            start += m
+        out.append(a)
     return out
 
 
@@ -263,10 +267,11 @@ def _sampled_history(car, sg, target_speed, target_distance, nodes, weights,
         events.append((float(t[-1]), "clutch lock-up"))
     elif v_lock > 0:
         w_l = float(sg.slip.w_fixed[0, 0])
+        slip_gear = _row(sg.slip)
         if bool(sg.level[0]):
-            v, t, x = _drive_samples(car, _row(sg.slip), 0.0, float(sg.v_level[0, 0]),
+            v, t, x = _drive_samples(car, slip_gear, 0.0, float(sg.v_level[0, 0]),
                                      True, k, nodes, weights)
-            a, grip = _drive_state(car, _row(sg.slip), v)
+            a, grip = _drive_state(car, slip_gear, v)
             parts.append((t, x, v, a, np.zeros(v.size, int), np.full(v.size, w_l),
                           grip))
             events.append((float(t[-1]),
@@ -274,7 +279,7 @@ def _sampled_history(car, sg, target_speed, target_distance, nodes, weights,
             return finish(_assemble(parts, events))
         slip = (len(sets), _line(0.0, v_lock, k)[None, :])
         # (its factors as (1, k) columns: the numpy quadrature takes columns)
-        sets.append((_filled(0.0, (1, k)), slip[1], _wide(_row(sg.slip), k)))
+        sets.append((_filled(0.0, (1, k)), slip[1], _wide(slip_gear, k)))
     # --- gears 1..end (segment s = gear index + 1): their grids
     n_drive = min(end, ng)
     if n_drive >= 1:
@@ -297,7 +302,7 @@ def _sampled_history(car, sg, target_speed, target_distance, nodes, weights,
     if slip is not None:
         i, v = slip
         t, x = results[i]
-        a, grip = _drive_state(car, _row(sg.slip), v[0])
+        a, grip = _drive_state(car, slip_gear, v[0])
         parts.append((t[0], x[0], v[0], a, np.zeros(k, int), np.full(k, w_l), grip))
         events.append((float(t[0, -1]), "clutch lock-up"))
     if n_drive < 1:
@@ -348,32 +353,36 @@ def _sampled_history(car, sg, target_speed, target_distance, nodes, weights,
             n_g = s
             break
     gear_no = np.arange(1, n_g + 1)[:, None]
+    # the launch's samples (parts: at most one), then the gears' rows, each
+    # followed by its coast (the torque interrupted) where the shift takes
+    # time, written into the history's columns; the last coast cut where the
+    # run ends with a gear
+    head = parts[0] if parts else None
+    m0 = head[0].size if head is not None else 0
+    width = 2 * k if ts > 0 else k
+    size = m0 + width * n_g - (k if ts > 0 and not final_shift else 0)
+    rows = [(t_g, float), (x_g, float), (v_g, float), (a_g, float), (gear_no, int),
+            (w_g, float), (grip_g, bool)]
     if ts > 0:
-        # each gear followed by its coast (the torque interrupted): the rows
-        # of (n_g, 2k) blocks, the last coast cut where the run ends with a gear
         tt = _line(0.0, ts, k)
         m_c, a0, c = car.m_coast[0, 0], car.a0[0, 0], car.c[0, 0]
         vc, xc = _coast(sg.vb[0, :n_g, None], tt[None, :], m_c, a0, c)
-        size = 2 * k * n_g - (0 if final_shift else k)
-        blocks = []
-        for gear_part, shift_part, dtype in (
-                (t_g[:n_g], t_g[:n_g, -1:] + tt, float),
-                (x_g[:n_g], x_g[:n_g, -1:] + xc, float),
-                (v_g[:n_g], vc, float),
-                (a_g[:n_g], -(a0 + c * vc * vc) / m_c, float),
-                (gear_no, -1, int),
-                (w_g[:n_g], np.nan, float),
-                (grip_g[:n_g], False, bool)):
-            b = np.empty((n_g, 2 * k), dtype)
-            b[:, :k] = gear_part
-            b[:, k:] = shift_part
-            blocks.append(b.reshape(-1)[:size])
-    else:
-        blocks = [b.reshape(-1) for b in (t_g[:n_g], x_g[:n_g], v_g[:n_g], a_g[:n_g])]
-        g = np.empty((n_g, k), int)
-        g[...] = gear_no
-        blocks += [g.reshape(-1), w_g[:n_g].reshape(-1), grip_g[:n_g].reshape(-1)]
-    return finish(_assemble(parts, events, blocks), results)
+        coasts = (t_g[:n_g, -1:] + tt, x_g[:n_g, -1:] + xc, vc,
+                  -(a0 + c * vc * vc) / m_c, -1, np.nan, False)
+    cols = []
+    for j, (gear_part, dtype) in enumerate(rows):
+        out = np.empty(m0 + width * n_g, dtype)
+        if head is not None:
+            out[:m0] = head[j]
+        block = out[m0:].reshape(n_g, width)
+        block[:, :k] = gear_part[:n_g]
+        if ts > 0:
+            block[:, k:] = coasts[j]
+        cols.append(out[:size])
+    history = FullThrottleHistory(*cols[:4], gear=cols[4], engine_speed=cols[5],
+                                  grip_limited=cols[6],
+                                  events=tuple(sorted(events, key=lambda e: e[0])))
+    return finish(history, results)
 
 
 def _row(gear):
@@ -381,11 +390,8 @@ def _row(gear):
     return _Gear(*(None if a is None else np.asarray(a)[:1, :1] for a in gear))
 
 
-def _assemble(parts, events, blocks=None):
-    """The history of the samples `parts` (tuples of the seven columns) and
-    then `blocks` (the seven columns of the gears and shifts), if given."""
-    if blocks is not None:
-        parts = [*parts, blocks]
+def _assemble(parts, events):
+    """The history of the samples `parts` (tuples of the seven columns)."""
     if not parts:
         z = np.zeros(0)
         return FullThrottleHistory(z, z, z, z, z.astype(int), z, z.astype(bool),
