@@ -246,6 +246,11 @@ def max_tractive_force(
     s = _front_share(drive, front_torque_share)
     mu = np.asarray(adhesion_coefficient, dtype=float)
     h_l = np.asarray(cg_height_ratio, dtype=float)
+    front_den = s + mu * h_l
+    rear_den = (1.0 - s) - mu * h_l
+    # a front drive's rear axle carries no drive torque: no bound unless
+    # mu h/l < 0 (the same result without computing its load)
+    rear_free = drive == "fwd" and not np.any(rear_den > 0)
     nf0 = np.asarray(
         front_axle_load(
             0.0,
@@ -258,6 +263,10 @@ def max_tractive_force(
             aero_height_ratio,
         )
     )
+    with np.errstate(divide="ignore", invalid="ignore"):
+        front_bound = np.where(front_den > 0, mu * nf0 / front_den, np.inf)
+    if rear_free:
+        return scalar_or_array(front_bound)
     nr0 = np.asarray(
         rear_axle_load(
             0.0,
@@ -270,10 +279,7 @@ def max_tractive_force(
             aero_height_ratio,
         )
     )
-    front_den = s + mu * h_l
-    rear_den = (1.0 - s) - mu * h_l
     with np.errstate(divide="ignore", invalid="ignore"):
-        front_bound = np.where(front_den > 0, mu * nf0 / front_den, np.inf)
         rear_bound = np.where(rear_den > 0, mu * nr0 / rear_den, np.inf)
     return scalar_or_array(np.minimum(front_bound, rear_bound))
 

@@ -114,6 +114,19 @@ def _drive_state(car, gear, v):
     return (net / gear.mass)[0], (f > cap)[0]
 
 
+def _joint_gear(slip, gears, v, k):
+    """The slipping clutch's factors `slip` (1, 1) for `k` samples and the
+    locked gears' columns `gears` (1, M) at speeds `v` (M,), side by side as
+    one set of columns with the engine speed of every entry given (the
+    clutch's; in a gear ``v * ws``, as
+    :func:`~drivetrain.performance.car._engine_force` computes it), for
+    :func:`_drive_state` on both at once."""
+    w, kf, mass = _side_by_side([(slip.w_fixed, slip.kf, slip.mass),
+                                 (v[None, :] * gears.ws, gears.kf, gears.mass)],
+                                [k, v.size])
+    return _Gear(None, kf, mass, w)
+
+
 def _grid(lo, hi, k):
     """``np.linspace(lo[j], hi[j], k)`` for every j, one row each.
 
@@ -299,25 +312,37 @@ def _sampled_history(car, sg, target_speed, target_distance, nodes, weights,
             sets.append((np.repeat(va[:smooth], k)[None, :],
                          v_g[:smooth].reshape(1, -1), g_s))
     results = _batched_integrals(car, sets, nodes, weights)
+    if n_drive >= 1:
+        # the gears' samples
+        if smooth:
+            ti, xi = results[i_gears]
+            t_g[:smooth] = ti.reshape(smooth, k)
+            x_g[:smooth] = xi.reshape(smooth, k)
+        if stall:
+            i = n_drive - 1
+            v_g[i], t_g[i], x_g[i] = _drive_samples(
+                car, sg.gears.take(np.array([i])), float(va[i]), float(vb[i]), True, k,
+                nodes, weights)
+    # the acceleration and grip flag along the launch and the gears: one
+    # evaluation of the forces where both are sampled
+    if slip is not None and n_drive >= 1:
+        v_l = slip[1][0]
+        v_d = v_g.ravel()
+        a, grip = _drive_state(car, _joint_gear(slip_gear, cols, v_d, k),
+                               np.concatenate([v_l, v_d]))
+        (a_l, a_g), (grip_l, grip_g) = (a[:k], a[k:]), (grip[:k], grip[k:])
+    elif slip is not None:
+        v_l = slip[1][0]
+        a_l, grip_l = _drive_state(car, slip_gear, v_l)
+    elif n_drive >= 1:
+        a_g, grip_g = _drive_state(car, cols, v_g.ravel())
     if slip is not None:
-        i, v = slip
-        t, x = results[i]
-        a, grip = _drive_state(car, slip_gear, v[0])
-        parts.append((t[0], x[0], v[0], a, np.zeros(k, int), np.full(k, w_l), grip))
+        t, x = results[slip[0]]
+        parts.append((t[0], x[0], v_l, a_l, np.zeros(k, int), np.full(k, w_l), grip_l))
         events.append((float(t[0, -1]), "clutch lock-up"))
     if n_drive < 1:
         return finish(_assemble(parts, events), results)
-    # --- the gears' samples, their states, and the shifts between them
-    if smooth:
-        ti, xi = results[i_gears]
-        t_g[:smooth] = ti.reshape(smooth, k)
-        x_g[:smooth] = xi.reshape(smooth, k)
-    if stall:
-        i = n_drive - 1
-        v_g[i], t_g[i], x_g[i] = _drive_samples(
-            car, sg.gears.take(np.array([i])), float(va[i]), float(vb[i]), True, k,
-            nodes, weights)
-    a_g, grip_g = _drive_state(car, cols, v_g.ravel())
+    # --- the gears' states, and the shifts between them
     a_g, grip_g = a_g.reshape(n_drive, k), grip_g.reshape(n_drive, k)
     t_g += t_start[1:n_drive + 1, None]
     x_g += x_start[1:n_drive + 1, None]
