@@ -795,8 +795,8 @@ def _top_speed(ratio, torque_curve, idle_speed, max_speed, mass, radius, f_r, c_
         f_lo, f_hi = e_flat[idx, i_lo][:, None], e_flat[idx, i_lo + 1][:, None]
 
         # (np.full broadcasts as np.broadcast_to, for a few values at less cost)
-        sub = {key: np.full((*shape, 1), x).reshape(-1, 1)[idx] for key, x in
-               dict(eta_n=eta_n, n=n, r=r, c=c, load=load).items()}
+        sub = {key: (x if x.shape == (*shape, 1) else np.full((*shape, 1), x)).reshape(
+            -1, 1)[idx] for key, x in dict(eta_n=eta_n, n=n, r=r, c=c, load=load).items()}
         w_root = np.full((idx.size, 1), np.nan) if root is None else root(
             lo, hi, f_lo, f_hi, **sub)
         j = np.flatnonzero(~np.isfinite(w_root[:, 0]))     # left to Illinois

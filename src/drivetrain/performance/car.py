@@ -251,7 +251,7 @@ def build_car(overall_ratios, torque_curve, idle_speed, max_speed, vehicle_mass,
         torque_curve = pieces
         breaks = np.concatenate([breaks, pieces.breaks])
     if breaks.size:
-        breaks = np.unique(breaks[(breaks > w_idle.min()) & (breaks < w_max.max())])
+        breaks = np.unique(breaks[(breaks > _lowest(w_idle)) & (breaks < _highest(w_max))])
     car = DesignArrays(n, eta, m, r, a0, c, f_adh, adh_args, m_lock, m_slip, m_coast,
                        torque_curve, w_idle, w_max, breaks, pieces=pieces)
     return _closed_form_car(car, closed_form_rows)
@@ -274,6 +274,16 @@ def _check_car(anywhere, m, r, mu, w_max, c, f_r, w_idle, th):
         raise ParameterError("need 0 <= idle_speed < max_speed")
     if anywhere(abs(th) >= np.pi / 2):
         raise ParameterError("slope must lie in (-pi/2, pi/2)")
+
+
+def _lowest(a):
+    """The smallest value of array `a` as a float (one value: read, not reduced)."""
+    return a.item() if a.size == 1 else float(a.min())
+
+
+def _highest(a):
+    """The largest value of array `a` as a float (one value: read, not reduced)."""
+    return a.item() if a.size == 1 else float(a.max())
 
 
 def _pieces_of(curve):
@@ -450,11 +460,12 @@ def _quadratic_fit(torque, lo, hi):
     if params is None or not params.frozen:
         return _probe_quadratic(torque, lo, hi)
     key = (torque, lo, hi)
-    if key not in _FITS:
+    fit = _FITS.get(key, _FITS)         # (_FITS itself: not kept yet)
+    if fit is _FITS:
         if len(_FITS) >= _FITS_SIZE:
             _FITS.clear()
-        _FITS[key] = _probe_quadratic(torque, lo, hi)
-    return _FITS[key]
+        fit = _FITS[key] = _probe_quadratic(torque, lo, hi)
+    return fit
 
 
 def _probe_quadratic(torque, lo, hi):
@@ -495,8 +506,8 @@ def _closed_form_car(car, rows=False):
     engine runs them by quadrature) instead of sending all to quadrature."""
     if car.breaks.size:
         return car
-    poly = _quadratic_fit(car.torque, float(car.w_idle.min()), float(car.w_max.max()))
-    if poly is None or not np.all(np.isfinite(car.f_adh)):
+    poly = _quadratic_fit(car.torque, _lowest(car.w_idle), _highest(car.w_max))
+    if poly is None or not math.isfinite(_highest(np.abs(car.f_adh))):
         return car
     nd = car.n.shape[0]
     k = np.zeros((nd, 1))
@@ -515,8 +526,8 @@ def _closed_form_car(car, rows=False):
         bad = ~ok
         k = np.where(ok, k, 0.0)
     p2, p1, _ = poly
-    ws_max = car.n.max() / car.r.min()
-    if not (p2 <= 0 and car.c.min() * car.w_max.min() / ws_max
+    ws_max = _highest(car.n) / _lowest(car.r)
+    if not (p2 <= 0 and _lowest(car.c) * _lowest(car.w_max) / ws_max
             >= 1e-7 * abs(p1) * ws_max * ws_max):
         # no quick bound: check every gear
         ws = car.n / car.r
