@@ -148,7 +148,8 @@ class Engine(_PowerSource):
         lo, hi = self.idle_speed, self.max_speed
         w_t = _argmax(self.torque, lo, hi)
         w_p = _argmax(self.power, lo, hi)
-        object.__setattr__(self, "_points", (w_t, w_p))
+        # (the maximum torque kept with its speed: a property read per study)
+        object.__setattr__(self, "_points", (w_t, w_p, float(self.torque(w_t))))
 
     @classmethod
     def from_polynomial_rpm(
@@ -241,7 +242,7 @@ class Engine(_PowerSource):
     @property
     def max_torque(self) -> float:
         """Maximum full-load torque. [N·m]"""
-        return float(self.torque(self.max_torque_speed))
+        return self._points[2]
 
     @property
     def max_power_speed(self) -> float:
