@@ -250,7 +250,7 @@ def max_tractive_force(
     rear_den = (1.0 - s) - mu * h_l
     # a front drive's rear axle carries no drive torque: no bound unless
     # mu h/l < 0 (the same result without computing its load)
-    rear_free = drive == "fwd" and not np.any(rear_den > 0)
+    rear_free = drive == "fwd" and not (rear_den > 0).any()
     nf0 = np.asarray(
         front_axle_load(
             0.0,
