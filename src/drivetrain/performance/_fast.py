@@ -163,8 +163,10 @@ def _as_3d(arrays):
     if size <= _COPY_SIZE:
         out = []
         for a in arrays:
-            if type(a) is not float and a.shape == shape and a.flags.c_contiguous:
-                # already of the full shape: a view (the kernels only read it)
+            if type(a) is not float and a.shape == shape and a.flags.c_contiguous \
+                    and a.flags.writeable:
+                # already of the full shape: a view (the kernels only read it;
+                # writable and C-contiguous, the type of a fresh copy)
                 out.append(a.reshape(shape3))
                 continue
             b = np.empty(shape3)
