@@ -54,6 +54,8 @@ class DesignArrays(NamedTuple):
 def _per_design(x, name, n_designs):
     if isinstance(x, (float, int, np.floating, np.integer)) and math.isfinite(x):
         # the usual scalar (one value for all designs): no array round trip
+        if n_designs == 1:
+            return np.array(float(x)).reshape(1, 1)   # (cheaper than np.full)
         return np.full((n_designs, 1), float(x))
     a = as_float_array(x, name)
     if a.ndim == 0:
@@ -208,22 +210,18 @@ def build_car(overall_ratios, torque_curve, idle_speed, max_speed, vehicle_mass,
     th = _per_design(slope, "slope", nd)
     w_idle = _per_design(idle_speed, "idle_speed", nd)
     w_max = _per_design(max_speed, "max_speed", nd)
-    for arr, name in ((m, "vehicle_mass"), (r, "wheel_radius"), (mu,
-                      "adhesion_coefficient"), (w_max, "max_speed")):
-        if (arr <= 0).any():
-            raise ParameterError(f"{name} must be > 0")
-    if (c < 0).any() or (f_r < 0).any():
-        raise ParameterError(
-            "aerodynamic_coefficient and rolling_resistance_coefficient must be >= 0")
-    if (w_idle < 0).any() or (w_max <= w_idle).any():
-        raise ParameterError("need 0 <= idle_speed < max_speed")
-    if (np.abs(th) >= np.pi / 2).any():
-        raise ParameterError("slope must lie in (-pi/2, pi/2)")
+    given = (vehicle_mass, wheel_radius, adhesion_coefficient, max_speed,
+             aerodynamic_coefficient, rolling_resistance_coefficient, idle_speed, slope)
+    # the rules on the numbers given where all are plain floats (one design:
+    # no numpy reduction per rule), else on the arrays; the same rules
+    plain = all(type(x) in (float, int) for x in given)
+    _check_car(bool if plain else np.any,
+               *(given if plain else (m, r, mu, w_max, c, f_r, w_idle, th)))
     eta = _per_gear(driveline_efficiency, "driveline_efficiency", n.shape)
     if ((eta <= 0) | (eta > 1)).any():
         raise ParameterError("driveline_efficiency must be in (0, 1]")
     scale = _per_design(torque_scale, "torque_scale", nd)
-    if (scale <= 0).any():
+    if (torque_scale <= 0 if type(torque_scale) in (float, int) else (scale <= 0).any()):
         raise ParameterError("torque_scale must be > 0")
     # the tractive force is eta n T(w) / r everywhere in the engine: a torque
     # factor per design is carried with the efficiency
@@ -253,13 +251,39 @@ def build_car(overall_ratios, torque_curve, idle_speed, max_speed, vehicle_mass,
         torque_curve = pieces
         breaks = np.concatenate([breaks, pieces.breaks])
     if breaks.size:
-        breaks = np.unique(breaks[(breaks > w_idle.min()) & (breaks < w_max.max())])
+        breaks = np.unique(breaks[(breaks > _lowest(w_idle)) & (breaks < _highest(w_max))])
     car = DesignArrays(n, eta, m, r, a0, c, f_adh, adh_args, m_lock, m_slip, m_coast,
                        torque_curve, w_idle, w_max, breaks, pieces=pieces)
     return _closed_form_car(car, closed_form_rows)
 
 
 build_car.__doc__ = build_car.__doc__.replace("{common}", _COMMON_DOC)
+
+
+def _check_car(anywhere, m, r, mu, w_max, c, f_r, w_idle, th):
+    """The range rules of :func:`build_car` on the vehicle's values (floats or
+    arrays; `anywhere` reduces a rule's outcome: ``bool`` or ``np.any``)."""
+    for x, name in ((m, "vehicle_mass"), (r, "wheel_radius"), (mu,
+                    "adhesion_coefficient"), (w_max, "max_speed")):
+        if anywhere(x <= 0):
+            raise ParameterError(f"{name} must be > 0")
+    if anywhere(c < 0) or anywhere(f_r < 0):
+        raise ParameterError(
+            "aerodynamic_coefficient and rolling_resistance_coefficient must be >= 0")
+    if anywhere(w_idle < 0) or anywhere(w_max <= w_idle):
+        raise ParameterError("need 0 <= idle_speed < max_speed")
+    if anywhere(abs(th) >= np.pi / 2):
+        raise ParameterError("slope must lie in (-pi/2, pi/2)")
+
+
+def _lowest(a):
+    """The smallest value of array `a` as a float (one value: read, not reduced)."""
+    return a.item() if a.size == 1 else float(a.min())
+
+
+def _highest(a):
+    """The largest value of array `a` as a float (one value: read, not reduced)."""
+    return a.item() if a.size == 1 else float(a.max())
 
 
 def _pieces_of(curve):
@@ -436,11 +460,12 @@ def _quadratic_fit(torque, lo, hi):
     if params is None or not params.frozen:
         return _probe_quadratic(torque, lo, hi)
     key = (torque, lo, hi)
-    if key not in _FITS:
+    fit = _FITS.get(key, _FITS)         # (_FITS itself: not kept yet)
+    if fit is _FITS:
         if len(_FITS) >= _FITS_SIZE:
             _FITS.clear()
-        _FITS[key] = _probe_quadratic(torque, lo, hi)
-    return _FITS[key]
+        fit = _FITS[key] = _probe_quadratic(torque, lo, hi)
+    return fit
 
 
 def _probe_quadratic(torque, lo, hi):
@@ -481,12 +506,12 @@ def _closed_form_car(car, rows=False):
     engine runs them by quadrature) instead of sending all to quadrature."""
     if car.breaks.size:
         return car
-    poly = _quadratic_fit(car.torque, float(car.w_idle.min()), float(car.w_max.max()))
-    if poly is None or not np.all(np.isfinite(car.f_adh)):
+    poly = _quadratic_fit(car.torque, _lowest(car.w_idle), _highest(car.w_max))
+    if poly is None or not math.isfinite(_highest(np.abs(car.f_adh))):
         return car
     nd = car.n.shape[0]
     k = np.zeros((nd, 1))
-    bad = np.zeros((nd, 1), dtype=bool)
+    bad = None          # (N, 1) designs that fail a check, None: all pass
     if car.adh_args is not None:
         v_hi = car.w_max * car.r / car.n[:, -1:]
         f_1 = car.c * v_hi * v_hi
@@ -498,19 +523,22 @@ def _closed_form_car(car, rows=False):
                 cap = np.asarray(_adhesion(car, np.sqrt(frac) * v_hi),
                                  dtype=float).reshape(nd, 1)
                 ok &= np.abs(car.f_adh + frac * k * f_1 - cap) <= 1e-10 * np.abs(cap_1)
-        bad |= ~ok
+        bad = ~ok
         k = np.where(ok, k, 0.0)
     p2, p1, _ = poly
-    ws_max = car.n.max() / car.r.min()
-    if not (p2 <= 0 and car.c.min() * car.w_max.min() / ws_max
+    ws_max = _highest(car.n) / _lowest(car.r)
+    if not (p2 <= 0 and _lowest(car.c) * _lowest(car.w_max) / ws_max
             >= 1e-7 * abs(p1) * ws_max * ws_max):
         # no quick bound: check every gear
         ws = car.n / car.r
         a = car.eta * ws * ws * ws * p2 - car.c
         b = car.eta * ws * ws * p1
         v_max = car.w_max / ws
-        bad |= np.any((b != 0) & (np.abs(a) * v_max < 1e-7 * np.abs(b)), axis=1,
+        flat = np.any((b != 0) & (np.abs(a) * v_max < 1e-7 * np.abs(b)), axis=1,
                       keepdims=True)
-    if bad.all() or (bad.any() and not rows):
+        bad = flat if bad is None else bad | flat
+    if bad is None or not bad.any():
+        return car._replace(poly=poly, k_adh=k, cf_bad=None)
+    if bad.all() or not rows:
         return car
-    return car._replace(poly=poly, k_adh=k, cf_bad=bad if bad.any() else None)
+    return car._replace(poly=poly, k_adh=k, cf_bad=bad)

@@ -16,13 +16,22 @@ with the samples a gear-by-gear evaluation gives. The time-domain model of
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import ClassVar
 
 import numpy as np
 
 from drivetrain._results import Result
-from drivetrain.performance.car import _drive_forces, _Gear, _net_force
+from drivetrain.performance import _fast
+from drivetrain.performance.car import (
+    _cf_engine_coefficients,
+    _cf_grip_coefficients,
+    _drive_forces,
+    _Gear,
+    _net_force,
+)
+from drivetrain.performance.closed_form import _cf_piecewise
 from drivetrain.performance.equations import _coast
 from drivetrain.performance.quadrature import _graded_log, _integrals
 
@@ -71,14 +80,13 @@ def _wide(gear, k, shape=None):
     return _Gear(*(None if a is None else _filled(a, shape) for a in gear))
 
 
-def _drive_samples(car, gear, va, vb, stall, k, nodes, weights):
-    """Speeds, times and distances from va along a gear segment (1-design).
+def _drive_samples(car, gear, va, vb, stall, k, nodes, weights, wide=None):
+    """Speeds, times and distances from va along a gear segment (1-design);
+    `wide`, if given, is ``_wide(gear, k)`` (:func:`_wide`).
 
     A segment that ends at its balance speed is sampled in the log of the
     gap to it (the speed approaches it exponentially in time), up to where
     the acceleration falls to :data:`BALANCE_ACCELERATION`."""
-    lo = _filled(va, (1, k))
-    g = _wide(gear, k)
     if stall:
         # the graded quadrature works on (M, 1) columns: one row per sample
         gap = vb - va
@@ -93,19 +101,30 @@ def _drive_samples(car, gear, va, vb, stall, k, nodes, weights):
                                  _wide(gear, k, col), np.full(col, vb), nodes, weights)
         return v[:, 0], t[:, 0], x[:, 0]
     v = _line(va, vb, k)[None, :]
-    t, x, _ = _integrals(car, lo, v, g, nodes, weights)
+    g = _wide(gear, k) if wide is None else wide
+    t, x, _ = _integrals(car, _filled(va, (1, k)), v, g, nodes, weights)
     return v[0], t[0], x[0]
 
 
 def _drive_state(car, gear, v):
     """Acceleration and grip flag along speeds `v` (one row of columns) in the
-    gear factors `gear` (broadcasting against `v`; 1-design)."""
-    vv = v[None, :]
-    shape = (1, v.size)
-    g = _wide(gear, v.size) if np.shape(gear.ws) != shape else gear
-    f, cap, net = _drive_forces(car, vv, g)
-    mass = g.mass if np.shape(g.mass) == shape else _filled(g.mass, shape)
-    return net[0] / mass[0], f[0] > cap[0]
+    gear factors `gear` (broadcasting against `v`: a slipping clutch's
+    torque is evaluated once, at its engine speed; 1-design)."""
+    f, cap, net = _drive_forces(car, v[None, :], gear)
+    return (net / gear.mass)[0], (f > cap)[0]
+
+
+def _joint_gear(slip, gears, v, k):
+    """The slipping clutch's factors `slip` (1, 1) for `k` samples and the
+    locked gears' columns `gears` (1, M) at speeds `v` (M,), side by side as
+    one set of columns with the engine speed of every entry given (the
+    clutch's; in a gear ``v * ws``, as
+    :func:`~drivetrain.performance.car._engine_force` computes it), for
+    :func:`_drive_state` on both at once."""
+    w, kf, mass = _side_by_side([(slip.w_fixed, slip.kf, slip.mass),
+                                 (v[None, :] * gears.ws, gears.kf, gears.mass)],
+                                [k, v.size])
+    return _Gear(None, kf, mass, w)
 
 
 def _grid(lo, hi, k):
@@ -122,9 +141,11 @@ def _grid(lo, hi, k):
 
 
 def _line(lo, hi, k):
-    """``np.linspace(lo, hi, k)`` of two floats, by :func:`_grid` (the same
-    arithmetic and samples, without linspace's set-up)."""
-    return _grid(np.array([lo]), np.array([hi]), k)[0]
+    """``np.linspace(lo, hi, k)`` of two floats: the arithmetic of
+    :func:`_grid` (step, then the end point set exactly), the same samples."""
+    y = np.arange(k, dtype=float) * ((hi - lo) / (k - 1)) + lo
+    y[-1] = hi
+    return y
 
 
 def _columns(gears, idx, k):
@@ -133,43 +154,76 @@ def _columns(gears, idx, k):
     ng = np.shape(gears.ws)[-1]
     return _Gear(*(None if a is None else
                    np.repeat((a if np.shape(a) == (1, ng) else
-                              _filled(a, (1, ng)))[0, idx], k)[None, :]
+                              _filled(a, (1, ng)))[:, idx], k, axis=1)
                    for a in gears))
 
 
-def _gear_samples(car, sg, n_drive, k, nodes, weights):
-    """Speeds, times and distances (from each gear's entry) of gears
-    1..`n_drive` of design 0, (n_drive, k) each, and their acceleration and
-    grip flags: one evaluation of t(v), x(v) for all gears on their sampled
-    grids (the last gear may end at its balance speed: graded in the log of
-    the gap, :func:`_drive_samples`)."""
-    va, vb = sg.va[0, :n_drive], sg.vb[0, :n_drive]
-    stall = bool(sg.stall[0, n_drive])
-    smooth = n_drive - 1 if stall else n_drive
-    v = np.empty((n_drive, k))
-    t = np.empty((n_drive, k))
-    x = np.empty((n_drive, k))
-    cols = _columns(sg.gears, np.arange(n_drive), k)   # all gears' columns
-    if smooth:
-        v[:smooth] = _grid(va[:smooth], vb[:smooth], k)
-        lo = np.repeat(va[:smooth], k)[None, :]
-        # (the columns of the smooth gears: all, or those before the last)
-        g_s = cols if smooth == n_drive else _Gear(
-            *(None if a is None else a[:, :smooth * k] for a in cols))
-        ti, xi, _ = _integrals(car, lo, v[:smooth].reshape(1, -1), g_s, nodes, weights)
-        t[:smooth] = ti.reshape(smooth, k)
-        x[:smooth] = xi.reshape(smooth, k)
-    if stall:
-        i = n_drive - 1
-        v[i], t[i], x[i] = _drive_samples(car, sg.gears.take(np.array([i])),
-                                          float(va[i]), float(vb[i]), True, k, nodes,
-                                          weights)
-    a, grip = _drive_state(car, cols, v.ravel())
-    return v, t, x, a.reshape(n_drive, k), grip.reshape(n_drive, k)
+def _batched_integrals(car, sets, nodes, weights):
+    """Time and distance from va to vb of several sets of columns of one
+    design: `sets` of ``(va, vb, gear)``, (1, m) speeds and gear factors
+    broadcasting to them. Returns ``[(t, x), ...]``, (1, m) each.
+
+    Where each entry's integrals depend on that entry alone -- the closed
+    form (:func:`~drivetrain.performance.closed_form._cf_piecewise`: the
+    sets' net-force quadratics side by side, locked or slipping) and the
+    compiled kernel (the locked sets together) -- the sets are evaluated in
+    one call, with the values of one call per set; otherwise (the numpy
+    quadrature, whose iterations run over all entries of a call) one
+    :func:`~drivetrain.performance.quadrature._integrals` call per set."""
+    sizes = [np.shape(va)[-1] for va, _, _ in sets]
+    with np.errstate(all="ignore"):
+        if car.poly is not None and len(sets) > 1:
+            cols = _side_by_side(
+                [(*_cf_engine_coefficients(car, gear),
+                  *_cf_grip_coefficients(car, gear.mass), va, vb, gear.mass)
+                 for va, vb, gear in sets], sizes)
+            i0, i1, _ = _cf_piecewise(*cols[:7])
+            return _split(i0 * cols[7], i1 * cols[7], sizes)
+        locked = [i for i, (_, _, g) in enumerate(sets) if g.w_fixed is None]
+        out = [None] * len(sets)
+        if len(locked) > 1 and car.poly is None and _fast.applies(car):
+            # va, vb, then the gear factors ws, kf, mass of the locked sets
+            joint = _side_by_side([(va, vb, *gear[:3]) for va, vb, gear in
+                                   (sets[i] for i in locked)],
+                                  [sizes[i] for i in locked])
+            t, x, _ = _integrals(car, joint[0], joint[1], _Gear(*joint[2:]), nodes,
+                                 weights)
+            for i, tx in zip(locked, _split(t, x, [sizes[i] for i in locked]),
+                             strict=True):
+                out[i] = tx
+        for i, (va, vb, gear) in enumerate(sets):
+            if out[i] is None:
+                out[i] = _integrals(car, va, vb, gear, nodes, weights)[:2]
+    return out
+
+
+def _side_by_side(rows, sizes):
+    """Each field of the tuples `rows` broadcast to (1, size) and the sets
+    side by side: one (1, sum(sizes)) array per field (the values the
+    concatenation of the broadcast arrays gives)."""
+    total = sum(sizes)
+    out = []
+    for j in range(len(rows[0])):
+        a = np.empty((1, total))
+        start = 0
+        for row, m in zip(rows, sizes, strict=True):
+            a[:, start:start + m] = row[j]
+            start += m
+        out.append(a)
+    return out
+
+
+def _split(t, x, sizes):
+    """(1, sum(sizes)) columns `t`, `x` as consecutive (1, size) pieces."""
+    out, j = [], 0
+    for m in sizes:
+        out.append((t[:, j:j + m], x[:, j:j + m]))
+        j += m
+    return out
 
 
 def _sampled_history(car, sg, target_speed, target_distance, nodes, weights,
-                     samples=60, launch_history=None):
+                     samples=60, launch_history=None, also=None):
     """The history of design 0 of `car` from its segments `sg`.
 
     The run is kept up to the end of the segment in which both targets are
@@ -179,88 +233,181 @@ def _sampled_history(car, sg, target_speed, target_distance, nodes, weights,
     (time, distance, speed, acceleration, engine speed) arrays of a launch
     computed by another model (the clutch engagement of section 4.5.4), takes
     the place of the slipping-clutch launch. The gears are sampled all at
-    once (:func:`_gear_samples`), the coasts of the shifts likewise.
+    once, the coasts of the shifts likewise; the launch, the gears and the
+    sets of columns `also` (``(va, vb, gear)``, see :func:`_batched_integrals`)
+    are integrated together where that gives the same values. With `also`
+    (a list), returns ``(history, [(t, x) of each set of also])``.
     """
     k = max(int(samples), 2)
     r = float(car.r[0, 0])
     n = car.n[0]
     last = int(sg.last[0])
     ng = n.size
+    sets = [] if also is None else list(also)
+    n_also = len(sets)
     parts = []          # (t, x, v, a, gear, w, grip)
     events = []
+
+    def finish(history, results=None):
+        if also is None:
+            return history
+        if results is None:
+            results = _batched_integrals(car, sets[:n_also], nodes, weights)
+        return history, results[:n_also]
+
     if not bool(sg.lau.feasible[0]):
-        return _assemble(parts, [(0.0, "cannot launch")])
+        return finish(_assemble(parts, [(0.0, "cannot launch")]))
     t_start, x_start = sg.t_start[0], sg.x_start[0]
-    x_seg = sg.x_seg[0]
-    vb_s = sg.vb_s[0]
-    # the segment after which both targets are passed
-    x_end = x_start + x_seg
-    v_so_far = np.maximum.accumulate(np.where(np.isfinite(vb_s), vb_s, 0.0))
-    done = (x_end >= target_distance) & (v_so_far >= target_speed)
-    done &= np.arange(ng + 1) <= last
-    reached = bool(done.any())
-    end = int(np.argmax(done)) if reached else last
+    # the segment after which both targets are passed (the first up to the
+    # last one run whose end distance and highest finite speed so far reach
+    # them; a few segments, as floats)
+    end, reached, v_so_far = last, False, 0.0
+    for i, (x0, dx, v_seg) in enumerate(zip(x_start.tolist(), sg.x_seg[0].tolist(),
+                                            sg.vb_s[0].tolist(), strict=True)):
+        if i > last:
+            break
+        if math.isfinite(v_seg):
+            v_so_far = max(v_so_far, v_seg)
+        if x0 + dx >= target_distance and v_so_far >= target_speed:
+            end, reached = i, True
+            break
     # --- launch (segment 0)
     v_lock = float(sg.v_lock[0, 0])
+    slip = None         # the slipping-clutch launch's speeds and gear columns
     if launch_history is not None:
         t, x, v, a, w = (np.asarray(z, dtype=float) for z in launch_history)
         parts.append((t, x, v, a, np.zeros(t.size, int), w, np.zeros(t.size, bool)))
         events.append((float(t[-1]), "clutch lock-up"))
     elif v_lock > 0:
         w_l = float(sg.slip.w_fixed[0, 0])
-        level = bool(sg.level[0])
-        v_end = float(sg.v_level[0, 0]) if level else v_lock
-        v, t, x = _drive_samples(car, _row(sg.slip), 0.0, v_end, level, k, nodes,
-                                 weights)
-        a, grip = _drive_state(car, _row(sg.slip), v)
-        parts.append((t, x, v, a, np.zeros(v.size, int), np.full(v.size, w_l), grip))
-        if level:
+        slip_gear = _row(sg.slip)
+        if bool(sg.level[0]):
+            v, t, x = _drive_samples(car, slip_gear, 0.0, float(sg.v_level[0, 0]),
+                                     True, k, nodes, weights)
+            a, grip = _drive_state(car, slip_gear, v)
+            parts.append((t, x, v, a, np.zeros(v.size, int), np.full(v.size, w_l),
+                          grip))
             events.append((float(t[-1]),
                            "balance speed with the clutch slipping (no lock-up)"))
-            return _assemble(parts, events)
-        events.append((float(t[-1]), "clutch lock-up"))
-    # --- gears 1..end (segment s = gear index + 1) and the shifts between them
+            return finish(_assemble(parts, events))
+        slip = (len(sets), _line(0.0, v_lock, k)[None, :])
+        # (its factors as (1, k) columns: the numpy quadrature takes columns)
+        sets.append((_filled(0.0, (1, k)), slip[1], _wide(slip_gear, k)))
+    # --- gears 1..end (segment s = gear index + 1): their grids
     n_drive = min(end, ng)
+    if n_drive >= 1:
+        va, vb = sg.va[0, :n_drive], sg.vb[0, :n_drive]
+        stall = bool(sg.stall[0, n_drive])
+        smooth = n_drive - 1 if stall else n_drive
+        v_g = np.empty((n_drive, k))
+        t_g = np.empty((n_drive, k))
+        x_g = np.empty((n_drive, k))
+        cols = _columns(sg.gears, np.arange(n_drive), k)   # all gears' columns
+        if smooth:
+            v_g[:smooth] = _grid(va[:smooth], vb[:smooth], k)
+            # (the columns of the smooth gears: all, or those before the last)
+            g_s = cols if smooth == n_drive else _Gear(
+                *(None if a is None else a[:, :smooth * k] for a in cols))
+            i_gears = len(sets)
+            sets.append((np.repeat(va[:smooth], k)[None, :],
+                         v_g[:smooth].reshape(1, -1), g_s))
+    results = _batched_integrals(car, sets, nodes, weights)
+    if n_drive >= 1:
+        # the gears' samples
+        if smooth:
+            ti, xi = results[i_gears]
+            t_g[:smooth] = ti.reshape(smooth, k)
+            x_g[:smooth] = xi.reshape(smooth, k)
+        if stall:
+            i = n_drive - 1
+            v_g[i], t_g[i], x_g[i] = _drive_samples(
+                car, sg.gears.take(np.array([i])), float(va[i]), float(vb[i]), True, k,
+                nodes, weights)
+    # the acceleration and grip flag along the launch and the gears: one
+    # evaluation of the forces where both are sampled
+    if slip is not None and n_drive >= 1:
+        v_l = slip[1][0]
+        v_d = v_g.ravel()
+        a, grip = _drive_state(car, _joint_gear(slip_gear, cols, v_d, k),
+                               np.concatenate([v_l, v_d]))
+        (a_l, a_g), (grip_l, grip_g) = (a[:k], a[k:]), (grip[:k], grip[k:])
+    elif slip is not None:
+        v_l = slip[1][0]
+        a_l, grip_l = _drive_state(car, slip_gear, v_l)
+    elif n_drive >= 1:
+        a_g, grip_g = _drive_state(car, cols, v_g.ravel())
+    if slip is not None:
+        t, x = results[slip[0]]
+        parts.append((t[0], x[0], v_l, a_l, np.zeros(k, int), np.full(k, w_l), grip_l))
+        events.append((float(t[0, -1]), "clutch lock-up"))
     if n_drive < 1:
-        return _assemble(parts, events)
-    v_g, t_g, x_g, a_g, grip_g = _gear_samples(car, sg, n_drive, k, nodes, weights)
+        return finish(_assemble(parts, events), results)
+    # --- the gears' states, and the shifts between them
+    a_g, grip_g = a_g.reshape(n_drive, k), grip_g.reshape(n_drive, k)
     t_g += t_start[1:n_drive + 1, None]
     x_g += x_start[1:n_drive + 1, None]
     w_g = n[:n_drive, None] * v_g / r
-    # the coasts after each gear (the torque interrupted), all at once
+    # how far the run goes: the gears sampled and whether the last is
+    # followed by its shift (events in order, as the run passes them)
     ts = float(sg.ts[0, 0])
-    if ts > 0:
-        tt = _line(0.0, ts, k)
-        m_c, a0, c = car.m_coast[0, 0], car.a0[0, 0], car.c[0, 0]
-        vc, xc = _coast(sg.vb[0, :n_drive, None], tt[None, :], m_c, a0, c)
-        ac = -(a0 + c * vc * vc) / m_c
-    in_shift = (np.full(k, -1), np.full(k, np.nan), np.zeros(k, bool))
+    n_g, final_shift = n_drive, True
     for i in range(n_drive):
         s = i + 1
         t_end = float(t_g[i, -1])
-        parts.append((t_g[i], x_g[i], v_g[i], a_g[i], np.full(k, s), w_g[i], grip_g[i]))
         if bool(sg.stall[0, s]):
             events.append((t_end, f"balance speed in gear {s}"))
+            n_g, final_shift = s, False
             break
         if s == ng:
             events.append((t_end, "engine speed limit in top gear"))
+            n_g, final_shift = s, False
             break
         if s == end and reached:
             events.append((t_end, "targets reached"))
+            n_g, final_shift = s, False
             break
         events.append((t_end, f"upshift {s}-{s + 1}"))
         if ts > 0:
-            parts.append((t_g[i, -1] + tt, x_g[i, -1] + xc[i], vc[i], ac[i],
-                          *in_shift))
-            events.append((float(t_g[i, -1] + ts), f"shift {s}-{s + 1} done"))
+            events.append((t_end + ts, f"shift {s}-{s + 1} done"))
         if s == last:
             # the run could not go on in the next gear
             why = {2: "engine below idle after shift",
                    3: "vehicle at rest during shift"}.get(int(sg.reason[0]),
                                                           f"no acceleration in gear {s + 1}")
-            events.append((float(t_g[i, -1] + ts), why))
+            events.append((t_end + ts, why))
+            n_g = s
             break
-    return _assemble(parts, events)
+    gear_no = np.arange(1, n_g + 1)[:, None]
+    # the launch's samples (parts: at most one), then the gears' rows, each
+    # followed by its coast (the torque interrupted) where the shift takes
+    # time, written into the history's columns; the last coast cut where the
+    # run ends with a gear
+    head = parts[0] if parts else None
+    m0 = head[0].size if head is not None else 0
+    width = 2 * k if ts > 0 else k
+    size = m0 + width * n_g - (k if ts > 0 and not final_shift else 0)
+    rows = [(t_g, float), (x_g, float), (v_g, float), (a_g, float), (gear_no, int),
+            (w_g, float), (grip_g, bool)]
+    if ts > 0:
+        tt = _line(0.0, ts, k)
+        m_c, a0, c = car.m_coast[0, 0], car.a0[0, 0], car.c[0, 0]
+        vc, xc = _coast(sg.vb[0, :n_g, None], tt[None, :], m_c, a0, c)
+        coasts = (t_g[:n_g, -1:] + tt, x_g[:n_g, -1:] + xc, vc,
+                  -(a0 + c * vc * vc) / m_c, -1, np.nan, False)
+    cols = []
+    for j, (gear_part, dtype) in enumerate(rows):
+        out = np.empty(m0 + width * n_g, dtype)
+        if head is not None:
+            out[:m0] = head[j]
+        block = out[m0:].reshape(n_g, width)
+        block[:, :k] = gear_part[:n_g]
+        if ts > 0:
+            block[:, k:] = coasts[j]
+        cols.append(out[:size])
+    history = FullThrottleHistory(*cols[:4], gear=cols[4], engine_speed=cols[5],
+                                  grip_limited=cols[6],
+                                  events=tuple(sorted(events, key=lambda e: e[0])))
+    return finish(history, results)
 
 
 def _row(gear):
@@ -269,6 +416,7 @@ def _row(gear):
 
 
 def _assemble(parts, events):
+    """The history of the samples `parts` (tuples of the seven columns)."""
     if not parts:
         z = np.zeros(0)
         return FullThrottleHistory(z, z, z, z, z.astype(int), z, z.astype(bool),
