@@ -145,9 +145,17 @@ def _cf_integrals(car, va, vb, gear):
     history sampled here agree to the last bit)."""
     ae, be, ce = _cf_engine_coefficients(car, gear)
     aa, ca = _cf_grip_coefficients(car, gear.mass)
-    got = _fast.cf_piecewise(car, ae, be, ce, aa, ca, va, vb)
-    i0, i1, vk = _cf_piecewise(ae, be, ce, aa, ca, va, vb) if got is None else got
+    i0, i1, vk = _cf_entries(car, ae, be, ce, aa, ca, va, vb)
     return i0 * gear.mass, i1 * gear.mass, vk
+
+
+def _cf_entries(car, ae, be, ce, aa, ca, va, vb):
+    """:func:`_cf_piecewise` on the arrays of `car`: compiled entry by entry
+    where numba is in use for it (:func:`drivetrain.performance._fast.cf_piecewise`),
+    else in numpy. Every closed-form integral of a run and its history goes
+    through here, so that each entry has one value whatever call it is in."""
+    got = _fast.cf_piecewise(car, ae, be, ce, aa, ca, va, vb)
+    return _cf_piecewise(ae, be, ce, aa, ca, va, vb) if got is None else got
 
 
 def _cf_select(ae, be, ce, aa, ca, va, vb, eng):

@@ -31,7 +31,7 @@ from drivetrain.performance.car import (
     _Gear,
     _net_force,
 )
-from drivetrain.performance.closed_form import _cf_piecewise
+from drivetrain.performance.closed_form import _cf_entries
 from drivetrain.performance.equations import _coast
 from drivetrain.performance.quadrature import _graded_log, _integrals
 
@@ -164,7 +164,7 @@ def _batched_integrals(car, sets, nodes, weights):
     broadcasting to them. Returns ``[(t, x), ...]``, (1, m) each.
 
     Where each entry's integrals depend on that entry alone -- the closed
-    form (:func:`~drivetrain.performance.closed_form._cf_piecewise`: the
+    form (:func:`~drivetrain.performance.closed_form._cf_entries`: the
     sets' net-force quadratics side by side, locked or slipping) and the
     compiled kernel (the locked sets together) -- the sets are evaluated in
     one call, with the values of one call per set; otherwise (the numpy
@@ -177,7 +177,7 @@ def _batched_integrals(car, sets, nodes, weights):
                 [(*_cf_engine_coefficients(car, gear),
                   *_cf_grip_coefficients(car, gear.mass), va, vb, gear.mass)
                  for va, vb, gear in sets], sizes)
-            i0, i1, _ = _cf_piecewise(*cols[:7])
+            i0, i1, _ = _cf_entries(car, *cols[:7])
             return _split(i0 * cols[7], i1 * cols[7], sizes)
         locked = [i for i, (_, _, g) in enumerate(sets) if g.w_fixed is None]
         out = [None] * len(sets)
