@@ -16,7 +16,7 @@ car (front drive, μ 0.9, launch at 3000 rpm, 0.5 s shifts):
 * ``quadratic`` -- the chapter's Example 4.3.3 engine (library
   ``example_4_3_3``): a quadratic torque curve, so the closed form runs;
   with numba, its segments and events run in the compiled per-design
-  closed-form driver (``performance._kernels.run_cf_designs``), and the
+  closed-form driver (``performance._kernels_cf.run_cf_designs``), and the
   same designs are also timed on the pure-numpy path in the same process;
 * ``table`` -- a real 13-point torque table (``Engine.from_table``): the
   measured Geo Metro 1.0 L full-load shape fitted through the data-sheet
@@ -24,7 +24,7 @@ car (front drive, μ 0.9, launch at 3000 rpm, 0.5 s shifts):
   petrol, 55 kW at 5500 rpm, 107 N·m at 4250 rpm; shape and assumptions in
   :func:`_bench.full_load_table`): the quadrature path with 13 breakpoints;
   with numba, its segments and events run in the compiled per-design driver
-  (``performance._kernels.run_designs``), and the same designs are also
+  (``performance._kernels_run.run_designs``), and the same designs are also
   timed on the pure-numpy path (``DRIVETRAIN_NUMBA=0``) in the same process.
 
 The designs are random 5- and 6-speed ratio sets (half each: lowest overall
