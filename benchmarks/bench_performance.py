@@ -431,7 +431,10 @@ def main(argv=None):
     runs = {}
     for engine in ("quadratic", "table"):
         s = study(engine)
-        t = _bench.measure(s.run, repeat=rep, number=2)
+        # (20 calls per repeat, as the measures-only rows: with 2 a cyclic
+        # garbage collection of the whole heap -- ~40 ms once scipy and numba
+        # are loaded -- landing in a repeat moved the median by up to 50 %)
+        t = _bench.measure(s.run, repeat=rep, number=20)
         runs[engine] = t.median
         print(f"  PerformanceStudy.run() with its time history ({engine}, Example 4.3.1 "
               f"car): {t.ms()}")
