@@ -194,3 +194,17 @@ def test_design_option_errors_name_the_file_key(tmp_path, capsys):
     )
     code, _, err = run(["design", str(bad), "--no-report"], capsys)
     assert code == 2 and "design.target_top_speed_kph = -10" in err
+
+
+def test_help_lists_the_commands_alphabetically():
+    """``drivetrain --help`` lists every command once, in alphabetical order."""
+    from click.testing import CliRunner
+
+    from drivetrain.cli import COMMANDS, cli
+
+    res = CliRunner().invoke(cli, ["--help"])
+    assert res.exit_code == 0
+    lines = res.output.split("Commands:")[1].splitlines()
+    names = [line.split()[0] for line in lines if line.startswith("  ") and
+             not line.startswith("   ")]
+    assert names == sorted(name for _, name in COMMANDS)

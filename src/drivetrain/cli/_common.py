@@ -24,7 +24,8 @@ class LazyGroup(click.Group):
         self.lazy_commands = commands
 
     def list_commands(self, ctx):
-        return [name for _, name in self.lazy_commands]
+        # (alphabetical in --help, whatever order the commands were added in)
+        return sorted(name for _, name in self.lazy_commands)
 
     def get_command(self, ctx, cmd_name):
         for module_name, name in self.lazy_commands:
