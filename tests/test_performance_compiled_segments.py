@@ -19,15 +19,15 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
+from _performance_cases import table_engine
 
-from drivetrain.components import Engine, Gearbox, Road
+from drivetrain.components import Gearbox, Road
 from drivetrain.components.powertrain import Powertrain, ShiftLogic
 from drivetrain.library import default_engine, default_road, default_vehicle
 from drivetrain.performance import _fast, api
 from drivetrain.performance.car import build_car
 from drivetrain.performance.driver import _prelude, _run, _segments
 from drivetrain.performance.quadrature import _nodes
-from drivetrain.units import RPM
 from drivetrain.workflows.performance import PerformanceStudy
 
 numba = pytest.importorskip("numba")
@@ -61,16 +61,8 @@ def _studies():
 STUDIES = _studies()
 
 
-def _table_engine():
-    rpm = np.array([800, 1000, 1250, 1600, 2000, 2400, 2800, 3200, 3600, 4000,
-                    4200, 4500, 4800.0])
-    tq = np.array([260, 330, 420, 500, 500, 500, 480, 440, 390, 355, 341, 300, 240.0])
-    return Engine.from_table(rpm * RPM, tq, idle_speed=800 * RPM, max_speed=4800 * RPM,
-                             inertia=0.25)
-
-
 def _table_studies():
-    veh, road, eng = default_vehicle(), default_road(), _table_engine()
+    veh, road, eng = default_vehicle(), default_road(), table_engine()
 
     def study(box, shift, rd=road, vehicle=veh):
         return PerformanceStudy(vehicle, Powertrain(eng, box, shift=shift), rd)

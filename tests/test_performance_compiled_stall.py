@@ -8,10 +8,9 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from _performance_cases import default_kwargs, table_engine
 
 from drivetrain import performance
-from drivetrain.components import Engine
-from drivetrain.io.vehicle import default_inputs
 from drivetrain.performance import driver, roots
 from drivetrain.performance.car import _Gear, build_car
 from drivetrain.performance.quadrature import _nodes, _stall_distance
@@ -19,31 +18,12 @@ from drivetrain.units import RPM
 
 pytest.importorskip("numba")
 
-def _table_engine():
-    """A 13-point full-load table (a PCHIP curve: the compiled driver's case)."""
-    rpm = np.array([800, 1000, 1250, 1600, 2000, 2400, 2800, 3200, 3600, 4000,
-                    4200, 4500, 4800.0])
-    tq = np.array([260, 330, 420, 500, 500, 500, 480, 440, 390, 355, 341, 300, 240.0])
-    return Engine.from_table(rpm * RPM, tq, idle_speed=800 * RPM, max_speed=4800 * RPM,
-                             inertia=0.25)
-
-
-ENGINE = _table_engine()
+ENGINE = table_engine()
 BREAKS = tuple(ENGINE.table_speed)
 
 
 def _kw():
-    inp = default_inputs()
-    v, road, e = inp.vehicle, inp.road, ENGINE
-    return dict(torque_curve=e.torque, idle_speed=e.idle_speed, max_speed=e.max_speed,
-                vehicle_mass=v.mass, wheel_radius=v.wheel_radius,
-                rolling_resistance_coefficient=v.rolling_resistance_coefficient,
-                aerodynamic_coefficient=v.c_aero,
-                adhesion_coefficient=road.adhesion_coefficient,
-                front_weight_fraction=v.front_weight_fraction,
-                cg_height_ratio=v.cg_height_ratio, drive=v.drive,
-                driveline_efficiency=v.driveline_efficiency, engine_inertia=e.inertia,
-                wheel_inertia=v.wheel_inertia, torque_breakpoints=BREAKS)
+    return dict(default_kwargs(ENGINE)[1], torque_breakpoints=BREAKS)
 
 
 def _designs(n=300, seed=11):

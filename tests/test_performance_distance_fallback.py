@@ -11,26 +11,15 @@ import functools
 
 import numpy as np
 import pytest
+from _performance_cases import default_kwargs
 
 from drivetrain import performance
-from drivetrain.io.vehicle import default_inputs
 from drivetrain.performance import driver, quadrature, roots
 from drivetrain.units import RPM
 
 
 def _kw():
-    inp = default_inputs()
-    v, e, road = inp.vehicle, inp.engine, inp.road
-    kw = dict(torque_curve=e.torque, idle_speed=e.idle_speed, max_speed=e.max_speed,
-              vehicle_mass=v.mass, wheel_radius=v.wheel_radius,
-              rolling_resistance_coefficient=v.rolling_resistance_coefficient,
-              aerodynamic_coefficient=v.c_aero,
-              adhesion_coefficient=road.adhesion_coefficient,
-              front_weight_fraction=v.front_weight_fraction,
-              cg_height_ratio=v.cg_height_ratio, drive=v.drive,
-              driveline_efficiency=v.driveline_efficiency, engine_inertia=e.inertia,
-              wheel_inertia=v.wheel_inertia)
-    return inp, kw
+    return default_kwargs()
 
 
 def _ratios(n=60, seed=3):

@@ -14,9 +14,10 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
+from _performance_cases import table_engine
 
 from drivetrain import performance as perf
-from drivetrain.components import ElectricMotor, Engine, Gearbox, Road
+from drivetrain.components import ElectricMotor, Gearbox, Road
 from drivetrain.components.powertrain import Powertrain, ShiftLogic
 from drivetrain.exceptions import ParameterError
 from drivetrain.library import default_engine, default_road, default_vehicle
@@ -32,14 +33,6 @@ from drivetrain.workflows.performance import PerformanceStudy
 GEARBOX = Gearbox((3.58, 2.02, 1.35, 0.98, 0.81), final_drive_ratio=4.06)
 
 
-def _table_engine():
-    rpm = np.array([800, 1000, 1250, 1600, 2000, 2400, 2800, 3200, 3600, 4000,
-                    4200, 4500, 4800.0])
-    tq = np.array([260, 330, 420, 500, 500, 500, 480, 440, 390, 355, 341, 300, 240.0])
-    return Engine.from_table(rpm * RPM, tq, idle_speed=800 * RPM, max_speed=4800 * RPM,
-                             inertia=0.25)
-
-
 def _motor():
     return ElectricMotor(250.0, 4000 * RPM, 12000 * RPM, inertia=0.04)
 
@@ -52,7 +45,7 @@ def _studies():
             road),
         "table, optimal shifts": PerformanceStudy(
             replace(veh, mass=1560.0, drive="rwd"),
-            Powertrain(_table_engine(), GEARBOX, shift=ShiftLogic("optimal", 0.3)), road),
+            Powertrain(table_engine(), GEARBOX, shift=ShiftLogic("optimal", 0.3)), road),
         "motor": PerformanceStudy(
             veh, Powertrain(_motor(), Gearbox((2.5, 1.0), 3.5),
                             shift=ShiftLogic("max_speed", 0.2)), road),
@@ -65,7 +58,7 @@ def _studies():
         "no pull in gear 3": PerformanceStudy(veh, Powertrain(default_engine(), GEARBOX),
                                               Road(slope=0.12)),
         "table, balance speed in gear 3": PerformanceStudy(
-            veh, Powertrain(_table_engine(), Gearbox((3.58, 1.5, 0.7), 3.0),
+            veh, Powertrain(table_engine(), Gearbox((3.58, 1.5, 0.7), 3.0),
                             shift=ShiftLogic("max_speed", 0.5)), Road(slope=0.15)),
     }
 

@@ -378,10 +378,11 @@ def run(car, pre, v_t, x_t, v1, v2, nodes, weights, rtol, tie, keep=False,
     if _applies(car) is None:
         return None
     from drivetrain.performance import _kernels_prelude as kp  # loaded in _compile
+    from drivetrain.performance import _kernels_run as kr
     nd, ng = car.n.shape
     (vb, v_up, v_after, x_shift, lau_t, lau_x, v_lock, lau_ok, level, v_level, out,
      done, _) = _prelude_outputs(pre, nd, ng, keep)
-    sg = np.empty((nd, 4 + 6 * ng)) if segments else _NO_SEGMENTS
+    sg = np.empty((nd, kr.segment_columns(ng))) if segments else _NO_SEGMENTS
     pieces = car.pieces
     gears = pre.gears
     kp.prelude_run_2d(

@@ -634,6 +634,28 @@ def segment_starts(i, ns, last, stalls, ts, x_shift, t_seg, x_seg, t_start, x_st
 
 
 @numba.njit(cache=True, inline="always", error_model="numpy")
+def speed_segment(ns, last, v_first, vb, v_target):
+    """The first segment driven whose end speed reaches `v_target` (segment 0
+    the launch, ending at `v_first`; s the gear s, ending at vb[s - 1]), or
+    -1; both compiled drivers."""
+    for s in range(ns):
+        vbs = v_first if s == 0 else vb[s - 1]
+        if s <= last and vbs >= v_target:
+            return s
+    return -1
+
+
+@numba.njit(cache=True, inline="always", error_model="numpy")
+def distance_segment(ns, last, x_start, x_seg, x_target):
+    """The first segment driven that holds the distance `x_target` (from its
+    start distance to its end), or -1; both compiled drivers."""
+    for s in range(ns):
+        if s <= last and x_start[s] <= x_target and x_start[s] + x_seg[s] >= x_target:
+            return s
+    return -1
+
+
+@numba.njit(cache=True, inline="always", error_model="numpy")
 def passing_in_range(i, g, n, v1, v2, r, w_idle, w_max):
     """Whether gear `g` of design `i` holds the kick-down's speeds v1 and v2
     within the engine's speed range (Example 4.3.9); both compiled drivers."""

@@ -28,9 +28,11 @@ from drivetrain.performance._kernels import (
     _nan_to_num,
     distance_after_the_run,
     distance_in_shift,
+    distance_segment,
     passing_in_range,
     run_reason,
     segment_starts,
+    speed_segment,
     write_measures,
 )
 
@@ -383,12 +385,7 @@ def run_cf_designs(nd, n, ae, be, ce, aa, ca, eng, m_lock, vb0, v_after, x_shift
                         ca[i])
 
         # --- 0 to target speed: first segment whose end speed reaches it
-        k = -1
-        for s in range(ns):
-            vbs = v_lock[i] if s == 0 else vb[s - 1]
-            if s <= last and vbs >= v_t[i]:
-                k = s
-                break
+        k = speed_segment(ns, last, v_lock[i], vb, v_t[i])
         if k == 0:
             done[i] = False
             continue
@@ -405,12 +402,7 @@ def run_cf_designs(nd, n, ae, be, ce, aa, ca, eng, m_lock, vb0, v_after, x_shift
                 t_speed = np.inf
 
         # --- 0 to target distance
-        kd = -1
-        for s in range(ns):
-            d_end = x_start[s] + x_seg[s]
-            if s <= last and x_start[s] <= x_t[i] and d_end >= x_t[i]:
-                kd = s
-                break
+        kd = distance_segment(ns, last, x_start, x_seg, x_t[i])
         if kd == 0:
             done[i] = False
             continue

@@ -28,6 +28,7 @@ from drivetrain.performance._kernels import (
     _pieces,
     distance_after_the_run,
     distance_in_shift,
+    distance_segment,
     illinois,
     integral,
     net_and_gap,
@@ -35,6 +36,7 @@ from drivetrain.performance._kernels import (
     passing_in_range,
     run_reason,
     segment_starts,
+    speed_segment,
     write_measures,
 )
 
@@ -300,12 +302,7 @@ def run_designs(nd, n, ws, kf, m_lock, vb0, v_after, x_shift, a0, rc, fa, mm, r,
         engine_limited_end = (not stalls) and last == ns - 1 and reason == 0
 
         # --- 0 to target speed: first segment whose end speed reaches it
-        k = -1
-        for s in range(ns):
-            vbs = v_level[i] if s == 0 else vb[s - 1]
-            if s <= last and vbs >= v_t[i]:
-                k = s
-                break
+        k = speed_segment(ns, last, v_level[i], vb, v_t[i])
         t_speed = np.inf
         reached_v = k >= 0
         for col in range(10, 20):
@@ -341,12 +338,7 @@ def run_designs(nd, n, ws, kf, m_lock, vb0, v_after, x_shift, a0, rc, fa, mm, r,
                 t_speed = np.inf
 
         # --- 0 to target distance
-        kd = -1
-        for s in range(ns):
-            d_end = x_start[s] + x_seg[s]
-            if s <= last and x_start[s] <= x_t[i] and d_end >= x_t[i]:
-                kd = s
-                break
+        kd = distance_segment(ns, last, x_start, x_seg, x_t[i])
         t_dist = np.inf
         v_exit = 0.0
         if kd == 0:

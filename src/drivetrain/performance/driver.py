@@ -245,13 +245,12 @@ def _run(car, shift_speed, shift_time, launch_speed, launch, target_speed,
     without it (the same driver, bit for bit) and the :class:`_Segments` of
     :func:`_segments` on `car` with these options (the time history's
     input): those the general driver's events came from where it ran on
-    `car` as it is, those the compiled closed-form driver wrote in its call
-    (:func:`_compiled_segments`) where it did every design, else computed
-    here once (the compiled quadrature driver and the numpy closed-form
-    driver keep theirs per design; :func:`_segments` starts from the
-    compiled quadrature driver's prelude, :func:`_kernel_prelude`); None
-    where the designs are split between the closed form and the quadrature
-    (``car.cf_bad``)."""
+    `car` as it is, those a compiled driver wrote in its call where it did
+    every design (:func:`_compiled_segments`, :func:`_table_segments`;
+    else :func:`_segments` from the compiled quadrature driver's prelude,
+    :func:`_run_compiled`), else computed here once (the numpy closed-form
+    driver keeps its segments per design); None where the designs are split
+    between the closed form and the quadrature (``car.cf_bad``)."""
     sg = None
     if car.cf_bad is not None:
         res = _run_split(car, shift_speed, shift_time, launch_speed, launch,
