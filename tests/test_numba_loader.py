@@ -6,6 +6,7 @@ module is loaded once and used; a module that fails to import or warm up
 leaves the numpy path with the reason kept.
 """
 
+import importlib
 import importlib.util
 import subprocess
 import sys
@@ -196,3 +197,17 @@ def test_package_kernel_groups_name_the_modules_they_compile_from():
             assert importlib.util.find_spec(name) is not None, name
     assert "drivetrain.performance._kernels" in _fast._kernels.depends
     assert "drivetrain.dynamics.two_clutch_mechanics" in two_clutch._kernel.depends
+
+
+@needs_numba
+@pytest.mark.parametrize("owner", ["drivetrain.performance._fast",
+                                   "drivetrain._converter_match",
+                                   "drivetrain.dynamics.two_clutch"])
+def test_every_kernel_module_of_the_package_loads_where_numba_is(monkeypatch, owner):
+    """With numba installed every loader of the package loads its kernels: a
+    kernel module that fails to import or compile would otherwise turn the
+    compiled path off quietly (and the tests of it into skips)."""
+    monkeypatch.delenv("DRIVETRAIN_NUMBA", raising=False)
+    mod = importlib.import_module(owner)
+    loader = getattr(mod, "_kernels", None) or mod._kernel
+    assert loader() is not None, loader.error

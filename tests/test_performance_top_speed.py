@@ -96,28 +96,61 @@ def test_a_table_gives_the_illinois_top_speeds(slope, rows):
 
 
 @pytest.mark.skipif(not _fast.available(), reason="numba not installed")
-def test_the_kernel_solves_the_roots_of_a_table(monkeypatch):
-    """With many entries the table's brackets go to the compiled kernel (the
-    Illinois iteration of numpy does not run) and agree with it."""
+def test_the_kernel_scans_a_table_and_solves_its_roots(monkeypatch):
+    """With many entries a table's whole scan goes to the compiled kernel
+    (:func:`drivetrain.performance._fast.top_speeds`: neither the numpy scan's
+    root kernel nor its Illinois iteration runs); it agrees with the
+    definition and equals, to the bit, the numpy scan with the compiled root."""
     args = _args(_table_engine(), 0.06, 30)
+    n, curve, lo, hi, *rest = args
     ref = _definition(args)
+    numpy_scan = ratios._top_speed(n, curve, lo, hi, *rest,
+                                   root=api_mod._top_speed_root(curve, lo, hi))
     calls = []
-    real = _fast.balance_speed
+    real = _fast.top_speeds
 
     def counted(*a, **k):
         out = real(*a, **k)
         calls.append(out is not None)
         return out
 
-    monkeypatch.setattr(_fast, "balance_speed", counted)
+    def never(*a, **k):
+        raise AssertionError("the numpy scan where the kernel applies")
 
-    def no_illinois(*a, **k):
-        raise AssertionError("Illinois iteration where the kernel applies")
-
-    monkeypatch.setattr(ratios, "illinois", no_illinois)
+    monkeypatch.setattr(_fast, "top_speeds", counted)
+    monkeypatch.setattr(_fast, "balance_speed", never)
+    monkeypatch.setattr(ratios, "illinois", never)
     per_gear, _ = perf.top_speeds_per_gear(*args)
     assert calls == [True]
     np.testing.assert_allclose(per_gear, ref, rtol=1e-10, atol=0)
+    assert per_gear.tobytes() == np.asarray(numpy_scan).tobytes()
+
+
+@pytest.mark.skipif(not _fast.available(), reason="numba not installed")
+@pytest.mark.parametrize("slope", SLOPES)
+@pytest.mark.parametrize("curve", ["table", "quadratic"])
+def test_the_compiled_scan_keeps_every_case_of_the_definition(slope, curve):
+    """The compiled scan on random ratio sets, slopes and efficiencies, where
+    gears end at a balance speed, at the engine-speed limit or have no
+    positive excess at all: the definition's speeds to 1e-10, the same zeros
+    and limits; to the bit the numpy scan with the same root (Illinois in the
+    kernel for a table, the closed form for a quadratic)."""
+    rng = np.random.default_rng(7)
+    e, v = (_table_engine() if curve == "table" else default_engine()), default_vehicle()
+    n = np.sort(rng.uniform(1.5, 16.0, (80, 5)), axis=1)[:, ::-1]
+    eta = rng.uniform(0.8, 1.0, (80, 5))
+    args = (n, e.torque, e.idle_speed, e.max_speed, v.mass, v.wheel_radius,
+            v.rolling_resistance_coefficient, v.c_aero, eta, slope)
+    scan = api_mod._top_speed_scan(e.torque, e.idle_speed, e.max_speed)
+    assert scan is not None
+    got = ratios._top_speed(*args, scan=scan)
+    ref = ratios._top_speed(*args)                  # the numpy scan and Illinois
+    np.testing.assert_allclose(got, ref, rtol=1e-10, atol=0)
+    root = api_mod._top_speed_root(e.torque, e.idle_speed, e.max_speed)
+    assert got.tobytes() == ratios._top_speed(*args, root=root).tobytes()
+    np.testing.assert_array_equal(got == 0, ref == 0)
+    limit = e.max_speed * v.wheel_radius / n
+    np.testing.assert_array_equal(got == limit, ref == limit)
 
 
 def test_entries_the_solver_leaves_go_to_illinois():

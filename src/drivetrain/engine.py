@@ -213,7 +213,7 @@ class PiecewiseCubic:
     (110.0, 100.0, 120.0)
     """
 
-    __slots__ = ("_hi", "_lists", "_lo", "breaks", "coefficients")
+    __slots__ = ("_hi", "_inner", "_lists", "_lo", "_rows", "breaks", "coefficients")
 
     def __init__(self, breaks, coefficients):
         x = np.array(breaks, dtype=float)
@@ -229,6 +229,10 @@ class PiecewiseCubic:
         self._lo, self._hi = float(x[0]), float(x[-1])
         # plain lists for scalar calls (an integrator's right-hand side)
         self._lists = (x.tolist(), c.T.tolist())
+        # for arrays: the interior knots, and each piece's coefficients as a row
+        self._inner = x[1:-1]
+        self._rows = np.ascontiguousarray(c.T)
+        self._rows.flags.writeable = False
 
     def __call__(self, speed):
         if isinstance(speed, (float, int)):
@@ -238,11 +242,15 @@ class PiecewiseCubic:
             c0, c1, c2, c3 = cs[k]
             d = w - xs[k]
             return ((c0 * d + c1) * d + c2) * d + c3
-        w = np.clip(np.asarray(speed, dtype=float), self._lo, self._hi)
-        x, c = self.breaks, self.coefficients
-        k = np.clip(np.searchsorted(x, w, side="right") - 1, 0, x.size - 2)
-        d = w - x[k]
-        return scalar_or_array(((c[0, k] * d + c[1, k]) * d + c[2, k]) * d + c[3, k])
+        # (the ends held; the piece: the interior knots <= w, as
+        # clip(searchsorted(x, w, "right") - 1, 0, K - 1); one gather of the
+        # piece's four coefficients)
+        w = np.minimum(np.maximum(np.asarray(speed, dtype=float), self._lo), self._hi)
+        k = np.searchsorted(self._inner, w, side="right")
+        d = w - self.breaks[k]
+        ck = self._rows[k]
+        return scalar_or_array(((ck[..., 0] * d + ck[..., 1]) * d + ck[..., 2]) * d
+                               + ck[..., 3])
 
     def slope(self, speed):
         r"""

@@ -755,17 +755,13 @@ def top_speed_in_gear(
 
 
 def _top_speed(ratio, torque_curve, idle_speed, max_speed, mass, radius, f_r, c_aero,
-               eta=1.0, slope=0.0, grid_points=129, iterations=50, root=None):
+               eta=1.0, slope=0.0, grid_points=129, iterations=50, root=None, scan=None):
     r""":func:`top_speed_in_gear` as an array; ``root(lo, hi, f_lo, f_hi, **factors
-    of excess)`` on (M, 1) columns, if given, returns the bracket's roots [rad/s]
-    in place of the Illinois iteration (NaN: left to it)."""
-    n = np.asarray(ratio, dtype=float)[..., None]
-    m = np.asarray(mass, dtype=float)[..., None]
-    r = np.asarray(radius, dtype=float)[..., None]
-    f = np.asarray(f_r, dtype=float)[..., None]
-    c = np.asarray(c_aero, dtype=float)[..., None]
-    eta = np.asarray(eta, dtype=float)[..., None]
-    th = np.asarray(slope, dtype=float)[..., None]
+    of excess)`` on (M, 1) columns returns the bracket's roots [rad/s] in place of
+    Illinois (NaN: left to it); ``scan(grid, eta_n, n, r, c, load)`` the engine
+    speeds of the whole scan and root below (compiled), or None to run them."""
+    n, m, r, f, c, eta, th = (np.asarray(a, dtype=float)[..., None] for a in (
+        ratio, mass, radius, f_r, c_aero, eta, slope))
     # the factors that do not depend on the engine speed, once (the same
     # operations in the same order as the force balance evaluated whole)
     eta_n = eta * n
@@ -776,6 +772,8 @@ def _top_speed(ratio, torque_curve, idle_speed, max_speed, mass, radius, f_r, c_
         return eta_n * np.asarray(torque_curve(w)) / r - load - c * v * v
 
     grid = np.linspace(idle_speed, max_speed, grid_points)
+    if (w_top := None if scan is None else scan(grid, eta_n, n, r, c, load)) is not None:
+        return r[..., 0] * w_top[..., 0] / n[..., 0]
     e = excess(grid)  # shape (..., grid_points)
     positive = e > 0
     any_pos = positive.any(axis=-1)

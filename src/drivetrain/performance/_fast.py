@@ -52,7 +52,7 @@ from drivetrain._numba import KernelLoader
 from drivetrain.performance.results import LaunchResult
 
 __all__ = ["available", "balance_speed", "crossing", "gauss", "integrals", "run", "run_cf",
-           "torque"]
+           "top_speeds", "torque"]
 
 def _readonly(a, dtype=float):
     """A read-only C-contiguous view of `a` (a copy only where it is not
@@ -268,6 +268,37 @@ def balance_speed(car, lo, hi, f_lo, f_hi, gear, iterations, rtol):
     """Illinois root of the net force on [lo, hi] per entry (the contract of
     :func:`~drivetrain.performance.roots._illinois`), or None."""
     return _roots(0, car, lo, hi, f_lo, f_hi, gear, iterations, rtol)
+
+
+def top_speeds(grid, t_grid, eta_n, n, r, c_aero, load, w_max, pieces=None, quadratic=None):
+    """The engine speeds of the top speeds (the contract of the `scan` of
+    :func:`drivetrain.ratios._top_speed`: the grid scan at the `grid` speeds
+    and the root in its bracket, one compiled call): on the tabulated curve
+    `pieces` (evaluated in the kernel) by Illinois, or with the torque `t_grid`
+    on the grid and the `quadratic` (q2, q1, q0) in closed form. None where
+    the kernels are not in use or a root is not finite."""
+    if n.shape[0] < MIN_DESIGNS and "numba" not in sys.modules:
+        return None
+    k = _kernels()
+    if k is None:
+        return None
+    args, shape = _as_3d([n, eta_n, r, c_aero, load])
+    if args is None:
+        return None
+    out = np.empty(args[0].shape)
+    if pieces is not None:
+        mode, q, x, c = 0, _NO_QUADRATIC, pieces.breaks, pieces.coefficients
+    else:
+        mode, q, (x, c) = 1, _readonly(quadratic), _NO_PIECES
+    k.top_speeds_3d(*args, _readonly(grid), _readonly(t_grid), float(w_max), mode, q,
+                    x, c, out)
+    if not np.isfinite(out).all():
+        return None
+    return out.reshape(shape)
+
+
+_NO_QUADRATIC = _readonly(np.zeros(3))
+_NO_PIECES = (_readonly(np.array([0.0, 1.0])), _readonly(np.zeros((4, 1))))
 
 
 def crossing(car, lo, hi, h_lo, h_hi, g_lo, g_hi, iterations, rtol):

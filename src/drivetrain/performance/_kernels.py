@@ -491,7 +491,9 @@ def _grades():
 def integrals_3d(va, vb, vk_in, skip, ws, kf, mass, w_fixed, a0, c_aero, f_adh, m,
                  ratio, breaks, x, c, nodes, weights, locked, given_vk, t_out, x_out,
                  vk_out):
-    """:func:`integral` elementwise."""
+    """:func:`integral` elementwise; with `locked` False, an entry whose
+    `w_fixed` is NaN is a locked gear's (so that the sets of a slipping
+    clutch and of locked gears can go in one call)."""
     n0, n1, n2 = va.shape
     o_pts = np.empty(2 * (breaks.size + 40))
     o_grade = _grades()
@@ -501,10 +503,11 @@ def integrals_3d(va, vb, vk_in, skip, ws, kf, mass, w_fixed, a0, c_aero, f_adh, 
     for i in range(n0):
         for j in range(n1):
             for k in range(n2):
+                wf = w_fixed[i, j, k]
                 t, xx, vk = integral(
                     va[i, j, k], vb[i, j, k], vk_in[i, j, k], given_vk,
                     skip[i, j, k] != 0.0, ratio, ws[i, j, k], kf[i, j, k],
-                    mass[i, j, k], w_fixed[i, j, k], locked, a0[i, j, k],
+                    mass[i, j, k], wf, locked or wf != wf, a0[i, j, k],
                     c_aero[i, j, k], f_adh[i, j, k], m[i, j, k], breaks, x, c, nodes,
                     weights, pts, grade)
                 t_out[i, j, k] = t
@@ -529,6 +532,75 @@ def roots_3d(mode, lo, hi, f_lo, f_hi, ws, kf, mass, w_fixed, a0, c_aero, f_adh,
                     w_fixed[i, j, k], locked, a0[i, j, k], c_aero[i, j, k],
                     f_adh[i, j, k], m[i, j, k], ws2[i, j, k], kf2[i, j, k], x, c)
 
+
+
+@numba.njit(cache=True, inline="always", error_model="numpy")
+def first_root(a, b, c, lo, hi):
+    """One entry of :func:`~drivetrain.performance.roots._first_root`: the
+    smallest root of a v^2 + b v + c in (lo, hi], inf where there is none."""
+    disc = b * b - 4.0 * a * c
+    sq = math.sqrt(max(disc, 0.0))
+    q = -0.5 * (b + math.copysign(sq, b))
+    r1, r2 = q / a, c / q
+    ok = disc >= 0
+    r1 = r1 if (ok and r1 > lo and r1 <= hi) else np.inf
+    r2 = r2 if (ok and r2 > lo and r2 <= hi) else np.inf
+    return min(r1, r2)
+
+
+@numba.njit(types.void(*([_R3] * 5), _R1, _R1, _F, types.int64, _R1, _R1, _R2, _W3),
+            cache=True, error_model="numpy")
+def top_speeds_3d(n, eta_n, r, c_aero, load, grid, t_grid, w_max, mode, q, x, c, out):
+    """The engine speed of the top speed per entry:
+    :func:`drivetrain.ratios._top_speed`'s scan of the excess force
+    ``eta_n T / r - load - c v^2`` (``v = r w / n``) over `grid` (the torque
+    :func:`pchip`, in `mode` 0, else `t_grid`, the torque there as the
+    definition evaluates it), rule by rule -- the
+    kinematic limit `w_max` where the excess is positive at the last grid
+    speed, 0 where it is positive nowhere -- else the root in the bracket
+    after the last positive grid speed: `mode` 0, a tabulated curve (`x`,
+    `c`), by :func:`illinois` to 1e-13 on the net force of the root kernel of
+    :func:`drivetrain.performance.api.top_speeds_per_gear`; 1, a quadratic
+    ``q`` = (q2, q1, q0) of the engine speed, in closed form (its
+    ``quadratic_root``). NaN where that root is not finite or not found (the
+    numpy definition takes the call)."""
+    n0, n1, n2 = n.shape
+    gp = grid.size
+    x, c = borrowed((x, c))        # handed to illinois per entry (see borrowed)
+    for i in range(n0):
+        for j in range(n1):
+            for k in range(n2):
+                nn, en, rr = n[i, j, k], eta_n[i, j, k], r[i, j, k]
+                cc, ll = c_aero[i, j, k], load[i, j, k]
+                # the last grid speed with a positive excess, from the top down
+                last = -1
+                e_last = e_next = 0.0
+                for p in range(gp - 1, -1, -1):
+                    w = grid[p]
+                    v = rr * w / nn
+                    t_w = pchip(w, x, c) if mode == 0 else t_grid[p]
+                    e = en * t_w / rr - ll - cc * v * v
+                    if e > 0:
+                        last = p
+                        e_last = e
+                        break
+                    e_next = e
+                if last < 0:
+                    w_top = 0.0
+                elif last == gp - 1:
+                    w_top = w_max
+                else:
+                    kk, s = en / rr, rr / nn
+                    if mode == 0:
+                        w_top = illinois(0, grid[last], grid[last + 1], e_last, e_next, 0,
+                                         1e-13, 1.0, kk, 1.0, np.nan, True, ll, cc * s * s,
+                                         np.inf, 1.0, 0.0, 0.0, x, c)
+                    else:
+                        w_top = first_root(kk * q[0] - cc * s * s, kk * q[1],
+                                           kk * q[2] - ll, grid[last], grid[last + 1])
+                    if not math.isfinite(w_top):
+                        w_top = np.nan
+                out[i, j, k] = w_top
 
 # --------------------------------------------------------------------------
 # the per-design driver of the quadrature path (segments and events)

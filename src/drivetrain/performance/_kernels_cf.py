@@ -29,6 +29,7 @@ from drivetrain.performance._kernels import (
     distance_after_the_run,
     distance_in_shift,
     distance_segment,
+    first_root,
     passing_in_range,
     run_reason,
     segment_starts,
@@ -165,23 +166,10 @@ def cf_select(ae, be, ce, aa, ca, va, vb, eng):
     return cf_piecewise(ae, be, ce, aa, ca, va, vb)
 
 
-@numba.njit(cache=True, inline="always", error_model="numpy")
-def _first_root(a, b, c, lo, hi):
-    """One entry of :func:`~drivetrain.performance.roots._first_root`."""
-    disc = b * b - 4.0 * a * c
-    sq = math.sqrt(max(disc, 0.0))
-    q = -0.5 * (b + math.copysign(sq, b))
-    r1, r2 = q / a, c / q
-    ok = disc >= 0
-    r1 = r1 if (ok and r1 > lo and r1 <= hi) else np.inf
-    r2 = r2 if (ok and r2 > lo and r2 <= hi) else np.inf
-    return min(r1, r2)
-
-
 @numba.njit(cache=True, error_model="numpy")
 def cf_balance_speed(ae, be, ce, aa, ca, lo, hi):
     """One entry of :func:`~drivetrain.performance.roots._quadratic_balance_speed`."""
-    v = min(_first_root(ae, be, ce, lo, hi), _first_root(aa, 0.0, ca, lo, hi))
+    v = min(first_root(ae, be, ce, lo, hi), first_root(aa, 0.0, ca, lo, hi))
     return v if math.isfinite(v) else hi
 
 

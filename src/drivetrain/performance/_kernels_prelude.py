@@ -44,13 +44,13 @@ from drivetrain.performance._kernels import (
     _grades,
     _nan_to_num,
     borrowed,
+    first_root,
     illinois,
     integral,
     net_force,
     pchip,
 )
 from drivetrain.performance._kernels_cf import (
-    _first_root,
     cf_balance_speed,
     cf_net,
     cf_piecewise,
@@ -290,7 +290,7 @@ def cf_prelude_designs(nd, n, eta, m_lock, m_slip, m_coast, mm, r, a0, rc, fa, k
                 h_lo = (h2 * lo + h1) * lo + h0
                 h_hi = (h2 * hi + h1) * hi + h0
                 f_hi = ((p2 * w1 * hi + p1) * w1 * hi + p0) * k1
-                v_c = _first_root(h2, h1, h0, lo, hi)
+                v_c = first_root(h2, h1, h0, lo, hi)
                 if not math.isfinite(v_c):
                     v_c = hi
                 if h_hi >= -tie * abs(f_hi):

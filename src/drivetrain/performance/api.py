@@ -585,7 +585,8 @@ def top_speeds_per_gear(overall_ratios, torque_curve, idle_speed, max_speed,
         col(rolling_resistance_coefficient, "rolling_resistance_coefficient"),
         col(aerodynamic_coefficient, "aerodynamic_coefficient"),
         _per_gear(driveline_efficiency, "driveline_efficiency", n.shape),
-        col(slope, "slope"), root=_top_speed_root(torque_curve, idle_speed, max_speed)),
+        col(slope, "slope"), root=_top_speed_root(torque_curve, idle_speed, max_speed),
+        scan=_top_speed_scan(torque_curve, idle_speed, max_speed)),
         dtype=float).reshape(n.shape)
     return per_gear, per_gear.max(axis=1)
 
@@ -631,6 +632,33 @@ def _top_speed_root(torque_curve, idle_speed, max_speed):
         return np.full(lo.shape, np.nan) if w is None else w   # None: kernels off
 
     return kernel_root
+
+
+def _top_speed_scan(torque_curve, idle_speed, max_speed):
+    """The compiled scan and root of :func:`drivetrain.ratios._top_speed`
+    (:func:`drivetrain.performance._fast.top_speeds`: the same grid, the
+    torque evaluated there as the definition does, the same rules, the roots
+    of :func:`_top_speed_root`) for a quadratic or a tabulated curve, or
+    None."""
+    if np.ndim(idle_speed) or np.ndim(max_speed) or not max_speed > idle_speed:
+        return None
+    lo_w, hi_w = float(idle_speed), float(max_speed)
+    poly = _quadratic_fit(torque_curve, lo_w, hi_w)
+    pieces = None if poly is not None else _pieces_of(torque_curve)
+    if poly is None and pieces is None:
+        return None
+
+    def scan(grid, eta_n, n, r, c, load):
+        # (a table's torque is evaluated in the kernel: PiecewiseCubic's steps)
+        t_grid = _NO_TORQUE if pieces is not None else np.asarray(
+            torque_curve(grid), dtype=float)
+        return _fast.top_speeds(grid, t_grid, eta_n, n, r, c, load, hi_w, pieces=pieces,
+                                quadratic=poly)
+
+    return scan
+
+
+_NO_TORQUE = np.zeros(0)
 
 
 class _TopSpeedArrays(NamedTuple):

@@ -166,7 +166,8 @@ def _batched_integrals(car, sets, nodes, weights):
     Where each entry's integrals depend on that entry alone -- the closed
     form (:func:`~drivetrain.performance.closed_form._cf_entries`: the
     sets' net-force quadratics side by side, locked or slipping) and the
-    compiled kernel (the locked sets together) -- the sets are evaluated in
+    compiled kernel (:func:`drivetrain.performance._fast.integrals`, a
+    slipping clutch's set with the locked ones) -- the sets are evaluated in
     one call, with the values of one call per set; otherwise (the numpy
     quadrature, whose iterations run over all entries of a call) one
     :func:`~drivetrain.performance.quadrature._integrals` call per set."""
@@ -179,22 +180,17 @@ def _batched_integrals(car, sets, nodes, weights):
                  for va, vb, gear in sets], sizes)
             i0, i1, _ = _cf_entries(car, *cols[:7])
             return _split(i0 * cols[7], i1 * cols[7], sizes)
-        locked = [i for i, (_, _, g) in enumerate(sets) if g.w_fixed is None]
-        out = [None] * len(sets)
-        if len(locked) > 1 and car.poly is None and _fast.applies(car):
-            # va, vb, then the gear factors ws, kf, mass of the locked sets
-            joint = _side_by_side([(va, vb, *gear[:3]) for va, vb, gear in
-                                   (sets[i] for i in locked)],
-                                  [sizes[i] for i in locked])
-            t, x, _ = _integrals(car, joint[0], joint[1], _Gear(*joint[2:]), nodes,
-                                 weights)
-            for i, tx in zip(locked, _split(t, x, [sizes[i] for i in locked]),
-                             strict=True):
-                out[i] = tx
-        for i, (va, vb, gear) in enumerate(sets):
-            if out[i] is None:
-                out[i] = _integrals(car, va, vb, gear, nodes, weights)[:2]
-    return out
+        if len(sets) > 1 and car.poly is None and _fast.applies(car):
+            # va, vb, then the gear factors ws, kf, mass and the clutch's
+            # engine speed of every set (NaN: a locked gear, for the kernel)
+            joint = _side_by_side([(va, vb, *gear[:3],
+                                    np.nan if gear.w_fixed is None else gear.w_fixed)
+                                   for va, vb, gear in sets], sizes)
+            t, x, _ = _fast.integrals(car, joint[0], joint[1], _Gear(*joint[2:]), nodes,
+                                      weights)
+            return _split(t, x, sizes)
+        return [_integrals(car, va, vb, gear, nodes, weights)[:2]
+                for va, vb, gear in sets]
 
 
 def _side_by_side(rows, sizes):
