@@ -459,3 +459,12 @@ def test_compiled_closed_form_driver_equals_numpy_driver(monkeypatch, shift, gea
             np.testing.assert_allclose(a, b, rtol=1e-9, atol=1e-12, err_msg=name)
         else:
             np.testing.assert_array_equal(a, b, err_msg=name)
+
+
+def test_the_kernels_take_the_definitions_fewest_root_steps():
+    """The compiled roots stop as the numpy ones do: converged to their
+    tolerance after the same fewest Illinois steps (``roots._MIN_STEPS``)."""
+    pytest.importorskip("numba")
+    from drivetrain.performance import _kernels, roots
+
+    assert _kernels.MIN_STEPS == roots._MIN_STEPS == 2

@@ -60,6 +60,10 @@ def borrowed(typingctx, arrays):
 
 
 #: read-only views of any strides (np.broadcast_to gives read-only views)
+#: the fewest Illinois steps before the convergence test counts
+#: (``roots._MIN_STEPS``, the numpy definition's)
+MIN_STEPS = 2
+
 _R3 = types.Array(types.float64, 3, "A", readonly=True)
 _R1 = types.Array(types.float64, 1, "C", readonly=True)
 _R2 = types.Array(types.float64, 2, "C", readonly=True)
@@ -394,7 +398,7 @@ def _integral_kept(lo, hi, vk, given_vk, skip, ratio, g_ws, g_kf, g_m, wf, locke
         kink = (ha * hb < 0) and (hi > lo)
         vk = hi
         if kink:
-            vk = illinois(1, lo, hi, ha, hb, 5, 1e-9, g_ws, g_kf, g_m, wf, locked, r0,
+            vk = illinois(1, lo, hi, ha, hb, MIN_STEPS, 1e-9, g_ws, g_kf, g_m, wf, locked, r0,
                           rc, fa, mm, 0.0, 0.0, x, c)
     # --- pieces: start, kink, knots inside, end
     n = 0

@@ -41,6 +41,7 @@ from drivetrain.performance._kernels import (
     _R1,
     _R2A,
     _W2,
+    MIN_STEPS,
     _grades,
     _nan_to_num,
     borrowed,
@@ -438,14 +439,14 @@ def prelude_designs(nd, n, ws, kf, m_lock, m_slip, m_coast, mm, r, a0, rc, fa, w
                                  x, c)
                 f_hi = net_force(top, w1, k1, m1, nan, True, a0[i], rc[i], fa[i], mm[i],
                                  x, c)
-                v_bal = illinois(0, lo, top, f_lo, f_hi, 12, rtol, w1, k1, m1, nan, True,
+                v_bal = illinois(0, lo, top, f_lo, f_hi, MIN_STEPS, rtol, w1, k1, m1, nan, True,
                                  a0[i], rc[i], fa[i], mm[i], 0.0, 0.0, x, c)
                 # where the next gear's engine force overtakes
                 e_lo = pchip(lo * w1, x, c) * k1
                 h_lo = e_lo - pchip(lo * w2, x, c) * k2
                 e_hi = pchip(v_bal * w1, x, c) * k1
                 h_hi = e_hi - pchip(v_bal * w2, x, c) * k2
-                v_c = illinois(2, lo, v_bal, h_lo, h_hi, 12, rtol, w1, k1, m1, nan, True,
+                v_c = illinois(2, lo, v_bal, h_lo, h_hi, MIN_STEPS, rtol, w1, k1, m1, nan, True,
                                a0[i], rc[i], fa[i], mm[i], w2, k2, x, c)
                 if h_hi >= -tie * abs(e_hi):
                     v_c = v_bal

@@ -22,6 +22,7 @@ from drivetrain.performance._kernels import (
     _KEEP,
     _PLAIN,
     _REUSE,
+    MIN_STEPS,
     _integral_kept,
     _merge,
     _nan_to_num,
@@ -264,7 +265,7 @@ def run_designs(nd, n, ws, kf, m_lock, vb0, v_after, x_shift, a0, rc, fa, mm, r,
             f_lo = d_a[g]
             f_hi = net_force(vb[g], ws[i, g], kf[i, g], m_lock[i, g], nan, True, a0[i],
                              rc[i], fa[i], mm[i], x, c)
-            vb[g] = illinois(0, va[g], vb[g], f_lo, f_hi, 12, 1e-13, ws[i, g], kf[i, g],
+            vb[g] = illinois(0, va[g], vb[g], f_lo, f_hi, MIN_STEPS, 1e-13, ws[i, g], kf[i, g],
                              m_lock[i, g], nan, True, a0[i], rc[i], fa[i], mm[i], 0.0, 0.0,
                              x, c)
         # --- segment integrals, start times and distances

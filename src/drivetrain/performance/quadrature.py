@@ -18,7 +18,12 @@ from drivetrain.exceptions import ParameterError
 from drivetrain.performance import _fast
 from drivetrain.performance.car import _engine_force, _Gear, _grip, _net_force, _rows
 from drivetrain.performance.closed_form import _cf_integrals, _cf_piecewise
-from drivetrain.performance.roots import _TAIL, _bisect_increasing, _illinois
+from drivetrain.performance.roots import (
+    _MIN_STEPS,
+    _TAIL,
+    _bisect_increasing,
+    _illinois,
+)
 
 
 def _nodes(order):
@@ -67,7 +72,7 @@ def _gauss(car, lo, hi, gear, nodes, weights):
     return np.where(empty, 0.0, t), np.where(empty, 0.0, x)
 
 
-def _kink_speed(car, va, vb, gear, iterations=5):
+def _kink_speed(car, va, vb, gear, iterations=_MIN_STEPS):
     """Speed where the engine force meets the adhesion limit inside [va, vb].
 
     Returns vb where there is no sign change (Illinois regula falsi,

@@ -28,9 +28,13 @@ _TAIL = 1e-6
 
 #: relative tolerance of the batch engine's roots (balance speeds, crossings)
 _RTOL = 1e-13
+#: the fewest Illinois steps before the convergence test counts (balance
+#: speeds, crossings, kinks): the test itself decides after that
+_MIN_STEPS = 2
 
 
-def _illinois(f, lo, hi, f_lo, f_hi, iterations=12, rtol=_RTOL, max_iterations=200):
+def _illinois(f, lo, hi, f_lo, f_hi, iterations=_MIN_STEPS, rtol=_RTOL,
+              max_iterations=200):
     """Root of f in [lo, hi] (f(lo) > 0 >= f(hi) or the reverse), vectorized
     Illinois regula falsi converged to `rtol` after at least `iterations`
     steps (:func:`drivetrain._roots.illinois`, the package's one root finder).
@@ -60,7 +64,7 @@ def _quadratic_balance_speed(ae, be, ce, aa, ca, lo, hi):
     return np.where(np.isfinite(v), v, hi)
 
 
-def _balance_speed(car, lo, hi, gear, iterations=12):
+def _balance_speed(car, lo, hi, gear, iterations=_MIN_STEPS):
     """Speed in [lo, hi] where the net force vanishes (D(lo) > 0 >= D(hi)).
 
     With a quadratic torque curve: :func:`_quadratic_balance_speed`, else
@@ -81,7 +85,7 @@ def _balance_speed(car, lo, hi, gear, iterations=12):
     return _illinois(f, lo, hi, f_lo, f_hi, iterations)
 
 
-def _crossing(car, g_lo, g_hi, lo, hi, iterations=12, closed_form=False):
+def _crossing(car, g_lo, g_hi, lo, hi, iterations=_MIN_STEPS, closed_form=False):
     """Speed in [lo, hi] where the engine tractive force of the next gear
     (`g_hi`) overtakes that of the present one (`g_lo`); `hi` where it never
     does, `lo` where it already has.
