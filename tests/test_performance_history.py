@@ -149,6 +149,56 @@ def test_the_grid_is_linspace_row_by_row():
             assert np.array_equal(y[j], np.linspace(lo[j], hi[j], k))
 
 
+@pytest.mark.parametrize("name", ["table, optimal shifts", "motor",
+                                  "table, balance speed in gear 3"])
+def test_quadrature_samples_sum_the_pieces_between_them(name):
+    """By quadrature a gear's samples are running sums of the integrals
+    between consecutive samples: within 1e-9 of scipy's adaptive quadrature
+    of m / D(v) (split at the curve's corners) at every sample but the last,
+    which is the segment's own integral (the run's, whose next segment
+    starts from it; within 1e-5 of scipy's, the whole-gear quadrature's
+    error on a motor's constant-power range), and increasing."""
+    from scipy.integrate import quad
+
+    from drivetrain.performance.car import _net_force
+
+    study = STUDIES[name]
+    kw, opts = _inputs(study)
+    car = build_car(study.powertrain.overall_ratios, **kw,
+                    torque_breakpoints=opts["torque_breakpoints"], closed_form_rows=True)
+    assert car.poly is None
+    nodes, weights = _nodes(4)
+    sg = _segments(car, opts["shift_speed"], opts["shift_time"],
+                   study.powertrain.launch_speed, None, nodes, weights)
+    k = 40
+    checked = 0
+    for i in range(min(int(sg.last[0]), car.n.shape[1])):
+        if bool(sg.stall[0, i + 1]):
+            continue
+        gear = sg.gears.take(np.array([i]))
+        va, vb = float(sg.va[0, i]), float(sg.vb[0, i])
+        v, t, x = hist_mod._drive_samples(car, gear, va, vb, False, k, nodes, weights)
+        mass, ws = float(np.ravel(gear.mass)[0]), float(np.ravel(gear.ws)[0])
+
+        def dt(u, mass=mass, gear=gear):
+            return mass / float(_net_force(car, np.array([[u]]), gear)[0, 0])
+
+        for j in (k // 3, 2 * k // 3, k - 2):
+            corners = [b / ws for b in car.breaks if va < b / ws < v[j]]
+            ref = quad(dt, va, v[j], points=corners or None, limit=200, epsabs=0,
+                       epsrel=1e-12)[0]
+            assert t[j] == pytest.approx(ref, rel=1e-9)
+        assert t[-1] == pytest.approx(float(sg.t_g[0, i]), rel=1e-12)
+        assert x[-1] == pytest.approx(float(sg.x_g[0, i]), rel=1e-12)
+        corners = [b / ws for b in car.breaks if va < b / ws < vb]
+        whole = quad(dt, va, vb, points=corners or None, limit=200, epsabs=0,
+                     epsrel=1e-12)[0]
+        assert t[-1] == pytest.approx(whole, rel=1e-5)
+        assert np.all(np.diff(t) > 0) and np.all(np.diff(x) > 0)
+        checked += 1
+    assert checked >= 1
+
+
 @pytest.mark.parametrize("name", list(STUDIES))
 def test_full_throttle_run_equals_its_three_functions(name):
     """One set of arrays for the measures, the passing time per gear and the

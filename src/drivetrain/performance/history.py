@@ -102,8 +102,45 @@ def _drive_samples(car, gear, va, vb, stall, k, nodes, weights, wide=None):
         return v[:, 0], t[:, 0], x[:, 0]
     v = _line(va, vb, k)[None, :]
     g = _wide(gear, k) if wide is None else wide
-    t, x, _ = _integrals(car, _filled(va, (1, k)), v, g, nodes, weights)
+    t, x, _ = _integrals(car, _sample_starts(car, va, v), v, g, nodes, weights)
+    if car.poly is None:
+        # the segment's own integral at its end (as the run's segments have it)
+        t_end, x_end, _ = _integrals(car, np.array([[va]]), np.array([[vb]]), gear,
+                                     nodes, weights)
+        t, x = _summed(car, t, x, t_end[:, 0], x_end[:, 0])
     return v[0], t[0], x[0]
+
+
+def _sample_starts(car, va, v):
+    """Where the integrals to the samples `v` (rows (G, k), from the speeds
+    `va` (G,) or a float) start: `va` for the closed form (each sample's
+    integral from the start, exact), else the previous sample (the
+    quadrature sums the pieces between consecutive samples,
+    :func:`_summed`: each spans a k-th of the segment, so that it has
+    fewer pieces and no graded mesh, and the kink is solved in the one
+    piece that holds it)."""
+    lo = np.empty(v.shape)
+    lo[:, 0] = va
+    if car.poly is not None:
+        lo[:, 1:] = lo[:, :1]
+    else:
+        lo[:, 1:] = v[:, :-1]
+    return lo
+
+
+def _summed(car, t, x, t_end, x_end):
+    """The time and distance to each sample from integrals of
+    :func:`_sample_starts` (rows: the running sums of the quadrature's
+    pieces between samples), the last of each row the segment's own
+    integral `t_end`, `x_end` (the run's, whose measures and next segment
+    start from it; the sums differ from it by the whole segment's
+    quadrature error, ~1e-8 of it at most)."""
+    if car.poly is not None:
+        return t, x
+    t, x = np.cumsum(t, axis=1), np.cumsum(x, axis=1)
+    t[:, -1] = t_end
+    x[:, -1] = x_end
+    return t, x
 
 
 def _drive_state(car, gear, v):
@@ -288,7 +325,7 @@ def _sampled_history(car, sg, target_speed, target_distance, nodes, weights,
             return finish(_assemble(parts, events))
         slip = (len(sets), _line(0.0, v_lock, k)[None, :])
         # (its factors as (1, k) columns: the numpy quadrature takes columns)
-        sets.append((_filled(0.0, (1, k)), slip[1], _wide(slip_gear, k)))
+        sets.append((_sample_starts(car, 0.0, slip[1]), slip[1], _wide(slip_gear, k)))
     # --- gears 1..end (segment s = gear index + 1): their grids
     n_drive = min(end, ng)
     if n_drive >= 1:
@@ -305,15 +342,16 @@ def _sampled_history(car, sg, target_speed, target_distance, nodes, weights,
             g_s = cols if smooth == n_drive else _Gear(
                 *(None if a is None else a[:, :smooth * k] for a in cols))
             i_gears = len(sets)
-            sets.append((np.repeat(va[:smooth], k)[None, :],
+            sets.append((_sample_starts(car, va[:smooth], v_g[:smooth]).reshape(1, -1),
                          v_g[:smooth].reshape(1, -1), g_s))
     results = _batched_integrals(car, sets, nodes, weights)
     if n_drive >= 1:
         # the gears' samples
         if smooth:
             ti, xi = results[i_gears]
-            t_g[:smooth] = ti.reshape(smooth, k)
-            x_g[:smooth] = xi.reshape(smooth, k)
+            t_g[:smooth], x_g[:smooth] = _summed(
+                car, ti.reshape(smooth, k), xi.reshape(smooth, k), sg.t_g[0, :smooth],
+                sg.x_g[0, :smooth])
         if stall:
             i = n_drive - 1
             v_g[i], t_g[i], x_g[i] = _drive_samples(
@@ -333,7 +371,7 @@ def _sampled_history(car, sg, target_speed, target_distance, nodes, weights,
     elif n_drive >= 1:
         a_g, grip_g = _drive_state(car, cols, v_g.ravel())
     if slip is not None:
-        t, x = results[slip[0]]
+        t, x = _summed(car, *results[slip[0]], sg.lau.time[:1], sg.lau.distance[:1])
         parts.append((t[0], x[0], v_l, a_l, np.zeros(k, int), np.full(k, w_l), grip_l))
         events.append((float(t[0, -1]), "clutch lock-up"))
     if n_drive < 1:
