@@ -211,3 +211,48 @@ def test_every_kernel_module_of_the_package_loads_where_numba_is(monkeypatch, ow
     mod = importlib.import_module(owner)
     loader = getattr(mod, "_kernels", None) or mod._kernel
     assert loader() is not None, loader.error
+
+
+@needs_numba
+def test_a_slow_load_says_that_numba_is_compiling(monkeypatch, caplog):
+    """A load still running after SLOW_LOAD_NOTICE seconds (numba compiling
+    on the first use after an install) is announced once, at INFO on the
+    loader's logger; a quick one (loaded from numba's cache) is not."""
+    import logging
+    import time
+
+    monkeypatch.delenv("DRIVETRAIN_NUMBA", raising=False)
+    monkeypatch.setattr(_numba, "SLOW_LOAD_NOTICE", 0.05)
+
+    def slow():
+        time.sleep(0.4)
+        return "kernels"
+
+    def quick():
+        return "kernels"
+
+    with caplog.at_level(logging.INFO, logger=_numba.log.name):
+        assert _numba.KernelLoader(quick)() == "kernels"
+        time.sleep(0.15)
+        assert not caplog.records
+        assert _numba.KernelLoader(slow)() == "kernels"
+    notes = [r.getMessage() for r in caplog.records]
+    assert len(notes) == 1 and "compiling the numba kernels" in notes[0]
+
+
+def test_the_command_line_shows_the_notice_on_stderr(monkeypatch, capsys):
+    """``drivetrain`` prints the loader's INFO records as one ``note:`` line
+    on stderr (stdout stays the command's, e.g. its JSON) and removes its
+    handler afterwards."""
+    from drivetrain import cli
+
+    def command(argv):
+        _numba.log.info("compiling the numba kernels\nfor this machine")
+
+    monkeypatch.setattr(cli, "_main_warned", command)
+    before = list(_numba.log.handlers)
+    cli.main([])
+    out, err = capsys.readouterr()
+    assert out == ""
+    assert err == "note: compiling the numba kernels\\nfor this machine\n"
+    assert _numba.log.handlers == before

@@ -25,6 +25,7 @@ import glob
 import hashlib
 import importlib
 import importlib.util
+import logging
 import os
 import threading
 
@@ -36,6 +37,12 @@ DISABLED = ("0", "no", "false", "off")
 NJIT_OPTIONS = {"cache": True, "error_model": "numpy"}
 
 _NUMBA: dict = {"tried": False, "module": None, "error": None}
+
+#: where a slow first load is announced (the CLI shows its INFO records on
+#: stderr; a library caller sees them where it configures logging)
+log = logging.getLogger(__name__)
+#: seconds a load may take before the notice that numba is compiling
+SLOW_LOAD_NOTICE = 2.0
 
 
 def enabled() -> bool:
@@ -115,6 +122,15 @@ class KernelLoader:
         if _numba() is None:
             self.error = _NUMBA["error"]
             return
+        # loading from numba's disk cache takes well under a second; compiling
+        # (the first use after an install or a change) up to a minute or two:
+        # say so, once, if the load is still running after SLOW_LOAD_NOTICE
+        notice = threading.Timer(SLOW_LOAD_NOTICE, log.info,
+                                 ("compiling the numba kernels for this machine (once; "
+                                  "cached on disk afterwards): this takes a minute or "
+                                  "two, the results do not depend on it",))
+        notice.daemon = True
+        notice.start()
         try:
             source = self._source
             refresh_cache(((source,) if isinstance(source, str) else ()) + self.depends)
@@ -122,6 +138,8 @@ class KernelLoader:
                             else source())
         except Exception as exc:  # numba broken for these kernels: numpy path
             self.error = f"{type(exc).__name__}: {exc}"
+        finally:
+            notice.cancel()
 
     def __repr__(self) -> str:
         name = self._source if isinstance(self._source, str) else getattr(

@@ -8,6 +8,7 @@ traceback, and writes no file.
 
 from __future__ import annotations
 
+import logging
 import sys
 import warnings
 
@@ -71,8 +72,28 @@ def _show_warning(message, category, filename, lineno, file=None, line=None):
 _python_showwarning = warnings.showwarning
 
 
+class _NoteHandler(logging.Handler):
+    """INFO records of the package's loggers as ``note: ...`` lines on stderr
+    (the notice that numba is compiling, :mod:`drivetrain._numba`)."""
+
+    def emit(self, record):
+        click.echo(f"note: {_one_line(record.getMessage())}", err=True)
+
+
 def main(argv=None):
     """Entry point of the ``drivetrain`` console script."""
+    from drivetrain import _numba
+
+    handler = _NoteHandler(logging.INFO)
+    _numba.log.addHandler(handler)
+    _numba.log.setLevel(logging.INFO)
+    try:
+        _main_warned(argv)
+    finally:
+        _numba.log.removeHandler(handler)
+
+
+def _main_warned(argv):
     with warnings.catch_warnings():
         warnings.simplefilter("always", RangeWarning)
         warnings.showwarning = _show_warning
