@@ -170,7 +170,12 @@ def _cvt_study(inputs, gearbox, cvt_name, launch_rpm, source):
 def _amt_dct(inputs, powertrain, source, kind, as_json, sweep, report_path):
     """--transmission amt|dct: the run and its comparison with the manual."""
     from drivetrain.exceptions import ParameterError
-    from drivetrain.report.performance import GEAR_COLUMNS, gear_rows, measures_rows
+    from drivetrain.report.performance import (
+        GEAR_COLUMNS,
+        gear_legend,
+        gear_rows,
+        measures_rows,
+    )
     from drivetrain.workflows.shift_transmissions import shift_transmission_run
 
     if sweep is not None:
@@ -196,6 +201,8 @@ def _amt_dct(inputs, powertrain, source, kind, as_json, sweep, report_path):
                     f"{inputs.vehicle.name or source}", ["quantity", "value", "unit"],
                     measures_rows(result))
         print_table("Per gear", GEAR_COLUMNS, gear_rows(result))
+        if (legend := gear_legend(result)) is not None:
+            click.echo(legend)
         click.echo(comparison.explanation)
     if html is not None:
         write_atomic(report_path, html)
@@ -321,11 +328,18 @@ def command(vehicle_file, as_json, shift, shift_time, launch_rpm, report_path, s
         extra = {} if cvt is None else {"cvt": cvt.to_dict()}
         click.echo(dumps({"source": source, **result.to_dict(), **extra}))
     else:
-        from drivetrain.report.performance import GEAR_COLUMNS, gear_rows, measures_rows
+        from drivetrain.report.performance import (
+        GEAR_COLUMNS,
+        gear_legend,
+        gear_rows,
+        measures_rows,
+    )
 
         print_table(f"Full-throttle performance — {inputs.vehicle.name or source}",
                     ["quantity", "value", "unit"], measures_rows(result))
         print_table("Per gear", GEAR_COLUMNS, gear_rows(result))
+        if (legend := gear_legend(result)) is not None:
+            click.echo(legend)
         if result.reason != "ok":
             click.echo(f"note: {result.reason}")
         if run.comparison is not None:

@@ -37,6 +37,12 @@ def measures_rows(result):
     ]
 
 
+def _gear_caption(r):
+    """The per-gear table's caption, with the "N/P" legend where it shows."""
+    legend = gear_legend(r)
+    return "Per gear" if legend is None else f"Per gear. {legend}"
+
+
 def _speed(v):
     """A top speed in km/h, "N/P" (not possible) where the gear cannot hold
     the road (no speed with a positive net force: top speed 0)."""
@@ -62,6 +68,21 @@ def gear_rows(result):
 
 GEAR_COLUMNS = ["gear", "overall ratio", "upshift at [km/h]", "top speed [km/h]",
                 "gradeability [°]", "80–120 km/h [s]"]
+
+
+def gear_legend(result):
+    """The line that explains "N/P" in :func:`gear_rows`, or None where no
+    cell shows it."""
+    r = result
+    lo, hi = (v / KPH for v in r.passing_speeds)
+    parts = []
+    if any(v <= 0 for v in r.top_speed_per_gear):
+        parts.append("top speed: no speed at which the gear's full-load force "
+                     "exceeds the road load")
+    if not all(np.isfinite(t) for t in r.passing_time_per_gear):
+        parts.append(f"{lo:.0f}–{hi:.0f} km/h: both speeds not within the gear's "
+                     "engine-speed range, or no net pull at one of them")
+    return ("N/P = not possible. " + "; ".join(parts) + ".") if parts else None
 
 
 def performance_section(run) -> Section:
@@ -103,7 +124,7 @@ def performance_section(run) -> Section:
         sec.text(f"Note: {r.reason}.")
     sec.table(["quantity", "value", "unit"], measures_rows(r),
               caption="Performance measures (Table 4.3)")
-    sec.table(GEAR_COLUMNS, gear_rows(r), caption="Per gear")
+    sec.table(GEAR_COLUMNS, gear_rows(r), caption=_gear_caption(r))
     sec.figure(plot_acceleration(r), "Speed and acceleration against time; shifts "
                "shaded, gear numbers on top.")
     sec.figure(plot_traction_path(r), "Traction diagram (adhesion-capped) with the "
@@ -132,7 +153,7 @@ def _automatic_section(run, sec, shift):
         sec.text(f"Note: {r.reason}.")
     sec.table(["quantity", "value", "unit"], measures_rows(r),
               caption="Performance measures (Table 4.3)")
-    sec.table(GEAR_COLUMNS, gear_rows(r), caption="Per gear")
+    sec.table(GEAR_COLUMNS, gear_rows(r), caption=_gear_caption(r))
     c = run.comparison
     if c is not None:
         sec.text("Beside the manual with a launch clutch on the same vehicle and "
@@ -186,7 +207,7 @@ def shift_transmission_section(result, comparison, kind) -> Section:
                  "transfer, which is why a DCT can beat it.")
     sec.table(["quantity", "value", "unit"], measures_rows(r),
               caption="Performance measures (Table 4.3)")
-    sec.table(GEAR_COLUMNS, gear_rows(r), caption="Per gear")
+    sec.table(GEAR_COLUMNS, gear_rows(r), caption=_gear_caption(r))
     kinds = list(c.time_0_100)
     sec.table(["transmission", "0–100 km/h [s]", "0–400 m [s]", "upshift durations [s]"],
               [(k, _s(c.time_0_100.get(k)), _s(c.time_400m.get(k)),
