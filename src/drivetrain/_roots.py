@@ -1,7 +1,7 @@
 """The vectorized bracketing root finders of the package.
 
 Illinois regula falsi over arrays of brackets, converged to a stated
-tolerance (a step or a bracket below ``rtol |x| + xtol``), with a bisection
+tolerance (the bracket below ``rtol |x| + xtol``), with a bisection
 every eighth step that bounds the count whatever the shape of the function.
 Used by the shift rules (:mod:`drivetrain.shifting.rules`), the top speed in a
 gear (:mod:`drivetrain.ratios`) and the batch engine's crossings, kinks and
@@ -42,7 +42,8 @@ def illinois(f, lo, hi, f_lo, f_hi, rtol=0.0, xtol=0.0, min_iterations=0,
         ``f`` at the ends; entries without a sign change keep an estimate
         inside their bracket (the callers mask them). [-]
     rtol, xtol : float or ndarray, default 0
-        Converged where the step or the bracket is below ``rtol |x| + xtol``. [-]
+        Converged where the bracket is below ``rtol |x| + xtol`` (or f is 0, or
+        the entry has no sign change). [-]
     min_iterations : int, default 0
         Steps taken before convergence is checked. [-]
     max_iterations : int, default 200
@@ -58,7 +59,6 @@ def illinois(f, lo, hi, f_lo, f_hi, rtol=0.0, xtol=0.0, min_iterations=0,
     v = lo
     sign_lo = f_lo > 0
     for it in range(max_iterations):
-        v_old = v
         with np.errstate(all="ignore"):
             v = (lo * f_hi - hi * f_lo) / (f_hi - f_lo)
         v = np.where(np.isfinite(v), np.clip(v, np.minimum(lo, hi), np.maximum(lo, hi)),
@@ -75,9 +75,12 @@ def illinois(f, lo, hi, f_lo, f_hi, rtol=0.0, xtol=0.0, min_iterations=0,
         f_lo = np.where(~same & (side == -1), 0.5 * f_lo, f_lo)
         side = np.where(same, 1, -1)
         if it + 1 >= min_iterations:
+            # the bracket, not the step: a step from an end where f is tiny
+            # can be below the tolerance far from the root (the end kept,
+            # the root at the other side); the halving of the kept end's f
+            # makes the iterates change sides, so the bracket closes too
             tol = rtol * np.abs(v) + xtol + 1e-300
-            if np.all((np.abs(v - v_old) <= tol) | (np.abs(hi - lo) <= tol) | (fv == 0)
-                      | ((f_lo > 0) == (f_hi > 0))):
+            if np.all((np.abs(hi - lo) <= tol) | (fv == 0) | ((f_lo > 0) == (f_hi > 0))):
                 break
     return v
 

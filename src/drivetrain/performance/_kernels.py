@@ -211,7 +211,6 @@ def illinois(mode, lo, hi, f_lo, f_hi, min_iterations, rtol, ws, kf, mass, wf, l
     v = lo
     sign_lo = f_lo > 0
     for it in range(200):
-        v_old = v
         v = (lo * f_hi - hi * f_lo) / (f_hi - f_lo)
         a, b = (lo, hi) if lo <= hi else (hi, lo)
         if math.isfinite(v):
@@ -235,9 +234,9 @@ def illinois(mode, lo, hi, f_lo, f_hi, min_iterations, rtol, ws, kf, mass, wf, l
                 f_lo = 0.5 * f_lo
             side = -1
         if it + 1 >= min_iterations:
+            # the bracket, not the step (see drivetrain._roots.illinois)
             tol = rtol * abs(v) + 1e-300
-            if (abs(v - v_old) <= tol or abs(hi - lo) <= tol or fv == 0
-                    or (f_lo > 0) == (f_hi > 0)):
+            if abs(hi - lo) <= tol or fv == 0 or (f_lo > 0) == (f_hi > 0):
                 break
     return v
 
