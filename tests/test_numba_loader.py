@@ -223,6 +223,7 @@ def test_a_slow_load_says_that_numba_is_compiling(monkeypatch, caplog):
 
     monkeypatch.delenv("DRIVETRAIN_NUMBA", raising=False)
     monkeypatch.setattr(_numba, "SLOW_LOAD_NOTICE", 0.05)
+    monkeypatch.setitem(_numba._NOTICE, "given", False)
 
     def slow():
         time.sleep(0.4)
@@ -236,8 +237,9 @@ def test_a_slow_load_says_that_numba_is_compiling(monkeypatch, caplog):
         time.sleep(0.15)
         assert not caplog.records
         assert _numba.KernelLoader(slow)() == "kernels"
+        assert _numba.KernelLoader(slow)() == "kernels"     # another slow group
     notes = [r.getMessage() for r in caplog.records]
-    assert len(notes) == 1 and "compiling the numba kernels" in notes[0]
+    assert len(notes) == 1 and "the first use after an install compiles" in notes[0]
 
 
 def test_the_command_line_shows_the_notice_on_stderr(monkeypatch, capsys):
@@ -250,9 +252,9 @@ def test_the_command_line_shows_the_notice_on_stderr(monkeypatch, capsys):
         _numba.log.info("compiling the numba kernels\nfor this machine")
 
     monkeypatch.setattr(cli, "_main_warned", command)
-    before = list(_numba.log.handlers)
+    before, level = list(_numba.log.handlers), _numba.log.level
     cli.main([])
     out, err = capsys.readouterr()
     assert out == ""
     assert err == "note: compiling the numba kernels\\nfor this machine\n"
-    assert _numba.log.handlers == before
+    assert _numba.log.handlers == before and _numba.log.level == level

@@ -43,6 +43,16 @@ _NUMBA: dict = {"tried": False, "module": None, "error": None}
 log = logging.getLogger(__name__)
 #: seconds a load may take before the notice that numba is compiling
 SLOW_LOAD_NOTICE = 2.0
+#: the notice is given once per process, whichever kernel group is slow
+_NOTICE = {"given": False}
+
+
+def _slow_load_notice():
+    if not _NOTICE["given"]:
+        _NOTICE["given"] = True
+        log.info("loading the numba kernels: the first use after an install compiles "
+                 "them (a minute or two, once; cached on disk afterwards); the results "
+                 "do not depend on it")
 
 
 def enabled() -> bool:
@@ -125,10 +135,7 @@ class KernelLoader:
         # loading from numba's disk cache takes well under a second; compiling
         # (the first use after an install or a change) up to a minute or two:
         # say so, once, if the load is still running after SLOW_LOAD_NOTICE
-        notice = threading.Timer(SLOW_LOAD_NOTICE, log.info,
-                                 ("compiling the numba kernels for this machine (once; "
-                                  "cached on disk afterwards): this takes a minute or "
-                                  "two, the results do not depend on it",))
+        notice = threading.Timer(SLOW_LOAD_NOTICE, _slow_load_notice)
         notice.daemon = True
         notice.start()
         try:

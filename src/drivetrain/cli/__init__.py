@@ -85,12 +85,14 @@ def main(argv=None):
     from drivetrain import _numba
 
     handler = _NoteHandler(logging.INFO)
+    level = _numba.log.level
     _numba.log.addHandler(handler)
     _numba.log.setLevel(logging.INFO)
     try:
         _main_warned(argv)
     finally:
         _numba.log.removeHandler(handler)
+        _numba.log.setLevel(level)
 
 
 def _main_warned(argv):
