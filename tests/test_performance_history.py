@@ -314,3 +314,37 @@ def test_the_driver_segments_reused_give_the_same_history_bitwise(name, numba,
                       None, nodes, weights)
     for field, a, b in zip(sg._fields, sg, fresh, strict=True):
         _assert_same_bits(a, b, field)
+
+
+@pytest.mark.parametrize("numba", ["1", "0"])
+def test_time_and_distance_never_decrease_over_random_studies(numba, monkeypatch):
+    """Over random cars (table, quadratic and motor sources, 2-6 gears, slopes
+    to 0.3 rad, both shift rules, shift times 0.1-1 s) the history's time and
+    distance never decrease: not at a gear's end into its coast (whose
+    distance at t = 0 is 0 to rounding), nor from a coast into the next gear
+    (which starts where the run's segments have it), with and without the
+    compiled kernels."""
+    monkeypatch.setenv("DRIVETRAIN_NUMBA", numba)
+    rng = np.random.default_rng(11)
+    veh = default_vehicle()
+    for i in range(24):
+        kind = ("table", "motor", "quadratic")[i % 3]
+        source = {"table": table_engine(), "quadratic": default_engine(),
+                  "motor": ElectricMotor(float(rng.uniform(150, 400)), 4000 * RPM,
+                                         12000 * RPM, inertia=0.04)}[kind]
+        ng = 2 if kind == "motor" else int(rng.integers(3, 7))
+        gearbox = Gearbox(tuple(np.sort(rng.uniform(0.6, 4.5, ng))[::-1]),
+                          final_drive_ratio=float(rng.uniform(2.5, 5.0)))
+        rule = ShiftLogic("max_speed" if kind == "motor" else
+                          ("max_speed", "optimal")[int(rng.integers(2))],
+                          float(rng.uniform(0.1, 1.0)))
+        study = PerformanceStudy(
+            replace(veh, mass=float(rng.uniform(900, 2600))),
+            Powertrain(source, gearbox, shift=rule),
+            Road(slope=float(rng.choice([0.0, 0.05, 0.12, 0.2, 0.3]))))
+        try:
+            h = study.history(samples=30)
+        except ParameterError:
+            continue
+        assert np.all(np.diff(h.time) >= 0), i
+        assert np.all(np.diff(h.distance) >= 0), i

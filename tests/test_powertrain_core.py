@@ -228,7 +228,7 @@ def test_speed_domain_history_matches_the_time_domain_reference(seed):
     study = PerformanceStudy(veh, pt, road)
     hist = study.history()
     ref = study.reference_run(samples=600)
-    assert np.all(np.diff(hist.time) >= 0) and np.all(np.diff(hist.distance) >= -1e-9)
+    assert np.all(np.diff(hist.time) >= 0) and np.all(np.diff(hist.distance) >= 0)
     for g in np.unique(hist.gear[hist.gear >= 1]):
         h, r = hist.gear == g, ref.gear == g
         v = hist.speed[h]

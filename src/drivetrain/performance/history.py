@@ -426,8 +426,14 @@ def _sampled_history(car, sg, target_speed, target_distance, nodes, weights,
         tt = _line(0.0, ts, k)
         m_c, a0, c = car.m_coast[0, 0], car.a0[0, 0], car.c[0, 0]
         vc, xc = _coast(sg.vb[0, :n_g, None], tt[None, :], m_c, a0, c)
-        coasts = (t_g[:n_g, -1:] + tt, x_g[:n_g, -1:] + xc, vc,
-                  -(a0 + c * vc * vc) / m_c, -1, np.nan, False)
+        x_c = x_g[:n_g, -1:] + xc
+        # each coast starts where its gear ends (the closed form's distance at
+        # t = 0 is 0 to rounding, ~1e-13 m) and, followed by a gear, ends where
+        # the run starts that gear (its own coast agrees to rounding, ~1e-12 m)
+        x_c[:, 0] = x_g[:n_g, -1]
+        x_c[:n_g - 1, -1] = x_start[2:n_g + 1]
+        coasts = (t_g[:n_g, -1:] + tt, x_c, vc, -(a0 + c * vc * vc) / m_c, -1, np.nan,
+                  False)
     cols = []
     for j, (gear_part, dtype) in enumerate(rows):
         out = np.empty(m0 + width * n_g, dtype)
