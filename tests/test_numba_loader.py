@@ -232,7 +232,8 @@ def test_a_slow_load_says_that_numba_is_compiling(monkeypatch, caplog):
     def quick():
         return "kernels"
 
-    with caplog.at_level(logging.INFO, logger=_numba.log.name):
+    monkeypatch.setattr(_numba, "notice_hook", None)
+    with caplog.at_level(logging.INFO, logger="drivetrain._numba"):
         assert _numba.KernelLoader(quick)() == "kernels"
         time.sleep(0.15)
         assert not caplog.records
@@ -243,18 +244,20 @@ def test_a_slow_load_says_that_numba_is_compiling(monkeypatch, caplog):
 
 
 def test_the_command_line_shows_the_notice_on_stderr(monkeypatch, capsys):
-    """``drivetrain`` prints the loader's INFO records as one ``note:`` line
-    on stderr (stdout stays the command's, e.g. its JSON) and removes its
-    handler afterwards."""
+    """``drivetrain`` prints the notice as one ``note:`` line on stderr
+    (stdout stays the command's, e.g. its JSON) and puts the hook back."""
     from drivetrain import cli
 
+    monkeypatch.setitem(_numba._NOTICE, "given", False)
+
     def command(argv):
-        _numba.log.info("compiling the numba kernels\nfor this machine")
+        _numba._slow_load_notice()
+        _numba._slow_load_notice()              # once per process
 
     monkeypatch.setattr(cli, "_main_warned", command)
-    before, level = list(_numba.log.handlers), _numba.log.level
+    before = _numba.notice_hook
     cli.main([])
     out, err = capsys.readouterr()
     assert out == ""
-    assert err == "note: compiling the numba kernels\\nfor this machine\n"
-    assert _numba.log.handlers == before and _numba.log.level == level
+    assert err == f"note: {_numba.NOTICE_TEXT}\n"
+    assert _numba.notice_hook is before

@@ -25,7 +25,6 @@ import glob
 import hashlib
 import importlib
 import importlib.util
-import logging
 import os
 import threading
 
@@ -38,21 +37,29 @@ NJIT_OPTIONS = {"cache": True, "error_model": "numpy"}
 
 _NUMBA: dict = {"tried": False, "module": None, "error": None}
 
-#: where a slow first load is announced (the CLI shows its INFO records on
-#: stderr; a library caller sees them where it configures logging)
-log = logging.getLogger(__name__)
 #: seconds a load may take before the notice that numba is compiling
 SLOW_LOAD_NOTICE = 2.0
+#: called with the notice's text where set (the command line prints it on
+#: stderr); else the notice is an INFO record of this module's logger
+notice_hook = None
 #: the notice is given once per process, whichever kernel group is slow
 _NOTICE = {"given": False}
+NOTICE_TEXT = ("loading the numba kernels: the first use after an install compiles them "
+               "(a minute or two, once; cached on disk afterwards); the results do not "
+               "depend on it")
 
 
 def _slow_load_notice():
-    if not _NOTICE["given"]:
-        _NOTICE["given"] = True
-        log.info("loading the numba kernels: the first use after an install compiles "
-                 "them (a minute or two, once; cached on disk afterwards); the results "
-                 "do not depend on it")
+    if _NOTICE["given"]:
+        return
+    _NOTICE["given"] = True
+    hook = notice_hook
+    if hook is not None:
+        hook(NOTICE_TEXT)
+        return
+    import logging  # (not at import: the package's import stays light)
+
+    logging.getLogger(__name__).info(NOTICE_TEXT)
 
 
 def enabled() -> bool:

@@ -8,7 +8,6 @@ traceback, and writes no file.
 
 from __future__ import annotations
 
-import logging
 import sys
 import warnings
 
@@ -72,27 +71,21 @@ def _show_warning(message, category, filename, lineno, file=None, line=None):
 _python_showwarning = warnings.showwarning
 
 
-class _NoteHandler(logging.Handler):
-    """INFO records of the package's loggers as ``note: ...`` lines on stderr
-    (the notice that numba is compiling, :mod:`drivetrain._numba`)."""
-
-    def emit(self, record):
-        click.echo(f"note: {_one_line(record.getMessage())}", err=True)
+def _note(text):
+    """A notice (the kernels compiling, :mod:`drivetrain._numba`) as one
+    ``note: ...`` line on stderr."""
+    click.echo(f"note: {_one_line(text)}", err=True)
 
 
 def main(argv=None):
     """Entry point of the ``drivetrain`` console script."""
     from drivetrain import _numba
 
-    handler = _NoteHandler(logging.INFO)
-    level = _numba.log.level
-    _numba.log.addHandler(handler)
-    _numba.log.setLevel(logging.INFO)
+    hook, _numba.notice_hook = _numba.notice_hook, _note
     try:
         _main_warned(argv)
     finally:
-        _numba.log.removeHandler(handler)
-        _numba.log.setLevel(level)
+        _numba.notice_hook = hook
 
 
 def _main_warned(argv):
