@@ -115,9 +115,10 @@ def _for(car):
 
 
 #: at most this many elements per argument, the kernels' inputs are copied into
-#: fresh arrays instead of broadcast views: for one design that is cheaper
-#: than ``np.broadcast_to`` (whose set-up costs more than copying a few values)
-_COPY_SIZE = 256
+#: fresh arrays instead of broadcast views: for one design (a history's ~300
+#: entries) that is cheaper than ``np.broadcast_to`` (whose set-up costs more
+#: than copying a few thousand values)
+_COPY_SIZE = 2048
 
 
 def _broadcast_shape(shapes):

@@ -584,14 +584,19 @@ class PerformanceStudy:
         v, e, road = self.vehicle, self.engine, self.road
         n = self.gearbox.overall_ratios if n is None else n
         eta = self.powertrain.efficiencies(v.driveline_efficiency) if eta is None else eta
-        lo = np.maximum(e.idle_speed, 1e-9) * v.wheel_radius / n
+        w_lo = np.maximum(e.idle_speed, 1e-9)
+        lo = w_lo * v.wheel_radius / n
         hi = e.max_speed * v.wheel_radius / n
-        speed = lo[:, None] + (hi - lo)[:, None] * _linspace(0.0, 1.0, points)[None, :]
+        u = _linspace(0.0, 1.0, points)
+        speed = lo[:, None] + (hi - lo)[:, None] * u[None, :]
 
-        # all gears at once: row i is gear i (elementwise as one gear at a time)
+        # all gears at once: row i is gear i (elementwise as one gear at a time);
+        # every gear's row runs over the same engine speeds, where the torque
+        # is evaluated once
         col_n, col_eta = n[:, None], np.asarray(eta, dtype=float)[:, None]
+        torque = np.asarray(e.torque(w_lo + (e.max_speed - w_lo) * u), dtype=float)
         diag = np.asarray(perf.available_tractive_force(
-            e.torque(col_n * speed / v.wheel_radius), col_n, v.wheel_radius,
+            torque[None, :], col_n, v.wheel_radius,
             v.max_tractive_force(road.adhesion_coefficient, road.slope, speed),
             col_eta), dtype=float).reshape(speed.shape)
         road_v = _linspace(0.0, 1.05 * float(hi.max()), 120)
