@@ -404,10 +404,21 @@ def _integral_kept(lo, hi, vk, given_vk, skip, ratio, g_ws, g_kf, g_m, wf, locke
     pts[n] = lo
     n += 1
     if nb and locked:
+        # the knots strictly inside (lo, hi) only: those outside, clipped to an
+        # end, would make pieces of zero width, which _pieces skips (the same
+        # pieces in the same order); the first by bisection on breaks / ws
+        b_lo, b_hi = 0, nb
+        while b_lo < b_hi:
+            mid = (b_lo + b_hi) >> 1
+            if breaks[mid] / g_ws > lo:
+                b_hi = mid
+            else:
+                b_lo = mid + 1
         placed = False
-        for b in range(nb):
+        for b in range(b_lo, nb):
             cut = breaks[b] / g_ws
-            cut = lo if cut < lo else (hi if cut > hi else cut)
+            if not cut < hi:
+                break
             if not placed and vk <= cut:
                 pts[n] = vk
                 n += 1
