@@ -14,7 +14,7 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
-from _performance_cases import table_engine
+from _performance_cases import GEARBOX, history_studies, table_engine
 
 from drivetrain import performance as perf
 from drivetrain.components import ElectricMotor, Gearbox, Road
@@ -30,40 +30,7 @@ from drivetrain.performance.quadrature import _nodes
 from drivetrain.units import RPM
 from drivetrain.workflows.performance import PerformanceStudy
 
-GEARBOX = Gearbox((3.58, 2.02, 1.35, 0.98, 0.81), final_drive_ratio=4.06)
-
-
-def _motor():
-    return ElectricMotor(250.0, 4000 * RPM, 12000 * RPM, inertia=0.04)
-
-
-def _studies():
-    veh, road = default_vehicle(), default_road()
-    return {
-        "quadratic": PerformanceStudy(
-            veh, Powertrain(default_engine(), GEARBOX, shift=ShiftLogic("max_speed", 0.5)),
-            road),
-        "table, optimal shifts": PerformanceStudy(
-            replace(veh, mass=1560.0, drive="rwd"),
-            Powertrain(table_engine(), GEARBOX, shift=ShiftLogic("optimal", 0.3)), road),
-        "motor": PerformanceStudy(
-            veh, Powertrain(_motor(), Gearbox((2.5, 1.0), 3.5),
-                            shift=ShiftLogic("max_speed", 0.2)), road),
-        "cannot launch": PerformanceStudy(
-            veh, Powertrain(default_engine(), Gearbox((1.2, 0.9, 0.7), 2.0)),
-            Road(slope=float(np.arctan(0.25)))),
-        "below idle after a shift": PerformanceStudy(
-            veh, Powertrain(default_engine(), Gearbox((20.0, 2.0, 1.35, 0.98), 4.06),
-                            shift=ShiftLogic("max_speed", 1.0)), road),
-        "no pull in gear 3": PerformanceStudy(veh, Powertrain(default_engine(), GEARBOX),
-                                              Road(slope=0.12)),
-        "table, balance speed in gear 3": PerformanceStudy(
-            veh, Powertrain(table_engine(), Gearbox((3.58, 1.5, 0.7), 3.0),
-                            shift=ShiftLogic("max_speed", 0.5)), Road(slope=0.15)),
-    }
-
-
-STUDIES = _studies()
+STUDIES = history_studies()
 
 
 def _assert_same_bits(a, b, name):

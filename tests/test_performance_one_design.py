@@ -10,48 +10,23 @@ numba is installed) with the compiled kernels.
 
 from __future__ import annotations
 
-from dataclasses import replace
-
 import numpy as np
 import pytest
-from _performance_cases import table_engine
+from _performance_cases import history_studies
 
 from drivetrain import axle_loads
-from drivetrain.components import ElectricMotor, Gearbox, Road
-from drivetrain.components.powertrain import Powertrain, ShiftLogic
-from drivetrain.library import default_engine, default_road, default_vehicle
 from drivetrain.performance import _fast, api
 from drivetrain.performance import history as hist
 from drivetrain.performance.car import _per_design, build_car
 from drivetrain.performance.driver import _segments
 from drivetrain.performance.equations import _coast
 from drivetrain.performance.quadrature import _integrals, _nodes
-from drivetrain.units import RPM
-from drivetrain.workflows.performance import PerformanceStudy
 
-GEARBOX = Gearbox((3.58, 2.02, 1.35, 0.98, 0.81), final_drive_ratio=4.06)
-
-
-def _studies():
-    veh, road = default_vehicle(), default_road()
-    return {
-        "quadratic": PerformanceStudy(
-            veh, Powertrain(default_engine(), GEARBOX, shift=ShiftLogic("max_speed", 0.5)),
-            road),
-        "table, rwd, optimal shifts": PerformanceStudy(
-            replace(veh, mass=1560.0, drive="rwd"),
-            Powertrain(table_engine(), GEARBOX, shift=ShiftLogic("optimal", 0.3)), road),
-        "motor": PerformanceStudy(
-            veh, Powertrain(ElectricMotor(250.0, 4000 * RPM, 12000 * RPM, inertia=0.04),
-                            Gearbox((2.5, 1.0), 3.5), shift=ShiftLogic("max_speed", 0.2)),
-            road),
-        "table on a grade": PerformanceStudy(
-            veh, Powertrain(table_engine(), Gearbox((3.58, 1.5, 0.7), 3.0),
-                            shift=ShiftLogic("max_speed", 0.5)), Road(slope=0.15)),
-    }
-
-
-STUDIES = _studies()
+#: the history's studies of a table, a quadratic and a motor, ending at the
+#: engine-speed limit or a balance speed
+STUDIES = {k: v for k, v in history_studies().items()
+           if k in ("quadratic", "table, optimal shifts", "motor",
+                    "table, balance speed in gear 3")}
 
 
 def _case(name, numba, monkeypatch):

@@ -167,15 +167,19 @@ def _cvt_study(inputs, gearbox, cvt_name, launch_rpm, source):
                         coupling=coupling).run().results
 
 
+def _print_gears(result):
+    """The per-gear table and, where a cell shows "N/P", the line explaining it."""
+    from drivetrain.report.performance import GEAR_COLUMNS, gear_legend, gear_rows
+
+    print_table("Per gear", GEAR_COLUMNS, gear_rows(result))
+    if (legend := gear_legend(result)) is not None:
+        click.echo(legend)
+
+
 def _amt_dct(inputs, powertrain, source, kind, as_json, sweep, report_path):
     """--transmission amt|dct: the run and its comparison with the manual."""
     from drivetrain.exceptions import ParameterError
-    from drivetrain.report.performance import (
-        GEAR_COLUMNS,
-        gear_legend,
-        gear_rows,
-        measures_rows,
-    )
+    from drivetrain.report.performance import measures_rows
     from drivetrain.workflows.shift_transmissions import shift_transmission_run
 
     if sweep is not None:
@@ -200,9 +204,7 @@ def _amt_dct(inputs, powertrain, source, kind, as_json, sweep, report_path):
         print_table(f"Full-throttle performance ({kind.upper()}) — "
                     f"{inputs.vehicle.name or source}", ["quantity", "value", "unit"],
                     measures_rows(result))
-        print_table("Per gear", GEAR_COLUMNS, gear_rows(result))
-        if (legend := gear_legend(result)) is not None:
-            click.echo(legend)
+        _print_gears(result)
         click.echo(comparison.explanation)
     if html is not None:
         write_atomic(report_path, html)
@@ -328,18 +330,11 @@ def command(vehicle_file, as_json, shift, shift_time, launch_rpm, report_path, s
         extra = {} if cvt is None else {"cvt": cvt.to_dict()}
         click.echo(dumps({"source": source, **result.to_dict(), **extra}))
     else:
-        from drivetrain.report.performance import (
-        GEAR_COLUMNS,
-        gear_legend,
-        gear_rows,
-        measures_rows,
-    )
+        from drivetrain.report.performance import measures_rows
 
         print_table(f"Full-throttle performance — {inputs.vehicle.name or source}",
                     ["quantity", "value", "unit"], measures_rows(result))
-        print_table("Per gear", GEAR_COLUMNS, gear_rows(result))
-        if (legend := gear_legend(result)) is not None:
-            click.echo(legend)
+        _print_gears(result)
         if result.reason != "ok":
             click.echo(f"note: {result.reason}")
         if run.comparison is not None:

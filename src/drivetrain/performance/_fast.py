@@ -89,7 +89,8 @@ def _compile():
 #: the compiled kernels (compiled or loaded at the first call), or None
 _kernels = KernelLoader(_compile, depends=(
     "drivetrain.performance._kernels", "drivetrain.performance._kernels_cf",
-    "drivetrain.performance._kernels_run", "drivetrain.performance._kernels_prelude"))
+    "drivetrain.performance._kernels_run", "drivetrain.performance._kernels_prelude",
+    "drivetrain.performance.roots"))
 
 
 def available() -> bool:

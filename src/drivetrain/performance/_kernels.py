@@ -24,6 +24,8 @@ from numba import types
 from numba.core import cgutils
 from numba.extending import intrinsic
 
+from drivetrain.performance.roots import _MIN_STEPS
+
 
 def _borrowed_array(context, builder, typ, value):
     src = context.make_array(typ)(context, builder, value=value)
@@ -60,9 +62,10 @@ def borrowed(typingctx, arrays):
 
 
 #: read-only views of any strides (np.broadcast_to gives read-only views)
-#: the fewest Illinois steps before the convergence test counts
-#: (``roots._MIN_STEPS``, the numpy definition's)
-MIN_STEPS = 2
+#: the fewest Illinois steps before the convergence test counts: the numpy
+#: definition's (a compile-time constant here; ``roots`` is in the kernels'
+#: ``depends``, so a change recompiles them)
+MIN_STEPS = _MIN_STEPS
 
 _R3 = types.Array(types.float64, 3, "A", readonly=True)
 _R1 = types.Array(types.float64, 1, "C", readonly=True)

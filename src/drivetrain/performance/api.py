@@ -591,6 +591,22 @@ def top_speeds_per_gear(overall_ratios, torque_curve, idle_speed, max_speed,
     return per_gear, per_gear.max(axis=1)
 
 
+def _fast_curve(torque_curve, idle_speed, max_speed):
+    """``(poly, pieces, max_speed)`` of a curve the top speeds' fast solvers
+    take -- the quadratic of the batch engine's probe
+    (:func:`~drivetrain.performance.car._quadratic_fit`, over a speed range
+    that is one) or else a tabulated curve's pieces -- or None (scalar
+    speeds only)."""
+    if np.ndim(idle_speed) or np.ndim(max_speed):
+        return None
+    lo_w, hi_w = float(idle_speed), float(max_speed)
+    poly = _quadratic_fit(torque_curve, lo_w, hi_w) if hi_w > lo_w else None
+    pieces = None if poly is not None else _pieces_of(torque_curve)
+    if poly is None and pieces is None:
+        return None
+    return poly, pieces, hi_w
+
+
 def _top_speed_root(torque_curve, idle_speed, max_speed):
     r"""The solver of the balance root in the bracket of
     :func:`drivetrain.ratios.top_speed_in_gear` (its `root` contract), or None
@@ -605,10 +621,10 @@ def _top_speed_root(torque_curve, idle_speed, max_speed):
     (:func:`drivetrain.performance._fast.balance_speed`, the engine branch
     only: no adhesion limit) where the kernels are in use. Entries either
     leaves (NaN) are solved by the Illinois iteration."""
-    if np.ndim(idle_speed) or np.ndim(max_speed):
+    kind = _fast_curve(torque_curve, idle_speed, max_speed)
+    if kind is None:
         return None
-    lo_w, hi_w = float(idle_speed), float(max_speed)
-    poly = _quadratic_fit(torque_curve, lo_w, hi_w) if hi_w > lo_w else None
+    poly, pieces, _ = kind
     if poly is not None:
         p2, p1, p0 = poly
 
@@ -618,9 +634,6 @@ def _top_speed_root(torque_curve, idle_speed, max_speed):
             return np.where(np.isfinite(w), w, np.nan)
 
         return quadratic_root
-    pieces = _pieces_of(torque_curve)
-    if pieces is None:
-        return None
 
     def kernel_root(lo, hi, f_lo, f_hi, eta_n, n, r, c, load):
         # the net force of a locked gear in the engine speed (ws = 1, unit
@@ -640,13 +653,10 @@ def _top_speed_scan(torque_curve, idle_speed, max_speed):
     torque evaluated there as the definition does, the same rules, the roots
     of :func:`_top_speed_root`) for a quadratic or a tabulated curve, or
     None."""
-    if np.ndim(idle_speed) or np.ndim(max_speed) or not max_speed > idle_speed:
+    kind = _fast_curve(torque_curve, idle_speed, max_speed)
+    if kind is None or not max_speed > idle_speed:
         return None
-    lo_w, hi_w = float(idle_speed), float(max_speed)
-    poly = _quadratic_fit(torque_curve, lo_w, hi_w)
-    pieces = None if poly is not None else _pieces_of(torque_curve)
-    if poly is None and pieces is None:
-        return None
+    poly, pieces, hi_w = kind
 
     def scan(grid, eta_n, n, r, c, load):
         # (a table's torque is evaluated in the kernel: PiecewiseCubic's steps)
