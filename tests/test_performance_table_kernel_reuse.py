@@ -290,3 +290,32 @@ def test_kick_down_inside_its_gears_segment(monkeypatch, base):
     covered = (sg.va[rest, pg[rest]] <= v1[rest]) & (sg.vb[rest, pg[rest]] >= v2[rest])
     assert (~covered).sum() >= 5
     _same(fast, ref, np.arange(N))
+
+
+@needs_numba
+def test_segments_past_the_targets_are_not_integrated(monkeypatch, base):
+    """The compiled drivers integrate a gear only where a measure needs it (up
+    to the gear that reaches the target speed, or one that starts no farther
+    than the target distance). Designs in pairs: the same ratio set, the
+    first heavy-free with the usual targets (every gear integrated, its pieces
+    kept), the second 1.7 times heavier with targets inside the first gears,
+    so that its kick-down gear lies past them: that gear's pieces must be
+    computed for the second car, not taken from the first's (the same
+    speeds, another integrand). The numpy driver, which integrates every
+    gear, is the definition."""
+    ratios = np.repeat(base["ratios"][:60], 2, axis=0)
+    kw = dict(base["kw"])
+    kw["vehicle_mass"] = np.tile([1000.0, 1700.0], 60)
+    kw["slope"] = 0.0
+    kw["target_speed"] = np.tile([100 / 3.6, 12.0], 60)
+    kw["target_distance"] = np.tile([400.0, 25.0], 60)
+    ref, _, sg = _numpy_run(monkeypatch, ratios, kw)
+    fast, done = _compiled_run(monkeypatch, ratios, kw)
+    second = np.arange(1, 120, 2)
+    pg = ref.passing_gear[second] - 1
+    ok = done[second] & ref.passing_possible[second] & ref.distance_reached[second]
+    # the kick-down gear starts past both targets: its segment was skipped
+    past = ok & (sg.x_start[second, np.maximum(pg, 0) + 1] > 25.0)
+    past &= sg.va[second, np.maximum(pg, 0)] > 12.0
+    assert past.sum() >= 20
+    _same(fast, ref, np.arange(120))

@@ -723,6 +723,31 @@ def segment_starts(i, ns, last, stalls, ts, x_shift, t_seg, x_seg, t_start, x_st
 
 
 @numba.njit(cache=True, inline="always", error_model="numpy")
+def start_after(s, i, last, stalls, x_seg, x_shift, x_s):
+    """The start distance of segment s + 1 from that of segment s (`x_s`; 0 for
+    the launch), summed as :func:`segment_starts` sums them (the same
+    additions in the same order, so the same value before its NaN/inf
+    mapping). Both compiled drivers."""
+    seg = np.inf if (s > last or (stalls and s == last)) else x_seg[s]
+    if s == 0:
+        return seg
+    return x_s + seg + (np.inf if s >= last else x_shift[i, s - 1])
+
+
+@numba.njit(cache=True, inline="always", error_model="numpy")
+def segment_needed(s, k, x_s, x_target):
+    """Whether a measure needs the integrals of segment `s` (start distance
+    `x_s` as :func:`start_after` gives it): the segment up to the one that
+    reaches the target speed (`k`, :func:`speed_segment`) or one that starts
+    no farther than the target distance. The start distances never decrease,
+    so no later segment is needed once one is not; the later segments can
+    only be where :func:`distance_segment`, :func:`distance_in_shift` and
+    :func:`distance_after_the_run` look past the target, which they do not.
+    A NaN start keeps every segment (as the full run would be)."""
+    return s <= k or not x_s > x_target
+
+
+@numba.njit(cache=True, inline="always", error_model="numpy")
 def speed_segment(ns, last, v_first, vb, v_target):
     """The first segment driven whose end speed reaches `v_target` (segment 0
     the launch, ending at `v_first`; s the gear s, ending at vb[s - 1]), or

@@ -32,8 +32,10 @@ from drivetrain.performance._kernels import (
     first_root,
     passing_in_range,
     run_reason,
+    segment_needed,
     segment_starts,
     speed_segment,
+    start_after,
     write_measures,
 )
 
@@ -355,15 +357,27 @@ def run_cf_designs(nd, n, ae, be, ce, aa, ca, eng, m_lock, vb0, v_after, x_shift
         # --- segment integrals, start times and distances
         t_seg[0] = lau_t[i]
         x_seg[0] = lau_x[i]
+        # only the segments a measure needs (every one where `sg` takes them)
+        k_v = ns if keep_sg else speed_segment(ns, last, v_lock[i], vb, v_t[i])
+        x_s = start_after(0, i, last, stalls, x_seg, x_shift, 0.0)
+        needed = True
         for g in range(ng):
             if g + 1 > last:
                 vb[g] = va[g]
+            needed = needed and segment_needed(g + 1, k_v, x_s, x_t[i])
+            if not needed:
+                t_seg[g + 1] = np.inf
+                x_seg[g + 1] = np.inf
+                continue
             if g + 1 > last or g == stall_g:
-                continue                    # not driven through: inf below
+                # not driven through: inf below
+                x_s = start_after(g + 1, i, last, stalls, x_seg, x_shift, x_s)
+                continue
             i0, i1, _k = cf_select(ae[i, g], be[i, g], ce[i, g], aa[i, g], ca[i, g],
                                    va[g], vb[g], eng[i, g])
             t_seg[g + 1] = i0 * m_lock[i, g]
             x_seg[g + 1] = i1 * m_lock[i, g]
+            x_s = start_after(g + 1, i, last, stalls, x_seg, x_shift, x_s)
         v_run_max = segment_starts(i, ns, last, stalls, ts, x_shift, t_seg, x_seg,
                                    t_start, x_start, va, vb, v_lock[i], False)
         engine_limited_end = (not stalls) and last == ns - 1 and reason == 0

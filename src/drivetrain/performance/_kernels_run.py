@@ -36,8 +36,10 @@ from drivetrain.performance._kernels import (
     net_force,
     passing_in_range,
     run_reason,
+    segment_needed,
     segment_starts,
     speed_segment,
+    start_after,
     write_measures,
 )
 
@@ -271,10 +273,21 @@ def run_designs(nd, n, ws, kf, m_lock, vb0, v_after, x_shift, a0, rc, fa, mm, r,
         # --- segment integrals, start times and distances
         t_seg[0] = lau_t[i]
         x_seg[0] = lau_x[i]
+        # only the segments a measure needs (every one where `sg` takes them)
+        k_v = ns if keep_sg else speed_segment(ns, last, v_level[i], vb, v_t[i])
+        x_s = start_after(0, i, last, stalls, x_seg, x_shift, 0.0)
+        needed = True
         for g in range(ng):
             driven = g + 1 <= last
             if not driven:
                 vb[g] = va[g]
+            needed = needed and segment_needed(g + 1, k_v, x_s, x_t[i])
+            if not needed:
+                t_seg[g + 1] = np.inf
+                x_seg[g + 1] = np.inf
+                vk_g[g] = nan
+                mem[g * m_g] = 0.0              # no kept pieces: reused ones are recomputed
+                continue
             # (the end values found above hold where the end speed is unchanged)
             known = driven and g != stall_g and ends[3, g] != 0.0
             if not known:
@@ -292,6 +305,7 @@ def run_designs(nd, n, ws, kf, m_lock, vb0, v_after, x_shift, a0, rc, fa, mm, r,
             vk_g[g] = vk
             t_seg[g + 1] = t
             x_seg[g + 1] = xx
+            x_s = start_after(g + 1, i, last, stalls, x_seg, x_shift, x_s)
         if keep_sg:
             segment_row(sg[i], ng, last, stalls, reason, va, vb, d_a, t_seg, x_seg, vk_g)
         v_run_max = segment_starts(i, ns, last, stalls, ts, x_shift, t_seg, x_seg,
