@@ -200,11 +200,18 @@ def test_fused_integrals_and_roots_equal_numpy(monkeypatch):
         assert (ok & (d_a < 0.25 * d_b)).sum() > 3
         assert ((ref[0][2] < hi) & (ref[0][2] > lo)).sum() > 10
         assert np.isinf(ref[0][0]).any() and (ref[0][0] == 0).any()
-    for (tf, xf, kf_), (tr, xr, kr) in zip(fast, ref, strict=True):
+    # The kernels round each multiply-add once (fma) where numpy rounds twice:
+    # the same integrals to the rounding of the net force D = F - R, which an
+    # end 1e-7..1e-6 of the span from a root of D amplifies by F/D (~1e7).
+    near = np.broadcast_to(stall | rise, lo.shape)
+    for k, ((tf, xf, kf_), (tr, xr, kr)) in enumerate(zip(fast, ref, strict=True)):
         assert np.array_equal(np.isinf(tf), np.isinf(tr))
         fin = np.isfinite(tr)
-        np.testing.assert_allclose(tf[fin], tr[fin], rtol=1e-10, atol=0)
-        np.testing.assert_allclose(xf[fin], xr[fin], rtol=1e-10, atol=0)
+        tight = fin & ~near if k < 3 else fin
+        np.testing.assert_allclose(tf[tight], tr[tight], rtol=1e-12, atol=0)
+        np.testing.assert_allclose(xf[tight], xr[tight], rtol=1e-12, atol=0)
+        np.testing.assert_allclose(tf[fin], tr[fin], rtol=1e-8, atol=0)
+        np.testing.assert_allclose(xf[fin], xr[fin], rtol=1e-8, atol=0)
         np.testing.assert_allclose(kf_, kr, rtol=1e-8)
     # the crossing of two gears' tractive forces (the 'optimal' upshift)
     g1, g2 = gear.columns(slice(0, 1)), gear.columns(slice(1, 2))

@@ -5,7 +5,9 @@ Each kernel loops over three broadcast axes (any strides: broadcast views
 are not copied) and repeats, node by node, the arithmetic of the numpy
 definition: :class:`drivetrain.engine.PiecewiseCubic` for the torque and
 :func:`drivetrain.performance.quadrature._gauss` with
-:func:`~drivetrain.performance.car._net_force` for the integrals. The
+:func:`~drivetrain.performance.car._net_force` for the integrals (the
+segment integrals' Gauss nodes, :func:`_pieces`, fuse their multiply-adds,
+:func:`fma`: the same sums to the rounding of the net force). The
 signatures are explicit, so the kernels compile once (cached on disk) and
 load in milliseconds afterwards. The per-design driver
 of the quadrature path is in :mod:`drivetrain.performance._kernels_run`,
@@ -20,6 +22,7 @@ import math
 
 import numba
 import numpy as np
+from llvmlite import ir as llvm_ir
 from numba import types
 from numba.core import cgutils
 from numba.extending import intrinsic
@@ -35,6 +38,24 @@ def _borrowed_array(context, builder, typ, value):
     dst.meminfo = cgutils.get_null_value(dst.meminfo.type)
     dst.parent = cgutils.get_null_value(dst.parent.type)
     return dst._getvalue()
+
+
+@intrinsic
+def fma(typingctx, a, b, c):
+    """a * b + c rounded once (LLVM's ``llvm.fma.f64``: one instruction where
+    the processor has FMA, else libm's exact fma). Explicit, so that every
+    compiled specialisation of a function rounds alike (a fastmath
+    ``contract`` flag leaves the fusing to each one's optimiser and two
+    callers of the same integral could then differ in the last bit)."""
+    if not all(isinstance(t, types.Float) for t in (a, b, c)):
+        return None
+
+    def codegen(context, builder, sig, args):
+        f64 = llvm_ir.DoubleType()
+        fn = builder.module.declare_intrinsic(
+            "llvm.fma", [f64], llvm_ir.FunctionType(f64, [f64, f64, f64]))
+        return builder.call(fn, list(args))
+    return types.float64(types.float64, types.float64, types.float64), codegen
 
 
 @intrinsic
@@ -319,25 +340,26 @@ def _pieces(pts, n_pts, ws, kf, mass, wf, locked, a0, rc, fa, m, x, c, nodes, we
         else:
             f_fixed = pchip(wf, x, c) * kf
         for q in range(nodes.size):
-            v = mid + half * nodes[q]
+            # (fused multiply-adds, see fma: shorter chains, one rounding each)
+            v = fma(half, nodes[q], mid)
             if locked:
                 w = v * ws
                 if w >= k_lo and w <= k_hi and w > x_first and w < x_end:
                     d = w - k_lo
-                    f_e = (((c0 * d + c1) * d + c2) * d + c3) * kf
+                    f_e = fma(fma(fma(c0, d, c1), d, c2), d, c3) * kf
                 else:
                     f_e = pchip(w, x, c) * kf
             else:
                 f_e = f_fixed
-            res = a0 + rc * (v * v)
-            grip = res + (fa - res) * share
+            res = fma(rc, v * v, a0)
+            grip = fma(fa - res, share, res)
             f = f_e if f_e < grip else grip
-            d_net = f - a0 - rc * (v * v)
+            d_net = f - res
             if d_net <= 0.0:
                 blocked = True
             inv = 1.0 / d_net
-            st += weights[q] * inv
-            sx += weights[q] * (inv * v)
+            st = fma(weights[q], inv, st)
+            sx = fma(weights[q], inv * v, sx)
         if blocked:
             st = np.inf
             sx = np.inf
@@ -409,14 +431,17 @@ def _integral_kept(lo, hi, vk, given_vk, skip, ratio, g_ws, g_kf, g_m, wf, locke
     if nb and locked:
         # the knots strictly inside (lo, hi) only: those outside, clipped to an
         # end, would make pieces of zero width, which _pieces skips (the same
-        # pieces in the same order); the first by bisection on breaks / ws
-        b_lo, b_hi = 0, nb
-        while b_lo < b_hi:
-            mid = (b_lo + b_hi) >> 1
-            if breaks[mid] / g_ws > lo:
-                b_hi = mid
-            else:
-                b_lo = mid + 1
+        # pieces in the same order). The first is the first b with
+        # breaks[b] / ws > lo (monotone in b): guessed by a scan on
+        # breaks <= lo ws (no division), then made exact on the quotient
+        lo_w = lo * g_ws
+        b_lo = 0
+        while b_lo < nb and breaks[b_lo] <= lo_w:
+            b_lo += 1
+        while b_lo > 0 and breaks[b_lo - 1] / g_ws > lo:
+            b_lo -= 1
+        while b_lo < nb and not breaks[b_lo] / g_ws > lo:
+            b_lo += 1
         placed = False
         for b in range(b_lo, nb):
             cut = breaks[b] / g_ws
