@@ -277,18 +277,31 @@ def test_compiled_driver_equals_numpy_driver(monkeypatch, shift, gears):
         pending.append(out[0][:, 10:12].copy())
         return out
 
+    graded_rows = []
+    real_graded = driver._graded
+
+    def graded_spy(car, va, *args):
+        # the target speed in a stalling gear, by the numpy driver
+        graded_rows.append(va.shape[0])
+        return real_graded(car, va, *args)
+
     monkeypatch.setattr(driver._fast, "run", spy)
+    monkeypatch.setattr(driver, "_graded", graded_spy)
     fast = performance.acceleration_performance(ratios, **kw)
+    in_numpy = sum(graded_rows)
     done = np.concatenate(seen)
     assert done.any() and not done.all()          # both drivers ran
-    # and the targets finished by the numpy driver's solutions: the speed in
-    # a stalling gear, the distance in a shift (the distance in a stalling
-    # gear is the kernel's own: tests/test_performance_compiled_stall.py)
+    # the speed and the distance in a stalling gear are the kernel's own
+    # (tests/test_performance_compiled_stall.py for the distance); the
+    # distance in a shift is finished by the numpy driver's coast solution
     pending = np.concatenate(pending)[done]
-    assert (pending[:, 0] == 1).any() and not (pending[:, 1] == 1).any()
+    assert not (pending[:, 0] == 1).any() and not (pending[:, 1] == 1).any()
     assert gears == 1 or (pending[:, 1] == 2).any()
     _numpy_path(monkeypatch)
+    graded_rows.clear()
     ref = performance.acceleration_performance(ratios, **kw)
+    # the numpy driver met targets in a stalling gear that the kernel did
+    assert sum(graded_rows) > in_numpy
     reasons = set(ref.reason[done].tolist())
     # (with one gear a balance speed is the top speed: reason 0)
     assert ({0, 1} if gears == 1 else {0, 1, 2, 4}) <= reasons

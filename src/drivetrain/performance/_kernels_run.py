@@ -202,9 +202,10 @@ def run_designs(nd, n, ws, kf, m_lock, vb0, v_after, x_shift, a0, rc, fa, mm, r,
     (``_segments`` and ``_run_general`` of
     :mod:`drivetrain.performance.driver`, same rules in the same order; one
     loop, so that no call per design passes the arrays). Writes the
-    measures of design i into row i of `out` and, where a target falls in a
-    gear approaching its balance speed or in a shift, what the numpy
-    driver's solutions need to finish it (see
+    measures of design i into row i of `out` (a target in a gear approaching
+    its balance speed on that gear's graded mesh, :func:`graded` and
+    :func:`stall_distance`) and, where the distance falls in a shift, what
+    the coast solution needs to finish it (see
     :func:`drivetrain.performance._fast.run`); ``done[i]`` is False where a
     target falls inside the launch, or where the definition's 400 m Newton
     has not converged in its 10 steps (the numpy driver takes the design).
@@ -220,6 +221,7 @@ def run_designs(nd, n, ws, kf, m_lock, vb0, v_after, x_shift, a0, rc, fa, mm, r,
     Where `sg` has a row per design (else zero rows: the batch path), row i
     receives design i's segments (:func:`segment_row`)."""
     m_g = 1 + 4 * (breaks.size + 2)     # the kept pieces of a gear in `mem`
+    gr = _graded_ratios()
     keep_sg = sg.shape[0] > 0
     for i in range(nd):
         ng = n.shape[1]
@@ -331,11 +333,16 @@ def run_designs(nd, n, ws, kf, m_lock, vb0, v_after, x_shift, a0, rc, fa, mm, r,
             done[i] = False
             continue
         if reached_v and stalls and k == last:
-            # in a gear approaching its balance speed: left to the numpy driver's
-            # graded mesh (``_graded``), from the start time of the gear
-            out[i, 10] = 1.0
-            out[i, 13] = t_start[k]
-            t_speed = t_start[k]
+            # in a gear approaching its balance speed: the mesh graded towards
+            # it (``_graded``, as the numpy driver finishes it)
+            g = k - 1
+            t_g, _x = graded(va[g], v_t[i], vb[g], vk_g[g], ws[i, g], kf[i, g],
+                             m_lock[i, g], a0[i], rc[i], fa[i], mm[i], breaks, x, c, nodes,
+                             weights, pts, gr)
+            t_speed = t_start[k] + t_g
+            if not math.isfinite(t_speed):
+                reached_v = False
+                t_speed = np.inf
         elif reached_v:
             g = k - 1
             lo = va[g]
