@@ -309,6 +309,10 @@ def _pieces(pts, n_pts, ws, kf, mass, wf, locked, a0, rc, fa, m, x, c, nodes, we
     idx = -1
     j = 0
     n_kept = int(mem[base]) if mode == _REUSE else 0
+    node_lo, node_hi = nodes[0], nodes[0]
+    for q in range(1, nodes.size):
+        node_lo = min(node_lo, nodes[q])
+        node_hi = max(node_hi, nodes[q])
     for p in range(n_pts - 1):
         a, b = pts[p], pts[p + 1]
         half = 0.5 * (b - a)
@@ -339,10 +343,22 @@ def _pieces(pts, n_pts, ws, kf, mass, wf, locked, a0, rc, fa, m, x, c, nodes, we
             c0, c1, c2, c3 = c[0, idx], c[1, idx], c[2, idx], c[3, idx]
         else:
             f_fixed = pchip(wf, x, c) * kf
+        # every node inside the knot interval: the test of each node made on
+        # the outer two (v and w rise with the node, rounding included), so
+        # that the node loop has no branch for it; the same branch per node
+        inside = False
+        if locked:
+            w_first = fma(half, node_lo, mid) * ws
+            w_last = fma(half, node_hi, mid) * ws
+            inside = (w_first >= k_lo and w_last <= k_hi and w_first > x_first
+                      and w_last < x_end)
         for q in range(nodes.size):
             # (fused multiply-adds, see fma: shorter chains, one rounding each)
             v = fma(half, nodes[q], mid)
-            if locked:
+            if inside:
+                d = v * ws - k_lo
+                f_e = fma(fma(fma(c0, d, c1), d, c2), d, c3) * kf
+            elif locked:
                 w = v * ws
                 if w >= k_lo and w <= k_hi and w > x_first and w < x_end:
                     d = w - k_lo
