@@ -105,7 +105,7 @@ def test_the_kernel_scans_a_table_and_solves_its_roots(monkeypatch):
     n, curve, lo, hi, *rest = args
     ref = _definition(args)
     numpy_scan = ratios._top_speed(n, curve, lo, hi, *rest,
-                                   root=api_mod._top_speed_root(curve, lo, hi))
+                                   root=api_mod._top_speed_root(api_mod._fast_curve(curve, lo, hi)))
     calls = []
     real = _fast.top_speeds
 
@@ -141,12 +141,13 @@ def test_the_compiled_scan_keeps_every_case_of_the_definition(slope, curve):
     eta = rng.uniform(0.8, 1.0, (80, 5))
     args = (n, e.torque, e.idle_speed, e.max_speed, v.mass, v.wheel_radius,
             v.rolling_resistance_coefficient, v.c_aero, eta, slope)
-    scan = api_mod._top_speed_scan(e.torque, e.idle_speed, e.max_speed)
+    scan = api_mod._top_speed_scan(api_mod._fast_curve(e.torque, e.idle_speed, e.max_speed),
+                                   e.torque, e.idle_speed, e.max_speed)
     assert scan is not None
     got = ratios._top_speed(*args, scan=scan)
     ref = ratios._top_speed(*args)                  # the numpy scan and Illinois
     np.testing.assert_allclose(got, ref, rtol=1e-10, atol=0)
-    root = api_mod._top_speed_root(e.torque, e.idle_speed, e.max_speed)
+    root = api_mod._top_speed_root(api_mod._fast_curve(e.torque, e.idle_speed, e.max_speed))
     assert got.tobytes() == ratios._top_speed(*args, root=root).tobytes()
     np.testing.assert_array_equal(got == 0, ref == 0)
     limit = e.max_speed * v.wheel_radius / n
@@ -158,7 +159,7 @@ def test_entries_the_solver_leaves_go_to_illinois():
     iteration: the result is the definition's."""
     args = _args(default_engine(), 0.06, 1)
     n, curve, lo, hi, *rest = args
-    closed = api_mod._top_speed_root(curve, lo, hi)
+    closed = api_mod._top_speed_root(api_mod._fast_curve(curve, lo, hi))
     assert closed is not None
 
     def half(lo_, hi_, f_lo, f_hi, **k):
@@ -168,3 +169,21 @@ def test_entries_the_solver_leaves_go_to_illinois():
 
     out = ratios._top_speed(n, curve, lo, hi, *rest, root=half)
     np.testing.assert_allclose(out, _definition(args), rtol=1e-10, atol=0)
+
+
+@pytest.mark.parametrize("engine", [_table_engine(), default_engine()])
+def test_the_curve_is_probed_once_per_call(monkeypatch, engine):
+    """The root and the scan share one probe of the curve (the quadratic
+    test of the batch engine), and the values are those of the definition."""
+    calls = []
+    real = api_mod._quadratic_fit
+
+    def counted(*args):
+        calls.append(args)
+        return real(*args)
+
+    monkeypatch.setattr(api_mod, "_quadratic_fit", counted)
+    args = _args(engine, 0.06, 1)
+    got = perf.top_speeds_per_gear(*args)[0]
+    assert len(calls) == 1
+    np.testing.assert_allclose(got, _definition(args), rtol=1e-10, atol=0)

@@ -579,14 +579,15 @@ def top_speeds_per_gear(overall_ratios, torque_curve, idle_speed, max_speed,
     """
     n = _designs(overall_ratios)
     col = _columns_of(n.shape[0])
+    kind = _fast_curve(torque_curve, idle_speed, max_speed)   # (probed once)
     per_gear = np.asarray(ratios._top_speed(
         n, torque_curve, idle_speed, max_speed, col(vehicle_mass, "vehicle_mass"),
         col(wheel_radius, "wheel_radius"),
         col(rolling_resistance_coefficient, "rolling_resistance_coefficient"),
         col(aerodynamic_coefficient, "aerodynamic_coefficient"),
         _per_gear(driveline_efficiency, "driveline_efficiency", n.shape),
-        col(slope, "slope"), root=_top_speed_root(torque_curve, idle_speed, max_speed),
-        scan=_top_speed_scan(torque_curve, idle_speed, max_speed)),
+        col(slope, "slope"), root=_top_speed_root(kind), scan=_top_speed_scan(
+            kind, torque_curve, idle_speed, max_speed)),
         dtype=float).reshape(n.shape)
     return per_gear, per_gear.max(axis=1)
 
@@ -607,10 +608,11 @@ def _fast_curve(torque_curve, idle_speed, max_speed):
     return poly, pieces, hi_w
 
 
-def _top_speed_root(torque_curve, idle_speed, max_speed):
+def _top_speed_root(kind):
     r"""The solver of the balance root in the bracket of
-    :func:`drivetrain.ratios.top_speed_in_gear` (its `root` contract), or None
-    for the Illinois iteration.
+    :func:`drivetrain.ratios.top_speed_in_gear` (its `root` contract) for the
+    curve :func:`_fast_curve` found (`kind`), or None for the Illinois
+    iteration.
 
     A quadratic curve (the probe of the batch engine,
     :func:`~drivetrain.performance.car._quadratic_fit`) makes the excess force
@@ -621,7 +623,6 @@ def _top_speed_root(torque_curve, idle_speed, max_speed):
     (:func:`drivetrain.performance._fast.balance_speed`, the engine branch
     only: no adhesion limit) where the kernels are in use. Entries either
     leaves (NaN) are solved by the Illinois iteration."""
-    kind = _fast_curve(torque_curve, idle_speed, max_speed)
     if kind is None:
         return None
     poly, pieces, _ = kind
@@ -647,13 +648,12 @@ def _top_speed_root(torque_curve, idle_speed, max_speed):
     return kernel_root
 
 
-def _top_speed_scan(torque_curve, idle_speed, max_speed):
+def _top_speed_scan(kind, torque_curve, idle_speed, max_speed):
     """The compiled scan and root of :func:`drivetrain.ratios._top_speed`
     (:func:`drivetrain.performance._fast.top_speeds`: the same grid, the
     torque evaluated there as the definition does, the same rules, the roots
-    of :func:`_top_speed_root`) for a quadratic or a tabulated curve, or
-    None."""
-    kind = _fast_curve(torque_curve, idle_speed, max_speed)
+    of :func:`_top_speed_root`) for a quadratic or a tabulated curve
+    (`kind`, of :func:`_fast_curve`), or None."""
     if kind is None or not max_speed > idle_speed:
         return None
     poly, pieces, hi_w = kind

@@ -443,9 +443,12 @@ _PROBE = np.array([0.0, 0.07, 0.19, 0.33, 0.5, 0.61, 0.74, 0.86, 0.95, 1.0])
 
 
 #: results of :func:`_quadratic_fit` for the torque methods of frozen components
-#: (which cannot change), by method and speed range; a few entries only
+#: (which cannot change), by method and speed range: enough entries for a
+#: sweep over many vehicles (each run probes its engine more than once;
+#: 32 entries were cleared over and over by a loop over 200 cars), emptied
+#: when full
 _FITS: dict = {}
-_FITS_SIZE = 32
+_FITS_SIZE = 1024
 
 
 def _quadratic_fit(torque, lo, hi):
