@@ -345,7 +345,7 @@ def _pieces(pts, n_pts, ws, kf, mass, wf, locked, a0, rc, fa, m, x, c, nodes, we
             f_fixed = pchip(wf, x, c) * kf
         # every node inside the knot interval: the test of each node made on
         # the outer two (v and w rise with the node, rounding included), so
-        # that the node loop has no branch for it; the same branch per node
+        # that the node loop skips it; the same branch per node
         inside = False
         if locked:
             w_first = fma(half, node_lo, mid) * ws
@@ -355,12 +355,9 @@ def _pieces(pts, n_pts, ws, kf, mass, wf, locked, a0, rc, fa, m, x, c, nodes, we
         for q in range(nodes.size):
             # (fused multiply-adds, see fma: shorter chains, one rounding each)
             v = fma(half, nodes[q], mid)
-            if inside:
-                d = v * ws - k_lo
-                f_e = fma(fma(fma(c0, d, c1), d, c2), d, c3) * kf
-            elif locked:
+            if locked:
                 w = v * ws
-                if w >= k_lo and w <= k_hi and w > x_first and w < x_end:
+                if inside or (w >= k_lo and w <= k_hi and w > x_first and w < x_end):
                     d = w - k_lo
                     f_e = fma(fma(fma(c0, d, c1), d, c2), d, c3) * kf
                 else:

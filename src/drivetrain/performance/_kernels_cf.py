@@ -357,8 +357,11 @@ def run_cf_designs(nd, n, ae, be, ce, aa, ca, eng, m_lock, vb0, v_after, x_shift
         # --- segment integrals, start times and distances
         t_seg[0] = lau_t[i]
         x_seg[0] = lau_x[i]
-        # only the segments a measure needs (every one where `sg` takes them)
-        k_v = ns if keep_sg else speed_segment(ns, last, v_lock[i], vb, v_t[i])
+        # only the segments a measure needs (every one where `sg` takes them);
+        # the target speed's segment looks at driven gears only (s <= last),
+        # whose end speeds the loop below leaves as they are
+        k = speed_segment(ns, last, v_lock[i], vb, v_t[i])
+        k_v = ns if keep_sg else k
         x_s = start_after(0, i, last, stalls, x_seg, x_shift, 0.0)
         needed = True
         for g in range(ng):
@@ -369,14 +372,11 @@ def run_cf_designs(nd, n, ae, be, ce, aa, ca, eng, m_lock, vb0, v_after, x_shift
                 t_seg[g + 1] = np.inf
                 x_seg[g + 1] = np.inf
                 continue
-            if g + 1 > last or g == stall_g:
-                # not driven through: inf below
-                x_s = start_after(g + 1, i, last, stalls, x_seg, x_shift, x_s)
-                continue
-            i0, i1, _k = cf_select(ae[i, g], be[i, g], ce[i, g], aa[i, g], ca[i, g],
-                                   va[g], vb[g], eng[i, g])
-            t_seg[g + 1] = i0 * m_lock[i, g]
-            x_seg[g + 1] = i1 * m_lock[i, g]
+            if g + 1 <= last and g != stall_g:    # (else not driven through: inf below)
+                i0, i1, _k = cf_select(ae[i, g], be[i, g], ce[i, g], aa[i, g], ca[i, g],
+                                       va[g], vb[g], eng[i, g])
+                t_seg[g + 1] = i0 * m_lock[i, g]
+                x_seg[g + 1] = i1 * m_lock[i, g]
             x_s = start_after(g + 1, i, last, stalls, x_seg, x_shift, x_s)
         v_run_max = segment_starts(i, ns, last, stalls, ts, x_shift, t_seg, x_seg,
                                    t_start, x_start, va, vb, v_lock[i], False)
@@ -386,8 +386,7 @@ def run_cf_designs(nd, n, ae, be, ce, aa, ca, eng, m_lock, vb0, v_after, x_shift
                         t_seg, x_seg, t_start, x_start, ae[i], be[i], ce[i], aa[i],
                         ca[i])
 
-        # --- 0 to target speed: first segment whose end speed reaches it
-        k = speed_segment(ns, last, v_lock[i], vb, v_t[i])
+        # --- 0 to target speed: the first segment whose end speed reaches it (k)
         if k == 0:
             done[i] = False
             continue

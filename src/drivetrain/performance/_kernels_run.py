@@ -276,7 +276,10 @@ def run_designs(nd, n, ws, kf, m_lock, vb0, v_after, x_shift, a0, rc, fa, mm, r,
         t_seg[0] = lau_t[i]
         x_seg[0] = lau_x[i]
         # only the segments a measure needs (every one where `sg` takes them)
-        k_v = ns if keep_sg else speed_segment(ns, last, v_level[i], vb, v_t[i])
+        # (the target speed's segment looks at driven gears only, s <= last,
+        # whose end speeds the loop below leaves as they are)
+        k = speed_segment(ns, last, v_level[i], vb, v_t[i])
+        k_v = ns if keep_sg else k
         x_s = start_after(0, i, last, stalls, x_seg, x_shift, 0.0)
         needed = True
         for g in range(ng):
@@ -318,8 +321,7 @@ def run_designs(nd, n, ws, kf, m_lock, vb0, v_after, x_shift, a0, rc, fa, mm, r,
             sg[i, 3] = v_run_max
         engine_limited_end = (not stalls) and last == ns - 1 and reason == 0
 
-        # --- 0 to target speed: first segment whose end speed reaches it
-        k = speed_segment(ns, last, v_level[i], vb, v_t[i])
+        # --- 0 to target speed: the first segment whose end speed reaches it (k)
         t_speed = np.inf
         reached_v = k >= 0
         for col in range(10, 20):
