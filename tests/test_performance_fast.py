@@ -150,9 +150,12 @@ def _random_table_car(rng, n, gears=4):
 
 
 @needs_numba
-def test_fused_integrals_and_roots_equal_numpy(monkeypatch):
+@pytest.mark.parametrize("order", [3, 4, 5, 8])
+def test_fused_integrals_and_roots_equal_numpy(monkeypatch, order):
     """_integrals (kink, knots, graded meshes near a balance speed), balance
-    speeds and crossings: the kernels against their numpy definition."""
+    speeds and crossings: the kernels against their numpy definition; Gauss
+    orders below, at and above the kernels' four nodes per vector
+    (``_kernels.nodes4``: none, one, one and a node, two)."""
     from drivetrain.performance.car import _net_force
     from drivetrain.performance.quadrature import _integrals
     from drivetrain.performance.roots import _balance_speed, _crossing
@@ -184,7 +187,7 @@ def test_fused_integrals_and_roots_equal_numpy(monkeypatch):
                  rng.uniform(SPEEDS[0], SPEEDS[-1], (n, 1)))
     zero = np.zeros((n, 1))
     v_lock = slip.w_fixed / slip.ws
-    nodes, weights = _leggauss(4)
+    nodes, weights = _leggauss(order)
     cases = [(lo, hi, gear, None, None), (lo, hi, gear, None, skip),
              (lo, hi, gear, 0.5 * (lo + hi), None), (zero, v_lock, slip, None, None)]
     fast = [_integrals(car, a, b, g, nodes, weights, vk=k, skip=s)

@@ -59,6 +59,68 @@ def fma(typingctx, a, b, c):
 
 
 @intrinsic
+def nodes4(typingctx, half, mid, n0, n1, n2, n3, ws, k_lo, c0, c1, c2, c3, kf, rc, a0, fa,
+           share):
+    """Four Gauss nodes of a piece inside one knot interval, computed as one
+    vector of four: 1 / D and v / D at each node and whether D <= 0 at any
+    (``(i0, i1, i2, i3, y0, y1, y2, y3, blocked)``). Each lane runs the
+    scalar arithmetic of :func:`_pieces`' node loop, operation by operation
+    (v = fma(half, node, mid), the cubic in w - k_lo by fused multiply-adds
+    times kf, the adhesion limit, the net force D, 1 / D), without
+    fast-math flags: every lane rounds as the scalar code does, so the
+    results are the same to the last bit. Written as vector operations
+    because numba leaves LLVM's superword vectoriser off."""
+    args = (half, mid, n0, n1, n2, n3, ws, k_lo, c0, c1, c2, c3, kf, rc, a0, fa, share)
+    if not all(isinstance(t, types.Float) for t in args):
+        return None
+    f64 = types.float64
+    ret = types.Tuple((f64,) * 8 + (types.boolean,))
+
+    def codegen(context, builder, sig, llargs):
+        d = llvm_ir.DoubleType()
+        vt = llvm_ir.VectorType(d, 4)
+        fma_v = cgutils.get_or_insert_function(
+            builder.module, llvm_ir.FunctionType(vt, [vt, vt, vt]), "llvm.fma.v4f64")
+        undef = llvm_ir.Constant(vt, llvm_ir.Undefined)
+        zero_i = llvm_ir.Constant(llvm_ir.IntType(32), 0)
+        splat_mask = llvm_ir.Constant(llvm_ir.VectorType(llvm_ir.IntType(32), 4), [0] * 4)
+
+        def splat(x):
+            one = builder.insert_element(undef, x, zero_i)
+            return builder.shuffle_vector(one, undef, splat_mask)
+
+        (half_, mid_, q0, q1, q2, q3, ws_, klo_, c0_, c1_, c2_, c3_, kf_, rc_, a0_, fa_,
+         share_) = llargs
+        nodes = undef
+        for k, q in enumerate((q0, q1, q2, q3)):
+            nodes = builder.insert_element(nodes, q, llvm_ir.Constant(llvm_ir.IntType(32), k))
+        v = builder.call(fma_v, [splat(half_), nodes, splat(mid_)])
+        dd = builder.fsub(builder.fmul(v, splat(ws_)), splat(klo_))
+        p = builder.call(fma_v, [splat(c0_), dd, splat(c1_)])
+        p = builder.call(fma_v, [p, dd, splat(c2_)])
+        p = builder.call(fma_v, [p, dd, splat(c3_)])
+        f_e = builder.fmul(p, splat(kf_))
+        res = builder.call(fma_v, [splat(rc_), builder.fmul(v, v), splat(a0_)])
+        grip = builder.call(fma_v, [builder.fsub(splat(fa_), res), splat(share_), res])
+        f = builder.select(builder.fcmp_ordered("<", f_e, grip), f_e, grip)
+        d_net = builder.fsub(f, res)
+        bad = builder.fcmp_ordered("<=", d_net, llvm_ir.Constant(vt, [0.0] * 4))
+        inv = builder.fdiv(llvm_ir.Constant(vt, [1.0] * 4), d_net)
+        y = builder.fmul(inv, v)
+        out = [builder.extract_element(inv, llvm_ir.Constant(llvm_ir.IntType(32), k))
+               for k in range(4)]
+        out += [builder.extract_element(y, llvm_ir.Constant(llvm_ir.IntType(32), k))
+                for k in range(4)]
+        any_bad = builder.extract_element(bad, zero_i)
+        for k in range(1, 4):
+            any_bad = builder.or_(any_bad, builder.extract_element(
+                bad, llvm_ir.Constant(llvm_ir.IntType(32), k)))
+        out.append(any_bad)
+        return context.make_tuple(builder, sig.return_type, out)
+    return ret(*args), codegen
+
+
+@intrinsic
 def borrowed(typingctx, arrays):
     """Views of a tuple of arrays without their reference counts (no NRT
     meminfo).
@@ -309,6 +371,7 @@ def _pieces(pts, n_pts, ws, kf, mass, wf, locked, a0, rc, fa, m, x, c, nodes, we
     idx = -1
     j = 0
     n_kept = int(mem[base]) if mode == _REUSE else 0
+    n_nodes = nodes.size
     node_lo, node_hi = nodes[0], nodes[0]
     for q in range(1, nodes.size):
         node_lo = min(node_lo, nodes[q])
@@ -352,7 +415,25 @@ def _pieces(pts, n_pts, ws, kf, mass, wf, locked, a0, rc, fa, m, x, c, nodes, we
             w_last = fma(half, node_hi, mid) * ws
             inside = (w_first >= k_lo and w_last <= k_hi and w_first > x_first
                       and w_last < x_end)
-        for q in range(nodes.size):
+        q0 = 0
+        if inside:
+            # four nodes at a time as one vector (nodes4: each lane the
+            # arithmetic of the loop below), summed in order as there
+            while q0 + 4 <= n_nodes:
+                i0, i1, i2, i3, y0, y1, y2, y3, bad = nodes4(
+                    half, mid, nodes[q0], nodes[q0 + 1], nodes[q0 + 2], nodes[q0 + 3], ws,
+                    k_lo, c0, c1, c2, c3, kf, rc, a0, fa, share)
+                blocked = blocked or bad
+                st = fma(weights[q0], i0, st)
+                sx = fma(weights[q0], y0, sx)
+                st = fma(weights[q0 + 1], i1, st)
+                sx = fma(weights[q0 + 1], y1, sx)
+                st = fma(weights[q0 + 2], i2, st)
+                sx = fma(weights[q0 + 2], y2, sx)
+                st = fma(weights[q0 + 3], i3, st)
+                sx = fma(weights[q0 + 3], y3, sx)
+                q0 += 4
+        for q in range(q0, n_nodes):
             # (fused multiply-adds, see fma: shorter chains, one rounding each)
             v = fma(half, nodes[q], mid)
             if locked:
