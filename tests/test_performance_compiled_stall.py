@@ -99,7 +99,7 @@ def test_stall_distance_entry_equals_numpy_and_its_bisection(frac):
             float(gear.ws[0, 0]), float(gear.kf[0, 0]), float(gear.mass[0, 0]),
             float(car.a0[0, 0]), float(car.c[0, 0]), float(car.f_adh[0, 0]),
             float(car.m[0, 0]), np.ascontiguousarray(car.breaks, dtype=float),
-            pieces.breaks, pieces.coefficients, nodes, weights, pts)
+            pieces.breaks, pieces.coefficients, nodes, weights, pts, kr._graded_ratios())
     for steps in (12, 0):
         v, t = kr.stall_distance(*args, steps)
         assert v == pytest.approx(float(v_ref[0, 0]), rel=1e-9), steps

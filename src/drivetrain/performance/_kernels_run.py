@@ -128,15 +128,15 @@ def graded_log(va, s, v_bal, vk, g_ws, g_kf, g_m, r0, rc, fa, mm, breaks, x, c, 
 
 @numba.njit(cache=True, error_model="numpy")
 def stall_distance(va, v_bal, vk, rem, g_ws, g_kf, g_m, r0, rc, fa, mm, breaks, x, c,
-                   nodes, weights, pts, steps):
+                   nodes, weights, pts, gr, steps):
     """One entry of ``quadrature._stall_distance``: the speed at which, and
     the time after which, the distance `rem` is covered in a gear
     approaching its balance speed v_bal. Newton on s (`steps` steps: 12 in
     the driver, converged to 1e-11 of the distance), checked to 1e-9, else
     bisection on s in
     [0, 700] (``roots._bisect_increasing``, to 1e-12 of the bracket); the
-    rest of the distance at the end speed."""
-    gr = _graded_ratios()
+    rest of the distance at the end speed. `gr` the powers of
+    :func:`_graded_ratios` (made once by the caller)."""
     s = 1.0
     for _ in range(steps):
         t, xx, v, dxds = graded_log(va, s, v_bal, vk, g_ws, g_kf, g_m, r0, rc, fa, mm,
@@ -375,7 +375,7 @@ def run_designs(nd, n, ws, kf, m_lock, vb0, v_after, x_shift, a0, rc, fa, mm, r,
             v_exit, t_s = stall_distance(va[g], vb[g], vk_g[g], x_t[i] - x_start[kd],
                                          ws[i, g], kf[i, g], m_lock[i, g], a0[i], rc[i],
                                          fa[i], mm[i], breaks, x, c, nodes, weights, pts,
-                                         12)
+                                         gr, 12)
             t_dist = t_start[kd] + t_s
         elif kd >= 1:
             g = kd - 1
