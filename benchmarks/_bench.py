@@ -25,6 +25,7 @@ Tests never run these scripts and never assert on time.
 from __future__ import annotations
 
 import csv
+import gc
 import math
 import os
 import statistics
@@ -74,8 +75,13 @@ def measure(fn, repeat=5, number=1, warmup=1):
     """Median time of `fn()` over `repeat` timed repeats of `number` calls each.
 
     Returns a :class:`Timing` of the time per call [s]; `warmup` untimed calls
-    run first (imports, caches), so the start-up is never in the median.
+    run first (imports, caches), so the start-up is never in the median. The
+    garbage left by what ran before is collected first: a full collection of
+    the heap an earlier phase left (~40 ms with numba and scipy loaded) is
+    not the cost of `fn`. The collector stays on while `fn` runs, so the
+    collections its own allocations cause are in the times.
     """
+    gc.collect()
     for _ in range(warmup):
         fn()
     times = []

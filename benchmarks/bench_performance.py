@@ -35,7 +35,8 @@ first gear 6.5× the second, after which the engine falls below idle
 (reason 2); a few percent more end at a balance speed below the upshift
 speed (reason 4, the graded-mesh path).
 
-Every time is the median of >= 5 repeats after a warm-up. The batch runs in
+Every time is the median of >= 5 repeats after a garbage collection of what
+the earlier phases left and a warm-up (``_bench.measure``). The batch runs in
 1 process (the main process) and in P worker processes started together;
 the P-process rate is all designs over the slowest worker's time, and the
 per-core figure divides it by P. The one-design-at-a-time, event-driven
