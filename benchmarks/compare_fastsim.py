@@ -45,7 +45,8 @@ What each tool then does differently is its own model:
   and for the measures alone (one ``acceleration_performance`` call).
 
 Every per-vehicle time is the median over >= 5 passes over all vehicles,
-FASTSim and drivetrain passes alternating. Both 0–100 km/h times are printed
+FASTSim and drivetrain passes alternating, each starting on a collected heap
+(the other tool's garbage is not collected in its time; its own is). Both 0–100 km/h times are printed
 beside the published ones. Target of issue 10: drivetrain's one design with
 its full time history >= 2× faster than FASTSim's acceleration test per
 vehicle measured in the same run (the 40 s trace, run only, is the figure
@@ -62,6 +63,7 @@ os.environ.setdefault("MKL_NUM_THREADS", "1")
 
 import argparse
 import copy
+import gc
 import statistics
 import sys
 import time
@@ -277,23 +279,30 @@ def main(argv=None):
     studies[0].run()
     measures_only(studies[0])
     timers = {k: [] for k in ("fs_full", "fs_cut", "fs_cut_hist", "dt_run", "dt_meas")}
+    # (each pass starts on a collected heap: the garbage of the other tool's
+    # pass is not collected in this one's time; a pass's own is)
     for _ in range(rep):
+        gc.collect()
         t0 = time.perf_counter()
         for v in fs_veh:
             fastsim_run(fs, v, cyc_full, params)
         timers["fs_full"].append((time.perf_counter() - t0) / n)
+        gc.collect()
         t0 = time.perf_counter()
         for s in studies:
             s.run()
         timers["dt_run"].append((time.perf_counter() - t0) / n)
+        gc.collect()
         t0 = time.perf_counter()
         for v in fs_veh:
             fastsim_run(fs, v, cyc_cut, params)
         timers["fs_cut"].append((time.perf_counter() - t0) / n)
+        gc.collect()
         t0 = time.perf_counter()
         for s in studies:
             measures_only(s)
         timers["dt_meas"].append((time.perf_counter() - t0) / n)
+        gc.collect()
         t0 = time.perf_counter()
         for v in fs_veh:
             time_to(fastsim_run(fs, v, cyc_cut, params), 100 / 3.6)
