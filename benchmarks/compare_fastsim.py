@@ -46,11 +46,11 @@ What each tool then does differently is its own model:
 
 Every per-vehicle time is the median over >= 5 passes over all vehicles,
 FASTSim and drivetrain passes alternating, each starting on a collected heap
-(the other tool's garbage is not collected in its time; its own is). Both 0–100 km/h times are printed
-beside the published ones. Target of issue 10: drivetrain's one design with
-its full time history >= 2× faster than FASTSim's acceleration test per
-vehicle measured in the same run (the 40 s trace, run only, is the figure
-compared: FASTSim's fastest variant).
+(the other tool's garbage is not collected in its time; its own is). Both
+0–100 km/h times are printed beside the published ones. Target of issue 10:
+drivetrain's one design with its full time history >= 2× faster than
+FASTSim's acceleration test per vehicle measured in the same run (the 40 s
+trace, run only, is the figure compared: FASTSim's fastest variant).
 """
 
 from __future__ import annotations

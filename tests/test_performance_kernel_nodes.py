@@ -5,8 +5,9 @@ inside one knot interval of the torque table as one vector of four
 (``_kernels.nodes4``). Every lane must round as the scalar node loop does
 (the same operations in the same order, no fast-math), so that the integrals
 do not depend on how many nodes share a vector: here each lane against the
-scalar arithmetic, bit for bit, on random pieces including ones where the
-net force D is negative, zero or the adhesion limit binds.
+scalar loop's own arithmetic (``_kernels.node_cubic``, ``_kernels.node_terms``),
+bit for bit, on random pieces including ones where the net force D is
+negative, zero or the adhesion limit binds, and NaN and infinite inputs.
 """
 
 import numpy as np
@@ -25,16 +26,12 @@ def test_each_lane_rounds_as_the_scalar_node_loop():
 
     @numba.njit(error_model="numpy")
     def scalar(half, node, mid, ws, k_lo, c0, c1, c2, c3, kf, rc, a0, fa, share):
-        # the node loop of _pieces for a node inside the knot interval
+        # a node of _pieces' scalar loop inside the knot interval: its own
+        # helpers (node_cubic, node_terms), so that a change of the loop's
+        # arithmetic is a change of this reference too
         v = K.fma(half, node, mid)
-        d = v * ws - k_lo
-        f_e = K.fma(K.fma(K.fma(c0, d, c1), d, c2), d, c3) * kf
-        res = K.fma(rc, v * v, a0)
-        grip = K.fma(fa - res, share, res)
-        f = f_e if f_e < grip else grip
-        d_net = f - res
-        inv = 1.0 / d_net
-        return inv, inv * v, d_net <= 0.0
+        return K.node_terms(v, K.node_cubic(v * ws, k_lo, c0, c1, c2, c3, kf), rc, a0, fa,
+                            share)
 
     @numba.njit(error_model="numpy")
     def same(a, b):
@@ -62,22 +59,30 @@ def test_each_lane_rounds_as_the_scalar_node_loop():
     n = 20000
     nodes = np.array([-0.861136311594053, -0.339981043584856, 0.339981043584856,
                       0.861136311594053])
+    # pieces of real-looking gears: torque 20-300 N·m at the knot, force
+    # factors 5-200 /m, road loads of 100-3000 N plus aero, grip limits
+    # 500-20,000 N (D > 0 at most nodes, D <= 0 at some)
     mid = rng.uniform(2.0, 60.0, n)
     half = mid * rng.uniform(1e-6, 0.2, n)
     ws = rng.uniform(8.0, 60.0, n)
     k_lo = mid * ws * rng.uniform(0.7, 1.0, n)
-    c = rng.normal(0.0, 1.0, (4, n)) * np.array([[1e-5], [1e-3], [0.1], [120.0]])
+    c = rng.normal(0.0, 1.0, (4, n)) * np.array([[1e-5], [1e-3], [0.1], [0.0]])
+    c[3] = rng.uniform(20.0, 300.0, n)
     kf = rng.uniform(5.0, 200.0, n)
     rc = rng.uniform(0.1, 0.6, n)
     a0 = rng.uniform(100.0, 3000.0, n)
     fa = rng.uniform(500.0, 20000.0, n)
     share = rng.uniform(0.3, 1.0, n)
     p = np.column_stack([half, mid, ws, k_lo, *c, kf, rc, a0, fa, share])
-    p[:50, 7] = 0.0                      # the net force exactly zero at a node:
-    p[:50, 6] = 0.0                      # D = 0 where f_e = 0 and a0 = rc = 0
-    p[:50, 11:13] = 0.0
+    # D exactly 0 at every node: no engine force, no road load, no grip margin
+    p[:50, 4:8] = 0.0
+    p[:50, 10:12] = 0.0
+    # non-finite inputs: NaN and infinite coefficients, loads and limits
+    for k, col in enumerate((7, 8, 10, 11, 12)):
+        p[100 + 20 * k:110 + 20 * k, col] = np.nan
+        p[110 + 20 * k:120 + 20 * k, col] = np.inf
     out = np.empty((n, 10))
     both(p, nodes, out)
     assert not out[:, :9].any()          # every lane bit for bit, the flag too
-    # both kinds of piece occurred: some with D <= 0 at a node, most without
-    assert 100 < out[:, 9].sum() < n - 100
+    # both kinds of piece occurred, in proportions like a real run's
+    assert 0.05 * n < out[:, 9].sum() < 0.5 * n

@@ -65,10 +65,9 @@ def nodes4(typingctx, half, mid, n0, n1, n2, n3, ws, k_lo, c0, c1, c2, c3, kf, r
     vector of four: 1 / D and v / D at each node and whether D <= 0 at any
     (``(i0, i1, i2, i3, y0, y1, y2, y3, blocked)``). Each lane runs the
     scalar arithmetic of :func:`_pieces`' node loop, operation by operation
-    (v = fma(half, node, mid), the cubic in w - k_lo by fused multiply-adds
-    times kf, the adhesion limit, the net force D, 1 / D), without
-    fast-math flags: every lane rounds as the scalar code does, so the
-    results are the same to the last bit. Written as vector operations
+    (v = fma(half, node, mid), :func:`node_cubic` at w = v ws,
+    :func:`node_terms`), without fast-math flags: every lane rounds as the
+    scalar code does, so the results are the same to the last bit. Written as vector operations
     because numba leaves LLVM's superword vectoriser off."""
     args = (half, mid, n0, n1, n2, n3, ws, k_lo, c0, c1, c2, c3, kf, rc, a0, fa, share)
     if not all(isinstance(t, types.Float) for t in args):
@@ -341,6 +340,29 @@ def _interval(w, x):
     return lo
 
 
+@numba.njit(cache=True, inline="always", error_model="numpy")
+def node_cubic(w, k_lo, c0, c1, c2, c3, kf):
+    """The engine force of a Gauss node at engine speed `w` on the torque
+    table's cubic from the knot `k_lo` (Horner by fused multiply-adds), times
+    the gear's force factor `kf` [N]: the node loop of :func:`_pieces`."""
+    d = w - k_lo
+    return fma(fma(fma(c0, d, c1), d, c2), d, c3) * kf
+
+
+@numba.njit(cache=True, inline="always", error_model="numpy")
+def node_terms(v, f_e, rc, a0, fa, share):
+    """1 / D, v / D and whether D <= 0 at a Gauss node of speed `v` with the
+    engine force `f_e`: the road load, the adhesion limit and the net force D
+    of :func:`net_force` by fused multiply-adds (the node loop of
+    :func:`_pieces`)."""
+    res = fma(rc, v * v, a0)
+    grip = fma(fa - res, share, res)
+    f = f_e if f_e < grip else grip
+    d_net = f - res
+    inv = 1.0 / d_net
+    return inv, inv * v, d_net <= 0.0
+
+
 #: what :func:`_pieces` does with the pieces of a gear besides summing them
 _PLAIN, _KEEP, _REUSE = 0, 1, 2
 
@@ -439,21 +461,16 @@ def _pieces(pts, n_pts, ws, kf, mass, wf, locked, a0, rc, fa, m, x, c, nodes, we
             if locked:
                 w = v * ws
                 if inside or (w >= k_lo and w <= k_hi and w > x_first and w < x_end):
-                    d = w - k_lo
-                    f_e = fma(fma(fma(c0, d, c1), d, c2), d, c3) * kf
+                    f_e = node_cubic(w, k_lo, c0, c1, c2, c3, kf)
                 else:
                     f_e = pchip(w, x, c) * kf
             else:
                 f_e = f_fixed
-            res = fma(rc, v * v, a0)
-            grip = fma(fa - res, share, res)
-            f = f_e if f_e < grip else grip
-            d_net = f - res
-            if d_net <= 0.0:
+            inv, y, bad = node_terms(v, f_e, rc, a0, fa, share)
+            if bad:
                 blocked = True
-            inv = 1.0 / d_net
             st = fma(weights[q], inv, st)
-            sx = fma(weights[q], inv * v, sx)
+            sx = fma(weights[q], y, sx)
         if blocked:
             st = np.inf
             sx = np.inf
