@@ -398,14 +398,13 @@ def run(car, pre, v_t, x_t, v1, v2, nodes, weights, rtol, tie, keep=False,
 
     Returns the measures (N, 20): time to speed, reached, time to distance,
     exit speed, reached, passing time, passing gear, possible, highest speed
-    and reason; then the targets left to the numpy driver's solutions: the
-    speed reached in a gear approaching its balance speed (flag), the
-    distance covered there (1) or in a shift (2), the stalling gear, the
-    start times of those pieces, the distance left, the speed at the start
-    of the shift and the stalling gear's start, balance and kink speeds;
-    and the mask of the designs done (the others, with a target inside the
-    launch, are left to the numpy driver as a whole). With `segments`, a third
-    output: each design's segments in a row
+    and reason; then, where the distance falls in a shift, its coast (column
+    11 = 2; the start time of the coast, the distance left and the speed at
+    the start of the shift in columns 14-16; columns 10, 12, 13 and 17-19
+    are 0), finished in the same call (``finish_in_shift``); and the mask of
+    the designs done (the others, with a target inside the launch, are left
+    to the numpy driver as a whole). With `segments`, a third output: each
+    design's segments in a row
     (:func:`drivetrain.performance._kernels_run.segment_row`). None where the
     kernels do not apply."""
     if _applies(car) is None:

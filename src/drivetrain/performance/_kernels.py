@@ -67,8 +67,9 @@ def nodes4(typingctx, half, mid, n0, n1, n2, n3, ws, k_lo, c0, c1, c2, c3, kf, r
     scalar arithmetic of :func:`_pieces`' node loop, operation by operation
     (v = fma(half, node, mid), :func:`node_cubic` at w = v ws,
     :func:`node_terms`), without fast-math flags: every lane rounds as the
-    scalar code does, so the results are the same to the last bit. Written as vector operations
-    because numba leaves LLVM's superword vectoriser off."""
+    scalar code does, so the results are the same to the last bit. Written
+    as vector operations because numba leaves LLVM's superword vectoriser
+    off."""
     args = (half, mid, n0, n1, n2, n3, ws, k_lo, c0, c1, c2, c3, kf, rc, a0, fa, share)
     if not all(isinstance(t, types.Float) for t in args):
         return None
@@ -81,18 +82,18 @@ def nodes4(typingctx, half, mid, n0, n1, n2, n3, ws, k_lo, c0, c1, c2, c3, kf, r
         fma_v = cgutils.get_or_insert_function(
             builder.module, llvm_ir.FunctionType(vt, [vt, vt, vt]), "llvm.fma.v4f64")
         undef = llvm_ir.Constant(vt, llvm_ir.Undefined)
-        zero_i = llvm_ir.Constant(llvm_ir.IntType(32), 0)
+        lane = [llvm_ir.Constant(llvm_ir.IntType(32), k) for k in range(4)]
         splat_mask = llvm_ir.Constant(llvm_ir.VectorType(llvm_ir.IntType(32), 4), [0] * 4)
 
         def splat(x):
-            one = builder.insert_element(undef, x, zero_i)
+            one = builder.insert_element(undef, x, lane[0])
             return builder.shuffle_vector(one, undef, splat_mask)
 
         (half_, mid_, q0, q1, q2, q3, ws_, klo_, c0_, c1_, c2_, c3_, kf_, rc_, a0_, fa_,
          share_) = llargs
         nodes = undef
         for k, q in enumerate((q0, q1, q2, q3)):
-            nodes = builder.insert_element(nodes, q, llvm_ir.Constant(llvm_ir.IntType(32), k))
+            nodes = builder.insert_element(nodes, q, lane[k])
         v = builder.call(fma_v, [splat(half_), nodes, splat(mid_)])
         dd = builder.fsub(builder.fmul(v, splat(ws_)), splat(klo_))
         p = builder.call(fma_v, [splat(c0_), dd, splat(c1_)])
@@ -106,14 +107,10 @@ def nodes4(typingctx, half, mid, n0, n1, n2, n3, ws, k_lo, c0, c1, c2, c3, kf, r
         bad = builder.fcmp_ordered("<=", d_net, llvm_ir.Constant(vt, [0.0] * 4))
         inv = builder.fdiv(llvm_ir.Constant(vt, [1.0] * 4), d_net)
         y = builder.fmul(inv, v)
-        out = [builder.extract_element(inv, llvm_ir.Constant(llvm_ir.IntType(32), k))
-               for k in range(4)]
-        out += [builder.extract_element(y, llvm_ir.Constant(llvm_ir.IntType(32), k))
-                for k in range(4)]
-        any_bad = builder.extract_element(bad, zero_i)
-        for k in range(1, 4):
-            any_bad = builder.or_(any_bad, builder.extract_element(
-                bad, llvm_ir.Constant(llvm_ir.IntType(32), k)))
+        out = [builder.extract_element(vec, i) for vec in (inv, y) for i in lane]
+        any_bad = builder.extract_element(bad, lane[0])
+        for i in lane[1:]:
+            any_bad = builder.or_(any_bad, builder.extract_element(bad, i))
         out.append(any_bad)
         return context.make_tuple(builder, sig.return_type, out)
     return ret(*args), codegen

@@ -326,11 +326,6 @@ def run_designs(nd, n, ws, kf, m_lock, vb0, v_after, x_shift, a0, rc, fa, mm, r,
         reached_v = k >= 0
         for col in range(10, 20):
             out[i, col] = 0.0
-        if stall_g >= 0:
-            out[i, 12] = stall_g
-            out[i, 17] = va[stall_g]
-            out[i, 18] = vb[stall_g]
-            out[i, 19] = vk_g[stall_g]
         if reached_v and k == 0:
             done[i] = False
             continue

@@ -628,10 +628,10 @@ def _run_compiled(car, shift_speed, shift_time, launch_speed, target_speed,
                   target_distance, passing_speeds, nodes, weights, segments=False):
     """:func:`_run_general` (own launch) with its prelude, segments and events
     per design in one compiled call (:func:`drivetrain.performance._fast.run`,
-    numba; the numpy :func:`_prelude` is its definition); the targets in a
-    gear that approaches its balance speed or in a shift are finished by the
-    numpy driver's own solutions (:func:`_finish_compiled`), and the designs
-    with a target inside the launch go to :func:`_run_general` as they are.
+    numba; the numpy :func:`_prelude` is its definition), the targets in a
+    gear that approaches its balance speed and in a shift included; the
+    designs with a target inside the launch go to :func:`_run_general` as
+    they are.
     With `segments`, returns ``(measures, segments)``: the
     :class:`_Segments` the kernel wrote in the same call
     (:func:`~drivetrain.performance.segments._table_segments`) where it did
@@ -644,7 +644,6 @@ def _run_compiled(car, shift_speed, shift_time, launch_speed, target_speed,
     # (keep: the prelude's arrays and the segments per design, with `segments`)
     out, done, *rows = _fast.run(car, pre, v_t, x_t, v1, v2, nodes, weights, _RTOL, _TIE,
                                  segments, segments)
-    _finish_compiled(car, pre, out, v_t, nodes, weights, shifts_done=True)
     res = _kernel_measures(out, pre)
     if not done.all():
         idx = np.flatnonzero(~done)
@@ -663,53 +662,22 @@ def _run_compiled(car, shift_speed, shift_time, launch_speed, target_speed,
                           weights, prelude=kp)
 
 
-def _finish_compiled(car, pre, out, v_t, nodes, weights, shifts_done=False):
-    """The targets the compiled driver leaves to the solutions of
-    :func:`_run_general`, in place in its measures `out`: the target speed
-    or distance in a gear approaching its balance speed (``_graded``,
-    ``_stall_distance``) and, unless `shifts_done` (the fused drivers finish
-    them in their kernel), a distance covered during a shift
-    (``_coast_time_to_distance``)."""
-    pending = out[:, 10:12]
-    if not pending.any():
+def _finish_compiled(car, out):
+    """The distances the compiled closed-form driver leaves in a shift
+    (column 11 = 2, after a numpy prelude), finished by the coast solution of
+    :func:`_run_general` (``_coast_time_to_distance``), in place in its
+    measures `out`. (The fused drivers finish them in their kernel, and the
+    targets in a gear approaching its balance speed are the kernels' own.)"""
+    ri = np.flatnonzero(out[:, 11] == 2)
+    if not ri.size:
         return
-    speed = np.flatnonzero(pending[:, 0] != 0)
-    in_stall = np.flatnonzero(pending[:, 1] == 1)
-    in_shift = in_stall[:0] if shifts_done else np.flatnonzero(pending[:, 1] == 2)
-    if not (speed.size or in_stall.size or in_shift.size):
-        return
-    for ri, done in ((speed, "speed"), (in_stall, "stall"), (in_shift, "shift")):
-        if not ri.size:
-            continue
-        def col(j, ri=ri):
-            return out[ri, j][:, None]
-
-        if done == "shift":
-            tt, vv = _coast_time_to_distance(col(16), col(15), car.m_coast[ri],
-                                             car.a0[ri], car.c[ri])
-            out[ri, 2] = out[ri, 14] + tt[:, 0]
-            out[ri, 3] = vv[:, 0]
-            continue
-        gear = pre.gears.entries(ri, out[ri, 12].astype(np.intp))
-        if done == "speed":
-            t_g, _ = _graded(_rows(car, ri), col(17), v_t[ri], col(18), gear, col(19),
-                             nodes, weights)
-            out[ri, 0] = out[ri, 13] + t_g[:, 0]
-        else:
-            v_s, t_s = _stall_distance(_rows(car, ri), col(17), col(18), gear, col(19),
-                                       col(15), nodes, weights)
-            out[ri, 2] = out[ri, 14] + t_s[:, 0]
-            out[ri, 3] = v_s[:, 0]
-    if speed.size:
-        reached = np.isfinite(out[speed, 0])
-        out[speed, 1] = reached
-        out[speed, 0] = np.where(reached, out[speed, 0], np.inf)
-    # (the distances the kernel finished have their flag and exit speed)
-    dist = np.concatenate([in_stall, in_shift])
-    if dist.size:
-        reached = np.isfinite(out[dist, 2])
-        out[dist, 4] = reached
-        out[dist, 3] = np.where(reached, out[dist, 3], out[dist, 8])
+    tt, vv = _coast_time_to_distance(out[ri, 16][:, None], out[ri, 15][:, None],
+                                     car.m_coast[ri], car.a0[ri], car.c[ri])
+    out[ri, 2] = out[ri, 14] + tt[:, 0]
+    out[ri, 3] = vv[:, 0]
+    reached = np.isfinite(out[ri, 2])
+    out[ri, 4] = reached
+    out[ri, 3] = np.where(reached, out[ri, 3], out[ri, 8])
 
 
 class _CfPrelude(NamedTuple):
@@ -796,8 +764,8 @@ def _run_cf_compiled(car, ts, w_l, w_up, v_t, x_t, v1, v2, nodes, weights,
     # (keep, segments: the prelude's arrays and the segments per design)
     got = _fast.run_cf(car, pre, v_t, x_t, v1, v2, _TAIL, _TIE, segments, segments)
     out, done = got[0], got[1]
-    _finish_compiled(car, pre, out, v_t, nodes, weights,
-                     shifts_done=isinstance(pre, _KernelPrelude))
+    if not isinstance(pre, _KernelPrelude):
+        _finish_compiled(car, out)         # (else done in the kernel)
     res = _kernel_measures(out, pre)
     if not segments:
         return res, ~done
