@@ -23,6 +23,27 @@ def scalar_or_array(x):
     return x.item() if x.ndim == 0 else x
 
 
+def one_value(a):
+    """An (N, 1) float column as one float where every row holds the same
+    value (bit for bit), else `a` itself.
+
+    An (N, G) operation with an (N, 1) column runs numpy's inner loop over
+    the G values of one row at a time, several times slower than one
+    contiguous loop for a few gears; with a float it is one loop, and every
+    element is the same IEEE operation on the same two values, so the
+    result is the same to the last bit.
+
+    >>> one_value(np.full((3, 1), 0.3))
+    0.3
+    >>> one_value(np.array([[1.0], [2.0]])).shape
+    (2, 1)
+    """
+    if type(a) is not np.ndarray or a.size == 0:
+        return a
+    bits = a.reshape(-1).view(np.int64)
+    return float(a.flat[0]) if (bits == bits[0]).all() else a
+
+
 def as_float_array(value, name):
     """Convert `value` to a float ndarray, naming `name` if it is not numeric."""
     try:

@@ -16,7 +16,7 @@ from typing import NamedTuple
 import numpy as np
 
 from drivetrain import axle_loads
-from drivetrain._validation import as_float_array, check_choice
+from drivetrain._validation import as_float_array, check_choice, one_value
 from drivetrain.engine import PiecewiseCubic
 from drivetrain.exceptions import ParameterError
 from drivetrain.performance import _fast
@@ -224,12 +224,17 @@ def build_car(overall_ratios, torque_curve, idle_speed, max_speed, vehicle_mass,
     if (torque_scale <= 0 if type(torque_scale) in (float, int) else (scale <= 0).any()):
         raise ParameterError("torque_scale must be > 0")
     # the tractive force is eta n T(w) / r everywhere in the engine: a torque
-    # factor per design is carried with the efficiency
-    eta = eta * scale
+    # factor per design is carried with the efficiency (x 1.0 leaves it as is)
+    k_scale = one_value(scale)
+    if type(k_scale) is not float or k_scale != 1.0:
+        eta = eta * k_scale
     i_e = _per_design(engine_inertia, "engine_inertia", nd)
-    i_g = _per_gear(gearbox_inertia, "gearbox_inertia", n.shape)
+    # (one value for every design and gear: kept as a float, see one_value)
+    i_g = (float(as_float_array(gearbox_inertia, "gearbox_inertia"))
+           if type(gearbox_inertia) in (float, int)
+           else _per_gear(gearbox_inertia, "gearbox_inertia", n.shape))
     i_w = _per_design(wheel_inertia, "wheel_inertia", nd)
-    if (i_e < 0).any() or (i_g < 0).any() or (i_w < 0).any():
+    if (i_e < 0).any() or np.any(i_g < 0) or (i_w < 0).any():
         raise ParameterError("inertias must be >= 0")
     s = front_torque_share
     a0 = m * g * (f_r * np.cos(th) + np.sin(th))
@@ -241,8 +246,11 @@ def build_car(overall_ratios, torque_curve, idle_speed, max_speed, vehicle_mass,
         adh_args = (m, mu, bl, hl, f_r, drive, s, th, hal)
         f_adh = np.asarray(axle_loads.max_tractive_force(
             m, mu, bl, hl, f_r, drive, s, th, 0.0, hal), dtype=float).reshape(nd, 1)
-    m_lock = np.asarray(equivalent_mass(m, r, n, i_e + i_g, i_w))
-    m_slip = np.asarray(equivalent_mass(m, r, n[:, :1], i_g[:, :1], i_w))
+    # (per-design values shared by all designs as floats: see one_value)
+    m_1, r_1, i_w1 = one_value(m), one_value(r), one_value(i_w)
+    m_lock = np.asarray(equivalent_mass(m_1, r_1, n, one_value(i_e) + i_g, i_w1))
+    m_slip = np.asarray(equivalent_mass(m_1, r_1, n[:, :1],
+                                        i_g if type(i_g) is float else i_g[:, :1], i_w1))
     m_coast = np.asarray(equivalent_mass(m, r, 0.0, 0.0, i_w)).reshape(nd, 1)
     breaks = as_float_array(torque_breakpoints, "torque_breakpoints").ravel()
     pieces = _pieces_of(torque_curve)
@@ -342,7 +350,10 @@ class _Gear(NamedTuple):
 
 def _gear_factors(car, n, eta, mass, w_fixed=None):
     """:class:`_Gear` of overall ratios `n` with efficiencies `eta`."""
-    return _Gear(n / car.r, eta * n / car.r, mass, w_fixed)
+    r = one_value(car.r)
+    kf = eta * n
+    kf /= r
+    return _Gear(n / r, kf, mass, w_fixed)
 
 
 def _engine_force(car, v, gear):

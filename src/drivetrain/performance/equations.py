@@ -71,6 +71,18 @@ def equivalent_mass(vehicle_mass, wheel_radius, overall_ratio=0.0,
     """
     r = np.asarray(wheel_radius, dtype=float)
     n = np.asarray(overall_ratio, dtype=float)
+    if n.ndim and n.shape == np.broadcast_shapes(
+            n.shape, r.shape, np.shape(vehicle_mass), np.shape(engine_side_inertia),
+            np.shape(wheel_inertia)):
+        # the ratios have the result's shape (the batch's (N, G)): the same
+        # operations in one array (+ and * commute exactly), without a fresh
+        # temporary per step
+        rot = n * n
+        rot *= engine_side_inertia
+        rot += wheel_inertia
+        rot /= r * r
+        rot += vehicle_mass
+        return rot
     return scalar_or_array(np.asarray(vehicle_mass, dtype=float)
                            + (wheel_inertia + n * n * engine_side_inertia) / (r * r))
 

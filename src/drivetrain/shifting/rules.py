@@ -40,7 +40,7 @@ import numpy as np
 
 from drivetrain._registry import Registry
 from drivetrain._roots import illinois
-from drivetrain._validation import as_float_array
+from drivetrain._validation import as_float_array, one_value
 from drivetrain.exceptions import ParameterError
 
 __all__ = [
@@ -204,7 +204,10 @@ def crossing_speed_gap(ctx, gear, v):
 @SHIFT_RULES.register("max_speed", summary="upshift at the maximum engine speed")
 def max_engine_speed(ctx: ShiftContext) -> np.ndarray:
     """Upshift at the maximum engine speed (section 4.3.3, Fig. 4.14). [rad/s]"""
-    return np.broadcast_to(ctx.max_speed, ctx.upshift_shape).copy()
+    w = one_value(ctx.max_speed)      # (a float fills without a broadcast loop)
+    if type(w) is float:
+        return np.full(ctx.upshift_shape, w)
+    return np.broadcast_to(w, ctx.upshift_shape).copy()
 
 
 @SHIFT_RULES.register(
@@ -279,7 +282,8 @@ def upshift_engine_speeds(ctx: ShiftContext, rule="max_speed") -> np.ndarray:
             f"of shape {shape} (designs, upshifts)") from None
     if not np.all(np.isfinite(w)):
         raise ParameterError("shift rule returned a non-finite upshift speed")
-    if np.any(w <= ctx.idle_speed) or np.any(w > ctx.max_speed * (1 + 1e-12)):
+    if np.any(w <= one_value(ctx.idle_speed)) or np.any(
+            w > one_value(ctx.max_speed * (1 + 1e-12))):
         raise ParameterError(
             "upshift engine speeds must lie above idle_speed and at most max_speed")
     return np.array(w)
