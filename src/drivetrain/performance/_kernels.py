@@ -286,8 +286,9 @@ def _h(mode, v, ws, kf, mass, wf, locked, a0, rc, fa, m, ws2, kf2, x, c):
 @numba.njit(cache=True, error_model="numpy")
 def illinois(mode, lo, hi, f_lo, f_hi, min_iterations, rtol, ws, kf, mass, wf, locked,
              a0, rc, fa, m, ws2, kf2, x, c):
-    """One entry of :func:`drivetrain._roots.illinois` (same steps, the
-    bisection every eighth, converged to `rtol`) on the function `mode`:
+    """One entry of :func:`drivetrain._roots.illinois` (same steps: the
+    Anderson-Bjorck factor, the point moved in from an end, the bisection
+    every eighth; converged to `rtol`) on the function `mode`:
     0 the net force, 1 the kink gap, 2 a crossing of two gears' forces."""
     side = 0
     v = lo
@@ -301,19 +302,27 @@ def illinois(mode, lo, hi, f_lo, f_hi, min_iterations, rtol, ws, kf, mass, wf, l
             v = 0.5 * (lo + hi)
         if it % 8 == 7:
             v = 0.5 * (lo + hi)
+        near = 0.5 * (rtol * abs(v) + 0.0)
+        if b - a > 2 * near:
+            if v - a < near:
+                v = a + near
+            elif b - v < near:
+                v = b - near
         fv = _h(mode, v, ws, kf, mass, wf, locked, a0, rc, fa, m, ws2, kf2, x, c)
         same = (fv > 0) == sign_lo
         if same:
+            if side == 1:
+                k = 1 - fv / f_lo
+                f_hi = (k if k > 0 and k < 1 else 0.5) * f_hi
             lo = v
             f_lo = fv
-            if side == 1:
-                f_hi = 0.5 * f_hi
             side = 1
         else:
+            if side == -1:
+                k = 1 - fv / f_hi
+                f_lo = (k if k > 0 and k < 1 else 0.5) * f_lo
             hi = v
             f_hi = fv
-            if side == -1:
-                f_lo = 0.5 * f_lo
             side = -1
         if it + 1 >= min_iterations:
             # the bracket, not the step (see drivetrain._roots.illinois)
