@@ -140,6 +140,23 @@ def borrowed(typingctx, arrays):
     return arrays(arrays), codegen
 
 
+@intrinsic
+def borrowed_readonly(typingctx, arrays):
+    """:func:`borrowed` views typed read-only: work arrays a kernel fills and
+    then hands to functions compiled for its read-only inputs (the same
+    specialisation, not a second one for writable arrays)."""
+    if not isinstance(arrays, types.BaseTuple) or not all(
+            isinstance(t, types.Array) for t in arrays):
+        return None
+    ret = types.Tuple([t.copy(readonly=True) for t in arrays])
+
+    def codegen(context, builder, sig, args):
+        items = [_borrowed_array(context, builder, t, builder.extract_value(args[0], k))
+                 for k, t in enumerate(sig.args[0])]
+        return context.make_tuple(builder, sig.return_type, items)
+    return ret(arrays), codegen
+
+
 #: read-only views of any strides (np.broadcast_to gives read-only views)
 #: the fewest Illinois steps before the convergence test counts: the numpy
 #: definition's (a compile-time constant here; ``roots`` is in the kernels'

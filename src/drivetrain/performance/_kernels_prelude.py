@@ -45,6 +45,7 @@ from drivetrain.performance._kernels import (
     _grades,
     _nan_to_num,
     borrowed,
+    borrowed_readonly,
     first_root,
     illinois,
     integral,
@@ -395,6 +396,14 @@ def prelude_designs(nd, n, ws, kf, m_lock, m_slip, m_coast, mm, r, a0, rc, fa, w
     are the work space of :func:`~drivetrain.performance._kernels.integral`."""
     ng = n.shape[1]
     nan = np.nan
+    # the curve the slipping clutch sees: the torque at the held speed as a
+    # table of one constant piece (pchip returns it exactly: 0 d + 0 ... + T),
+    # set per design, so that the launch's net forces and integral do not
+    # look the same speed up in the table again and again
+    o_xl = np.empty(2)
+    o_cl = np.zeros((4, 1))
+    o_xl[0], o_xl[1] = x[0], x[x.size - 1]
+    xl, cl = borrowed_readonly((o_xl, o_cl))
     for i in range(nd):
         ri = r[i]
         # --- the launch: the clutch slips in first gear at w_l
@@ -403,28 +412,29 @@ def prelude_designs(nd, n, ws, kf, m_lock, m_slip, m_coast, mm, r, a0, rc, fa, w
         kf1 = kf[i, 0]
         wl = w_l[i]
         vl = wl / ws1
+        o_cl[3, 0] = pchip(wl, x, c)
         t, xx, _vk = integral(0.0, vl, nan, False, False, 0.25, ws1, kf1, m_slip[i], wl,
-                              False, a0[i], rc[i], fa[i], mm[i], breaks, x, c, nodes,
+                              False, a0[i], rc[i], fa[i], mm[i], breaks, xl, cl, nodes,
                               weights, pts, grade)
         lau_t[i] = t
         lau_x[i] = xx
         v_lock[i] = vl
-        f0 = net_force(0.0, ws1, kf1, m_slip[i], wl, False, a0[i], rc[i], fa[i], mm[i], x,
-                       c)
+        f0 = net_force(0.0, ws1, kf1, m_slip[i], wl, False, a0[i], rc[i], fa[i], mm[i], xl,
+                       cl)
         ok = f0 > 0
         lau_ok[i] = ok
-        f_l = net_force(vl, ws1, kf1, m_slip[i], wl, False, a0[i], rc[i], fa[i], mm[i], x,
-                        c)
+        f_l = net_force(vl, ws1, kf1, m_slip[i], wl, False, a0[i], rc[i], fa[i], mm[i], xl,
+                        cl)
         lev = ok and f_l <= 0
         level[i] = lev
         v_level[i] = vl
         if lev:
             v_b = illinois(0, 0.0, vl, f0, f_l, 60, rtol, ws1, kf1, m_slip[i], wl, False,
-                           a0[i], rc[i], fa[i], mm[i], 0.0, 0.0, x, c)
+                           a0[i], rc[i], fa[i], mm[i], 0.0, 0.0, xl, cl)
             for _ in range(8):
                 # on the driving side of the root
                 if net_force(v_b, ws1, kf1, m_slip[i], wl, False, a0[i], rc[i], fa[i],
-                             mm[i], x, c) < 0:
+                             mm[i], xl, cl) < 0:
                     v_b = v_b * (1 - 1e-13)
             v_level[i] = v_b
         # --- upshift speeds: the rule's, earlier where the gear runs out of pull
