@@ -390,7 +390,8 @@ def run(car, pre, v_t, x_t, v1, v2, nodes, weights, rtol, tie, keep=False,
 
     `pre` holds the inputs of the prelude -- ``ts`` shift times (N, 1),
     ``w_l`` launch engine speeds (N, 1), ``w_up`` the rule's upshift engine
-    speeds (N, G - 1), ``gears`` the locked gears -- and receives its
+    speeds (N, G - 1); the kernel makes the locked gears' factors itself
+    (``gears`` is not read) -- and receives its
     outputs: ``vb``, ``v_up``, ``v_after``, ``x_shift``, ``lau``,
     ``level``, ``v_level`` (``vb``, ``v_after``, ``x_shift`` only with
     `keep`, else None). `rtol` and `tie` are the roots' tolerance and the
@@ -416,9 +417,8 @@ def run(car, pre, v_t, x_t, v1, v2, nodes, weights, rtol, tie, keep=False,
      done, _) = _prelude_outputs(pre, nd, ng, keep)
     sg = np.empty((nd, kr.segment_columns(ng))) if segments else _NO_SEGMENTS
     pieces = car.pieces
-    gears = pre.gears
     kp.prelude_run_2d(
-        _c2(car.n), _c2(gears.ws), _c2(gears.kf), _c2(car.m_lock),
+        _c2(car.n), _c2(car.eta), _c2(car.m_lock),
         *(_flat(a) for a in (car.m_slip, car.m_coast, car.m, car.r, car.a0, car.c,
                              car.f_adh, car.w_idle, car.w_max, pre.ts, pre.w_l)),
         car.breaks, _c2(pre.w_up), *(_flat(a) for a in (v_t, x_t, v1, v2)),

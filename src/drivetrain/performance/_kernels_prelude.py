@@ -470,11 +470,11 @@ def prelude_designs(nd, n, ws, kf, m_lock, m_slip, m_coast, mm, r, a0, rc, fa, w
         _shift_coasts(i, ng, vb, ts, m_coast, a0, rc, v_lock, v_after, x_shift)
 
 
-@numba.njit(types.void(*([_A2] * 4), *([_R1] * 12), _A2, *([_R1] * 5), _R2A, _R1, _R1,
+@numba.njit(types.void(*([_A2] * 3), *([_R1] * 12), _A2, *([_R1] * 5), _R2A, _R1, _R1,
                        _F, _F, *([_W2] * 4), *([_W1] * 3), _WB1, _WB1, _W1, _W2, _WB1,
                        _W2),
             cache=True, error_model="numpy")
-def prelude_run_2d(n, ws, kf, m_lock, m_slip, m_coast, mm, r, a0, rc, fa, w_idle, w_max,
+def prelude_run_2d(n, eta, m_lock, m_slip, m_coast, mm, r, a0, rc, fa, w_idle, w_max,
                    ts, w_l, breaks, w_up, v_t, x_t, v1, v2, xk, ck, nodes,
                    weights, rtol, tie, vb, v_up, v_after, x_shift, lau_t, lau_x, v_lock,
                    lau_ok, level, v_level, out, done, sg):
@@ -482,9 +482,13 @@ def prelude_run_2d(n, ws, kf, m_lock, m_slip, m_coast, mm, r, a0, rc, fa, w_idle
     :func:`~drivetrain.performance._kernels_run.run_designs` on its outputs,
     block by block (:data:`_BLOCK` designs): the whole run of every design
     with a tabulated curve in one call (`xk`, `ck` the curve's knots and
-    cubic coefficients). The upshift speeds, the launch and its level-off
-    are outputs; the end speeds `vb` and the coasts `v_after`, `x_shift` too
-    where they have a row per design, else (zero rows) they stay in
+    cubic coefficients). The locked gears' factors are made per block from
+    the ratios `n`, efficiencies `eta` and radii `r` as
+    :func:`~drivetrain.performance.car._gear_factors` makes them (ws = n / r,
+    kf = eta n / r: the same operations, the same numbers). The upshift
+    speeds, the launch and its level-off are outputs; the end speeds `vb`
+    and the coasts `v_after`, `x_shift` too where they have a row per
+    design, else (zero rows) they stay in
     per-block work arrays. `out` and `done` as in
     :func:`~drivetrain.performance._kernels_run.run_designs`, the distances covered
     during a shift finished (:func:`finish_in_shift`). Where `sg` has a row
@@ -506,12 +510,15 @@ def prelude_run_2d(n, ws, kf, m_lock, m_slip, m_coast, mm, r, a0, rc, fa, w_idle
     o_vk_g = np.empty(ng)
     o_ends = np.empty((4, ng))
     o_mem = np.zeros(ng * (1 + 4 * (breaks.size + 2)))    # run_designs' kept pieces
+    o_ws = np.empty((min(nd, _BLOCK), ng))
+    o_kf = np.empty((min(nd, _BLOCK), ng))
     (w_vb, w_after, w_shift, pts, grade, mem, va, vbw, t_seg, x_seg, t_start, x_start, d_a,
      vk_g, ends) = borrowed((o_vb, o_after, o_shift, o_pts, o_grade, o_mem, o_va, o_vbw,
                              o_t_seg, o_x_seg, o_t_start, o_x_start, o_d_a, o_vk_g, o_ends))
-    (n, ws, kf, m_lock, m_slip, m_coast, mm, r, a0, rc, fa, w_idle, w_max, ts, w_l, breaks,
+    w_ws, w_kf = borrowed_readonly((o_ws, o_kf))
+    (n, eta, m_lock, m_slip, m_coast, mm, r, a0, rc, fa, w_idle, w_max, ts, w_l, breaks,
      w_up, v_t, x_t, v1, v2, xk, ck, nodes, weights) = borrowed((
-         n, ws, kf, m_lock, m_slip, m_coast, mm, r, a0, rc, fa, w_idle, w_max, ts, w_l, breaks,
+         n, eta, m_lock, m_slip, m_coast, mm, r, a0, rc, fa, w_idle, w_max, ts, w_l, breaks,
          w_up, v_t, x_t, v1, v2, xk, ck, nodes, weights))
     (vb, v_up, v_after, x_shift, lau_t, lau_x, v_lock, lau_ok, level, v_level, out, done,
      sg) = borrowed((vb, v_up, v_after, x_shift, lau_t, lau_x, v_lock, lau_ok, level,
@@ -523,13 +530,19 @@ def prelude_run_2d(n, ws, kf, m_lock, m_slip, m_coast, mm, r, a0, rc, fa, w_idle
         after = _part(v_after, w_after, a, b, keep)
         shift = _part(x_shift, w_shift, a, b, keep)
         sg_ = sg[a:b] if keep_sg else sg[0:0]
-        prelude_designs(m, n[a:b], ws[a:b], kf[a:b], m_lock[a:b], m_slip[a:b],
+        for j in range(m):
+            rr = r[a + j]
+            for g in range(ng):
+                o_ws[j, g] = n[a + j, g] / rr
+                o_kf[j, g] = eta[a + j, g] * n[a + j, g] / rr
+        ws, kf = w_ws[:m], w_kf[:m]
+        prelude_designs(m, n[a:b], ws, kf, m_lock[a:b], m_slip[a:b],
                         m_coast[a:b], mm[a:b], r[a:b], a0[a:b], rc[a:b], fa[a:b],
                         w_idle[a:b], w_max[a:b], ts[a:b], w_l[a:b], w_up[a:b], breaks, xk,
                         ck, nodes, weights, rtol, tie, pts, grade, vb_, v_up[a:b], after,
                         shift, lau_t[a:b], lau_x[a:b], v_lock[a:b], lau_ok[a:b],
                         level[a:b], v_level[a:b])
-        run_designs(m, n[a:b], ws[a:b], kf[a:b], m_lock[a:b], vb_, after, shift, a0[a:b],
+        run_designs(m, n[a:b], ws, kf, m_lock[a:b], vb_, after, shift, a0[a:b],
                     rc[a:b], fa[a:b], mm[a:b], r[a:b], w_idle[a:b], w_max[a:b], ts[a:b],
                     lau_t[a:b], lau_x[a:b], v_lock[a:b], lau_ok[a:b], level[a:b],
                     v_level[a:b], v_t[a:b], x_t[a:b], v1[a:b], v2[a:b], breaks, xk, ck,

@@ -640,7 +640,10 @@ def _run_compiled(car, shift_speed, shift_time, launch_speed, target_speed,
     ts, w_l, w_up, v_t, x_t, v1, v2 = _run_inputs(
         car, shift_speed, shift_time, launch_speed, target_speed, target_distance,
         passing_speeds)
-    pre = _KernelPrelude(ts, w_l, w_up, _gear_factors(car, car.n, car.eta, car.m_lock))
+    # (the kernel makes the locked gears' factors itself; here only for the
+    # segments)
+    pre = _KernelPrelude(ts, w_l, w_up, _gear_factors(car, car.n, car.eta, car.m_lock)
+                         if segments else None)
     # (keep: the prelude's arrays and the segments per design, with `segments`)
     out, done, *rows = _fast.run(car, pre, v_t, x_t, v1, v2, nodes, weights, _RTOL, _TIE,
                                  segments, segments)
