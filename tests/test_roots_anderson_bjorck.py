@@ -86,6 +86,21 @@ def test_hard_functions_still_bounded_by_the_bisections():
         assert f(v - d) > 0 >= f(v + d) or f(v) == 0
 
 
+@pytest.mark.parametrize("power", [3, 5, 9])
+def test_multiple_roots_close_their_bracket(power):
+    """f ~ (x - r)^p converges only linearly by regula falsi; after _SLOW
+    steps every other step bisects, so the bracket still closes to the
+    tolerance well inside the 200-step bound (it stopped at about 1e-7 of
+    the root with the bisection every eighth step only)."""
+    r = 1.3
+    f = lambda x: (x - r) ** power * (1.0 + x)      # noqa: E731
+    g, calls = _counted(f)
+    a, b = np.array([0.0]), np.array([3.0])
+    v = illinois(g, a, b, g(a), g(b), rtol=1e-12, min_iterations=2)[0]
+    assert abs(v - r) <= 2e-12 * r
+    assert calls[0] < 160
+
+
 def test_vector_entries_are_the_scalar_answers():
     """Entries of one call get the roots they get alone (to the tolerance)."""
     c = np.array([0.5, 2.0, 20.0, 7.0])

@@ -2,7 +2,8 @@
 
 Regula falsi of the Illinois family over arrays of brackets, converged to a
 stated tolerance (the bracket below ``rtol |x| + xtol``), with a bisection
-every eighth step that bounds the count whatever the shape of the function.
+every eighth step (every other one after :data:`_SLOW` steps) that bounds the
+count whatever the shape of the function.
 :func:`illinois` (named after the family) scales the kept end's value by
 Anderson and Bjorck's factor (Illinois's 1/2 where that factor is not in
 (0, 1)) and moves a point closer to an end than half the tolerance that far
@@ -33,6 +34,13 @@ from __future__ import annotations
 import numpy as np
 
 __all__ = ["illinois", "newton_bracketed"]
+
+#: after this many steps, every other step bisects: a root where the
+#: function is flat (a multiple root, f ~ (x - r)^3) converges only linearly
+#: by regula falsi; so it still closes its bracket to the tolerance (about
+#: 100 evaluations instead of stopping unconverged at the 200-step bound).
+#: Simple roots converge in far fewer steps and never reach it.
+_SLOW = 40
 
 
 def illinois(f, lo, hi, f_lo, f_hi, rtol=0.0, xtol=0.0, min_iterations=0,
@@ -71,7 +79,7 @@ def illinois(f, lo, hi, f_lo, f_hi, rtol=0.0, xtol=0.0, min_iterations=0,
             v = (lo * f_hi - hi * f_lo) / (f_hi - f_lo)
         a, b = np.minimum(lo, hi), np.maximum(lo, hi)
         v = np.where(np.isfinite(v), np.clip(v, a, b), 0.5 * (lo + hi))
-        if it % 8 == 7:
+        if it % 8 == 7 or (it >= _SLOW and it % 2 == 1):
             v = 0.5 * (lo + hi)
         # a point closer to an end than half the tolerance is moved that far
         # in: the bracket then closes on the root's side at the next point

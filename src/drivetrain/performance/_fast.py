@@ -90,7 +90,7 @@ def _compile():
 _kernels = KernelLoader(_compile, depends=(
     "drivetrain.performance._kernels", "drivetrain.performance._kernels_cf",
     "drivetrain.performance._kernels_run", "drivetrain.performance._kernels_prelude",
-    "drivetrain.performance.roots"))
+    "drivetrain.performance.roots", "drivetrain._roots"))
 
 
 def available() -> bool:

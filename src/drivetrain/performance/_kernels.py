@@ -27,6 +27,7 @@ from numba import types
 from numba.core import cgutils
 from numba.extending import intrinsic
 
+from drivetrain._roots import _SLOW
 from drivetrain.performance.roots import _MIN_STEPS
 
 
@@ -317,7 +318,7 @@ def illinois(mode, lo, hi, f_lo, f_hi, min_iterations, rtol, ws, kf, mass, wf, l
             v = a if v < a else (b if v > b else v)
         else:
             v = 0.5 * (lo + hi)
-        if it % 8 == 7:
+        if it % 8 == 7 or (it >= _SLOW and it % 2 == 1):
             v = 0.5 * (lo + hi)
         near = 0.5 * (rtol * abs(v) + 0.0)
         if b - a > 2 * near:
