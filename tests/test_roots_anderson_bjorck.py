@@ -72,10 +72,8 @@ def test_converges_to_the_tolerance_in_fewer_evaluations(rtol):
 def test_hard_functions_still_bounded_by_the_bisections():
     """A step, an infinite slope at the root (cube root) and a function that
     is flat far from its root: the bisection every eighth step keeps the count
-    bounded and the bracket closes on the root. (A multiple root, f ~ (x -
-    1)^3, converges only linearly, as with Illinois's steps: 200 steps reach
-    about 1e-7 of a unit bracket; the package's functions -- net forces,
-    force differences -- cross zero with a slope.)"""
+    bounded and the bracket closes on the root (multiple roots: the next
+    test)."""
     for f in (lambda x: np.where(x < 0.7, 1.0, -1.0), lambda x: np.cbrt(1.0 - x),
               lambda x: np.exp(-40.0 * x) - 1e-6):
         g, calls = _counted(f)

@@ -63,7 +63,8 @@ def illinois(f, lo, hi, f_lo, f_hi, rtol=0.0, xtol=0.0, min_iterations=0,
     min_iterations : int, default 0
         Steps taken before convergence is checked. [-]
     max_iterations : int, default 200
-        Safety bound (the bisections halve the bracket every eighth step). [-]
+        Safety bound (the bisections halve the bracket every eighth step,
+        every other one after :data:`_SLOW` steps). [-]
 
     Returns
     -------

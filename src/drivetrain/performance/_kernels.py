@@ -142,6 +142,25 @@ def borrowed(typingctx, arrays):
 
 
 @intrinsic
+def keep_alive(typingctx, arrays):
+    """No code: a use of `arrays` (a tuple), so that they live up to here.
+
+    numba frees a local array after its last use in the function's IR, not
+    at the function's end. The owners of :func:`borrowed` views must
+    outlive the views: a function that makes work arrays, borrows views of
+    them and hands those down calls this with the owners after its last
+    use of the views (without it, an allocation further down, e.g. a
+    callee's ``np.empty``, can be given the owners' freed memory while the
+    views still point there)."""
+    if not isinstance(arrays, types.BaseTuple):
+        return None
+
+    def codegen(context, builder, sig, args):
+        return context.get_dummy_value()
+    return types.none(arrays), codegen
+
+
+@intrinsic
 def borrowed_readonly(typingctx, arrays):
     """:func:`borrowed` views typed read-only: work arrays a kernel fills and
     then hands to functions compiled for its read-only inputs (the same
@@ -306,7 +325,8 @@ def illinois(mode, lo, hi, f_lo, f_hi, min_iterations, rtol, ws, kf, mass, wf, l
              a0, rc, fa, m, ws2, kf2, x, c):
     """One entry of :func:`drivetrain._roots.illinois` (same steps: the
     Anderson-Bjorck factor, the point moved in from an end, the bisection
-    every eighth; converged to `rtol`) on the function `mode`:
+    every eighth, every other after ``_roots._SLOW``; converged to `rtol`) on
+    the function `mode`:
     0 the net force, 1 the kink gap, 2 a crossing of two gears' forces."""
     side = 0
     v = lo
@@ -690,6 +710,7 @@ def integrals_3d(va, vb, vk_in, skip, ws, kf, mass, w_fixed, a0, c_aero, f_adh, 
                 t_out[i, j, k] = t
                 x_out[i, j, k] = xx
                 vk_out[i, j, k] = vk
+    keep_alive((o_pts, o_grade))
 
 
 @numba.njit(types.void(types.int64, *([_R3] * 14), types.int64, _F, _B, _R1, _R2, _W3),

@@ -49,6 +49,7 @@ from drivetrain.performance._kernels import (
     first_root,
     illinois,
     integral,
+    keep_alive,
     net_force,
     pchip,
 )
@@ -376,6 +377,8 @@ def prelude_run_cf_2d(n, eta, m_lock, m_slip, m_coast, mm, r, a0, rc, fa, k_adh,
                        v_t[a:b], x_t[a:b], v1[a:b], v2[a:b], tail, va, vbw, t_seg, x_seg,
                        t_start, x_start, out[a:b], done[a:b], sg_)
         finish_in_shift(m, out[a:b], m_coast[a:b], a0[a:b], rc[a:b])
+    keep_alive((o_ae, o_be, o_ce, o_aa, o_ca, o_vb, o_after, o_shift, o_va, o_vbw,
+                o_t_seg, o_x_seg, o_t_start, o_x_start))
 
 
 @numba.njit(cache=True, error_model="numpy")
@@ -468,6 +471,7 @@ def prelude_designs(nd, n, ws, kf, m_lock, m_slip, m_coast, mm, r, a0, rc, fa, w
             vb[i, g] = top
         vb[i, ng - 1] = w_max[i] * ri / n[i, ng - 1]
         _shift_coasts(i, ng, vb, ts, m_coast, a0, rc, v_lock, v_after, x_shift)
+    keep_alive((o_xl, o_cl))
 
 
 @numba.njit(types.void(*([_A2] * 3), *([_R1] * 12), _A2, *([_R1] * 5), _R2A, _R1, _R1,
@@ -549,3 +553,5 @@ def prelude_run_2d(n, eta, m_lock, m_slip, m_coast, mm, r, a0, rc, fa, w_idle, w
                     nodes, weights, pts, grade, va, vbw, d_a, t_seg, x_seg, t_start,
                     x_start, vk_g, ends, mem, out[a:b], done[a:b], sg_)
         finish_in_shift(m, out[a:b], m_coast[a:b], a0[a:b], rc[a:b])
+    keep_alive((o_vb, o_after, o_shift, o_pts, o_grade, o_mem, o_va, o_vbw, o_t_seg,
+                o_x_seg, o_t_start, o_x_start, o_d_a, o_vk_g, o_ends, o_ws, o_kf))
