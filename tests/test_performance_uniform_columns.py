@@ -35,6 +35,7 @@ def test_one_value():
     signed = np.array([[0.0], [-0.0]])        # equal, not the same bits
     assert one_value(signed) is signed
     assert one_value(np.zeros((0, 1))).shape == (0, 1)
+    assert one_value(np.array([[-0.0]])) == 0.0 and type(one_value(np.ones((1, 1)))) is float
     assert one_value(3.0) == 3.0
 
 
@@ -62,16 +63,18 @@ def test_shared_values_give_the_columns_numbers(varied):
 
 
 def test_equivalent_mass_in_one_array_is_the_expression():
-    n = RATIOS
-    i_e = RNG.uniform(0.1, 0.3, (N, G))
-    for m, r, i_w in ((1100.0, 0.3, 3.0), (RNG.uniform(900, 2000, (N, 1)),
-                                           RNG.uniform(0.25, 0.35, (N, 1)), 2.0)):
+    from drivetrain.performance.equations import _IN_PLACE
+    rows = 2 * _IN_PLACE // G + 1                # (large enough for the one-array path)
+    n = -np.sort(-RNG.uniform(2.5, 18.0, (rows, G)), axis=1)
+    i_e = RNG.uniform(0.1, 0.3, (rows, G))
+    for m, r, i_w in ((1100.0, 0.3, 3.0), (RNG.uniform(900, 2000, (rows, 1)),
+                                           RNG.uniform(0.25, 0.35, (rows, 1)), 2.0)):
         ref = np.asarray(m, float) + (i_w + n * n * i_e) / (np.asarray(r) * r)
         got = equivalent_mass(m, r, n, i_e, i_w)
         assert np.array_equal(_bits(got), _bits(ref))
     # ratios smaller than the result (broadcast): the expression itself
-    got = equivalent_mass(np.full((N, 1), 1100.0), 0.3, n[0], 0.2, 3.0)
-    assert got.shape == (N, G)
+    got = equivalent_mass(np.full((rows, 1), 1100.0), 0.3, n[0], 0.2, 3.0)
+    assert got.shape == (rows, G)
     assert equivalent_mass(1200.0, 0.3, 12.0, 0.2, 3.6) == pytest.approx(1560.0)
 
 

@@ -40,6 +40,8 @@ def one_value(a):
     """
     if type(a) is not np.ndarray or a.size == 0:
         return a
+    if a.size == 1:                     # (one design: nothing to compare)
+        return float(a.flat[0])
     bits = a.reshape(-1).view(np.int64)
     return float(a.flat[0]) if (bits == bits[0]).all() else a
 

@@ -234,7 +234,8 @@ def build_car(overall_ratios, torque_curve, idle_speed, max_speed, vehicle_mass,
            if type(gearbox_inertia) in (float, int)
            else _per_gear(gearbox_inertia, "gearbox_inertia", n.shape))
     i_w = _per_design(wheel_inertia, "wheel_inertia", nd)
-    if (i_e < 0).any() or np.any(i_g < 0) or (i_w < 0).any():
+    if (i_e < 0).any() or (i_g < 0 if type(i_g) is float else (i_g < 0).any()) or (
+            i_w < 0).any():
         raise ParameterError("inertias must be >= 0")
     s = front_torque_share
     a0 = m * g * (f_r * np.cos(th) + np.sin(th))

@@ -19,6 +19,11 @@ from drivetrain.constants import STANDARD_GRAVITY
 g = STANDARD_GRAVITY
 
 
+#: from this many ratios on, :func:`equivalent_mass` works in one array (below
+#: it, the temporaries cost less than the shape check)
+_IN_PLACE = 1024
+
+
 def equivalent_mass(vehicle_mass, wheel_radius, overall_ratio=0.0,
                     engine_side_inertia=0.0, wheel_inertia=0.0):
     r"""
@@ -71,7 +76,7 @@ def equivalent_mass(vehicle_mass, wheel_radius, overall_ratio=0.0,
     """
     r = np.asarray(wheel_radius, dtype=float)
     n = np.asarray(overall_ratio, dtype=float)
-    if n.ndim and n.shape == np.broadcast_shapes(
+    if n.size >= _IN_PLACE and n.shape == np.broadcast_shapes(
             n.shape, r.shape, np.shape(vehicle_mass), np.shape(engine_side_inertia),
             np.shape(wheel_inertia)):
         # the ratios have the result's shape (the batch's (N, G)): the same
