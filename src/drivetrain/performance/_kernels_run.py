@@ -62,15 +62,10 @@ def _graded_ratios():
     return out
 
 
-@numba.njit(cache=True, error_model="numpy")
-def graded(va, v, v_bal, vk, g_ws, g_kf, g_m, r0, rc, fa, mm, breaks, x, c, nodes,
-           weights, pts, gr):
-    """One entry of ``quadrature._graded`` (a locked gear, tabulated curve): t
-    and x from va to v < v_bal on the mesh graded towards the balance speed
-    v_bal and towards va, split at the kink vk and the curve's corners
-    (`breaks`). The points clipped to [va, v] and sorted as there (here
-    merged from their ascending runs; `gr` the powers of
-    :func:`_graded_ratios`; `pts` work space)."""
+@numba.njit(cache=True, error_model="numpy", inline="always")
+def graded_points(va, v, v_bal, vk, g_ws, breaks, pts, gr):
+    """The points of :func:`graded`'s mesh from va to v, sorted, in
+    ``pts[:n]``; returns n."""
     gap = v_bal - va
     run = pts[pts.size // 2:]
     n = 0
@@ -90,26 +85,90 @@ def graded(va, v, v_bal, vk, g_ws, g_kf, g_m, r0, rc, fa, mm, breaks, x, c, node
     n = _merge(pts, n, run, breaks.size)
     run[0] = va if vk < va else (v if vk > v else vk)
     run[1] = v
-    n = _merge(pts, n, run, 2)
+    return _merge(pts, n, run, 2)
+
+
+@numba.njit(cache=True, error_model="numpy")
+def graded(va, v, v_bal, vk, g_ws, g_kf, g_m, r0, rc, fa, mm, breaks, x, c, nodes,
+           weights, pts, gr):
+    """One entry of ``quadrature._graded`` (a locked gear, tabulated curve): t
+    and x from va to v < v_bal on the mesh graded towards the balance speed
+    v_bal and towards va, split at the kink vk and the curve's corners
+    (`breaks`). The points clipped to [va, v] and sorted as there (here
+    merged from their ascending runs, :func:`graded_points`; `gr` the powers
+    of :func:`_graded_ratios`; `pts` work space)."""
+    n = graded_points(va, v, v_bal, vk, g_ws, breaks, pts, gr)
     return _pieces(pts, n, g_ws, g_kf, g_m, np.nan, True, r0, rc, fa, mm, x, c, nodes,
                    weights, pts, 0, _PLAIN)
 
 
+@numba.njit(cache=True, error_model="numpy", inline="always")
+def graded_from_sums(v, g_ws, g_kf, g_m, r0, rc, fa, mm, x, c, nodes, weights, pts, mesh,
+                     pt, px, n, known):
+    """:func:`graded`'s t and x from va = mesh[0] to v in (mesh[0], mesh[n - 1]].
+
+    ``mesh[:n]`` is :func:`graded`'s mesh up to mesh[n - 1]; for a v below it,
+    :func:`graded`'s own mesh is these points up to v and then v (the points
+    above, clipped to v, make pieces of no width). So its sums are the
+    running sums of the pieces below the last point <= v (``pt``, ``px``:
+    the pieces before point i, added in order as :func:`_pieces` adds them,
+    made as far as a call needs them: ``known[0]`` points so far) plus the
+    piece from that point to v: the same numbers to the last bit."""
+    j = 0
+    while j + 1 < n and mesh[j + 1] <= v:
+        j += 1
+    while known[0] <= j:
+        i = known[0] - 1
+        pt[i + 1], px[i + 1] = pt[i], px[i]
+        if 0.5 * (mesh[i + 1] - mesh[i]) > 0.0:
+            pts[0] = mesh[i]
+            pts[1] = mesh[i + 1]
+            st, sx = _pieces(pts, 2, g_ws, g_kf, g_m, np.nan, True, r0, rc, fa, mm, x, c,
+                             nodes, weights, pts, 0, _PLAIN)
+            pt[i + 1] = pt[i] + st
+            px[i + 1] = px[i] + sx
+        known[0] += 1
+    st_all, sx_all = pt[j], px[j]
+    if 0.5 * (v - mesh[j]) > 0.0:
+        pts[0] = mesh[j]
+        pts[1] = v
+        t_p, x_p = _pieces(pts, 2, g_ws, g_kf, g_m, np.nan, True, r0, rc, fa, mm, x, c,
+                           nodes, weights, pts, 0, _PLAIN)
+        st_all += t_p
+        sx_all += x_p
+    return st_all, sx_all
+
+
 @numba.njit(cache=True, error_model="numpy")
-def graded_log(va, s, v_bal, vk, g_ws, g_kf, g_m, r0, rc, fa, mm, breaks, x, c, nodes,
-               weights, pts, gr):
-    """One entry of ``quadrature._graded_log``: t, x, speed and dx/ds at
-    s = -ln((v_bal - v)/(v_bal - va)) in a gear approaching its balance
-    speed v_bal (the graded quadrature down to the gap _TAIL v_bal, then
-    the net force's linear part integrated exactly)."""
+def _graded_tail_start(va, v_bal):
+    """s_c and the speed v_c where :func:`graded_log` leaves the quadrature
+    for the exact tail (the same expressions)."""
     gap = v_bal - va
     s_c = math.log(gap / (_TAIL * v_bal))
     if s_c < 0.0:                                  # (NaN stays, as np.maximum)
         s_c = 0.0
+    return s_c, v_bal - gap * math.exp(-s_c)
+
+
+@numba.njit(cache=True, error_model="numpy")
+def graded_log(va, s, v_bal, vk, g_ws, g_kf, g_m, r0, rc, fa, mm, breaks, x, c, nodes,
+               weights, pts, gr, mesh, pt, px, n_mesh, known):
+    """One entry of ``quadrature._graded_log``: t, x, speed and dx/ds at
+    s = -ln((v_bal - v)/(v_bal - va)) in a gear approaching its balance
+    speed v_bal (the graded quadrature down to the gap _TAIL v_bal, then
+    the net force's linear part integrated exactly). With `n_mesh` > 0 the
+    quadrature comes from the running sums of :func:`graded_from_sums` (the
+    same numbers), else from :func:`graded`."""
+    gap = v_bal - va
+    s_c, _v_c = _graded_tail_start(va, v_bal)
     s_e = s if s < s_c else s_c                    # (NaN kept, as np.minimum)
     v_e = v_bal - gap * math.exp(-s_e)
-    t, xx = graded(va, v_e, v_bal, vk, g_ws, g_kf, g_m, r0, rc, fa, mm, breaks, x, c,
-                   nodes, weights, pts, gr)
+    if n_mesh > 0 and v_e > mesh[0] and v_e <= mesh[n_mesh - 1]:
+        t, xx = graded_from_sums(v_e, g_ws, g_kf, g_m, r0, rc, fa, mm, x, c, nodes,
+                                 weights, pts, mesh, pt, px, n_mesh, known)
+    else:
+        t, xx = graded(va, v_e, v_bal, vk, g_ws, g_kf, g_m, r0, rc, fa, mm, breaks, x, c,
+                       nodes, weights, pts, gr)
     d_e = net_force(v_e, g_ws, g_kf, g_m, np.nan, True, r0, rc, fa, mm, x, c)
     u_e = v_bal - v_e
     tail = s - s_e
@@ -136,23 +195,40 @@ def stall_distance(va, v_bal, vk, rem, g_ws, g_kf, g_m, r0, rc, fa, mm, breaks, 
     bisection on s in
     [0, 700] (``roots._bisect_increasing``, to 1e-12 of the bracket); the
     rest of the distance at the end speed. `gr` the powers of
-    :func:`_graded_ratios` (made once by the caller)."""
+    :func:`_graded_ratios` (made once by the caller). The graded mesh is made
+    once, up to where the exact tail starts, and its pieces integrated once
+    each, as far as the steps reach (:func:`graded_from_sums`): each step
+    adds the pieces it goes past and the one that holds its speed (the same
+    numbers as a whole mesh per step)."""
+    mesh = np.empty(pts.size + 1)
+    pt = np.empty(pts.size + 1)
+    px = np.empty(pts.size + 1)
+    known = np.ones(1, dtype=np.int64)
+    pt[0] = 0.0
+    px[0] = 0.0
+    n_mesh = 0
+    _s_c, v_c = _graded_tail_start(va, v_bal)
+    if v_c > va and v_c < v_bal:
+        n_mesh = graded_points(va, v_c, v_bal, vk, g_ws, breaks, pts, gr)
+        for i in range(n_mesh):
+            mesh[i] = pts[i]
     s = 1.0
     for _ in range(steps):
         t, xx, v, dxds = graded_log(va, s, v_bal, vk, g_ws, g_kf, g_m, r0, rc, fa, mm,
-                                    breaks, x, c, nodes, weights, pts, gr)
+                                    breaks, x, c, nodes, weights, pts, gr, mesh, pt, px,
+                                    n_mesh, known)
         s = s - _nan_to_num((xx - rem) / dxds)
         s = 0.0 if s < 0.0 else (700.0 if s > 700.0 else s)
         if abs(xx - rem) <= 1e-11 * max(rem, 1.0):
             break
     t, xx, v, _d = graded_log(va, s, v_bal, vk, g_ws, g_kf, g_m, r0, rc, fa, mm, breaks,
-                              x, c, nodes, weights, pts, gr)
+                              x, c, nodes, weights, pts, gr, mesh, pt, px, n_mesh, known)
     if not abs(xx - rem) <= 1e-9 * max(rem, 1.0):
         lo, hi = 0.0, 700.0
         for _ in range(100):
             mid = 0.5 * (lo + hi)
             x_m = graded_log(va, mid, v_bal, vk, g_ws, g_kf, g_m, r0, rc, fa, mm, breaks,
-                             x, c, nodes, weights, pts, gr)[1]
+                             x, c, nodes, weights, pts, gr, mesh, pt, px, n_mesh, known)[1]
             if x_m < rem:
                 lo = mid
             else:
@@ -160,7 +236,8 @@ def stall_distance(va, v_bal, vk, rem, g_ws, g_kf, g_m, r0, rc, fa, mm, breaks, 
             if abs(hi - lo) <= 1e-12 * 700.0:
                 break
         t, xx, v, _d = graded_log(va, 0.5 * (lo + hi), v_bal, vk, g_ws, g_kf, g_m, r0, rc,
-                                  fa, mm, breaks, x, c, nodes, weights, pts, gr)
+                                  fa, mm, breaks, x, c, nodes, weights, pts, gr, mesh, pt,
+                                  px, n_mesh, known)
     if v > 0:
         t = t + (rem - xx) / v
     return v, t
