@@ -95,12 +95,10 @@ def illinois(f, lo, hi, f_lo, f_hi, rtol=0.0, xtol=0.0, min_iterations=0,
         # end's f is scaled by 1 - f(new) / f(old) (by 1/2 where that is not
         # in (0, 1): Illinois's factor)
         with np.errstate(all="ignore"):
-            k_hi = 1 - fv / f_lo
-            k_lo = 1 - fv / f_hi
-        k_hi = np.where((k_hi > 0) & (k_hi < 1), k_hi, 0.5)
-        k_lo = np.where((k_lo > 0) & (k_lo < 1), k_lo, 0.5)
-        f_hi = np.where(same & (side == 1), k_hi * f_hi, f_hi)
-        f_lo = np.where(~same & (side == -1), k_lo * f_lo, f_lo)
+            k = 1 - fv / np.where(same, f_lo, f_hi)      # f(old): the end replaced
+        k = np.where((k > 0) & (k < 1), k, 0.5)
+        f_hi = np.where(same & (side == 1), k * f_hi, f_hi)
+        f_lo = np.where(~same & (side == -1), k * f_lo, f_lo)
         lo = np.where(same, v, lo)
         f_lo = np.where(same, fv, f_lo)
         hi = np.where(same, hi, v)

@@ -41,6 +41,14 @@ def _borrowed_array(context, builder, typ, value):
     return dst._getvalue()
 
 
+def _borrowed_tuple(context, builder, sig, args):
+    """Codegen of :func:`borrowed` and :func:`borrowed_readonly`: the tuple
+    of views without meminfo (the same data model, typed as `sig` says)."""
+    items = [_borrowed_array(context, builder, t, builder.extract_value(args[0], k))
+             for k, t in enumerate(sig.args[0])]
+    return context.make_tuple(builder, sig.return_type, items)
+
+
 @intrinsic
 def fma(typingctx, a, b, c):
     """a * b + c rounded once (LLVM's ``llvm.fma.f64``: one instruction where
@@ -134,11 +142,7 @@ def borrowed(typingctx, arrays):
             isinstance(t, types.Array) for t in arrays):
         return None
 
-    def codegen(context, builder, sig, args):
-        items = [_borrowed_array(context, builder, t, builder.extract_value(args[0], k))
-                 for k, t in enumerate(sig.args[0])]
-        return context.make_tuple(builder, sig.return_type, items)
-    return arrays(arrays), codegen
+    return arrays(arrays), _borrowed_tuple
 
 
 @intrinsic
@@ -169,12 +173,7 @@ def borrowed_readonly(typingctx, arrays):
             isinstance(t, types.Array) for t in arrays):
         return None
     ret = types.Tuple([t.copy(readonly=True) for t in arrays])
-
-    def codegen(context, builder, sig, args):
-        items = [_borrowed_array(context, builder, t, builder.extract_value(args[0], k))
-                 for k, t in enumerate(sig.args[0])]
-        return context.make_tuple(builder, sig.return_type, items)
-    return ret(arrays), codegen
+    return ret(arrays), _borrowed_tuple
 
 
 #: read-only views of any strides (np.broadcast_to gives read-only views)
@@ -340,7 +339,7 @@ def illinois(mode, lo, hi, f_lo, f_hi, min_iterations, rtol, ws, kf, mass, wf, l
             v = 0.5 * (lo + hi)
         if it % 8 == 7 or (it >= _SLOW and it % 2 == 1):
             v = 0.5 * (lo + hi)
-        near = 0.5 * (rtol * abs(v) + 0.0)
+        near = 0.5 * (rtol * abs(v))           # (the numpy steps' xtol is 0 here)
         if b - a > 2 * near:
             if v - a < near:
                 v = a + near

@@ -114,29 +114,31 @@ def graded_from_sums(v, g_ws, g_kf, g_m, r0, rc, fa, mm, x, c, nodes, weights, p
     the pieces before point i, added in order as :func:`_pieces` adds them,
     made as far as a call needs them: ``known[0]`` points so far) plus the
     piece from that point to v: the same numbers to the last bit."""
+    # (a piece of no width gives 0.0, and the sums, never -0, stay as they are:
+    # the same as _pieces skipping it)
     j = 0
     while j + 1 < n and mesh[j + 1] <= v:
         j += 1
     while known[0] <= j:
         i = known[0] - 1
-        pt[i + 1], px[i + 1] = pt[i], px[i]
-        if 0.5 * (mesh[i + 1] - mesh[i]) > 0.0:
-            pts[0] = mesh[i]
-            pts[1] = mesh[i + 1]
-            st, sx = _pieces(pts, 2, g_ws, g_kf, g_m, np.nan, True, r0, rc, fa, mm, x, c,
-                             nodes, weights, pts, 0, _PLAIN)
-            pt[i + 1] = pt[i] + st
-            px[i + 1] = px[i] + sx
+        st, sx = _one_piece(mesh[i], mesh[i + 1], g_ws, g_kf, g_m, r0, rc, fa, mm, x, c,
+                            nodes, weights, pts)
+        pt[i + 1] = pt[i] + st
+        px[i + 1] = px[i] + sx
         known[0] += 1
-    st_all, sx_all = pt[j], px[j]
-    if 0.5 * (v - mesh[j]) > 0.0:
-        pts[0] = mesh[j]
-        pts[1] = v
-        t_p, x_p = _pieces(pts, 2, g_ws, g_kf, g_m, np.nan, True, r0, rc, fa, mm, x, c,
-                           nodes, weights, pts, 0, _PLAIN)
-        st_all += t_p
-        sx_all += x_p
-    return st_all, sx_all
+    st, sx = _one_piece(mesh[j], v, g_ws, g_kf, g_m, r0, rc, fa, mm, x, c, nodes, weights,
+                        pts)
+    return pt[j] + st, px[j] + sx
+
+
+@numba.njit(cache=True, error_model="numpy", inline="always")
+def _one_piece(a, b, g_ws, g_kf, g_m, r0, rc, fa, mm, x, c, nodes, weights, pts):
+    """:func:`_pieces` on the one piece [a, b] of a locked gear (`pts` work
+    space)."""
+    pts[0] = a
+    pts[1] = b
+    return _pieces(pts, 2, g_ws, g_kf, g_m, np.nan, True, r0, rc, fa, mm, x, c, nodes,
+                   weights, pts, 0, _PLAIN)
 
 
 @numba.njit(cache=True, error_model="numpy")

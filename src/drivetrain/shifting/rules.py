@@ -204,10 +204,8 @@ def crossing_speed_gap(ctx, gear, v):
 @SHIFT_RULES.register("max_speed", summary="upshift at the maximum engine speed")
 def max_engine_speed(ctx: ShiftContext) -> np.ndarray:
     """Upshift at the maximum engine speed (section 4.3.3, Fig. 4.14). [rad/s]"""
-    w = one_value(ctx.max_speed)      # (a float fills without a broadcast loop)
-    if type(w) is float:
-        return np.full(ctx.upshift_shape, w)
-    return np.broadcast_to(w, ctx.upshift_shape).copy()
+    # (a shared maximum as a float: the copy is then one contiguous loop)
+    return np.broadcast_to(one_value(ctx.max_speed), ctx.upshift_shape).copy()
 
 
 @SHIFT_RULES.register(
